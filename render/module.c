@@ -27,7 +27,7 @@ const render_api *railwave_render_module(void)
 	    .recorder_push = render_recorder_push,
 	    .recorder_progress_get = render_recorder_progress_get,
 	    .recorder_finish = render_recorder_finish,
-	    .plot_sweep = render_plot_sweep,
+	    .plot_write = render_plot_write,
 	};
 	return &api;
 }

@@ -28,6 +28,7 @@ if cmocka_dep.found()
     dependencies : [support_dep, cmocka_dep])
   test('files and axis numbers', support_test_exe, timeout : 60)
   test('irregularity options', executable('test_irregularity', 'app/test_irregularity.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
+  test('run plot thinning', executable('test_run_plot', 'app/test_run_plot.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
 endif
 
 if python.found()
@@ -101,6 +102,10 @@ if have_render
       args : [files('render/render_test.py'), railwave_exe],
       depends : render_module,
       timeout : 300)
+    test('plots', python,
+      args : [files('render/plot_test.py'), railwave_exe],
+      depends : render_module,
+      timeout : 300)
     benchmark('render frames', python,
       args : [files('render/bench_render.py'), railwave_exe],
       depends : render_module,
@@ -118,6 +123,9 @@ if have_render
     frame_test_exe = executable('test_frame', 'render/test_frame.c', render_snapshot_src,
       dependencies : [render_null_dep, cmocka_dep])
     test('renderer null backend', frame_test_exe, timeout : 120)
+    plot_test_exe = executable('test_plot', 'render/test_plot.c',
+      dependencies : [render_null_dep, cmocka_dep])
+    test('renderer plots', plot_test_exe, timeout : 60)
   endif
 endif
 

@@ -52,7 +52,7 @@ static const render_api *load(const char *what, const char *path, bool *absent, 
 	render_module_fn fn;
 	*(void **)&fn = dlsym(h, RENDER_MODULE_SYMBOL);
 	const render_api *api = fn ? fn() : NULL;
-	static const size_t sizes[6] = RENDER_API_SIZES;
+	static const size_t sizes[8] = RENDER_API_SIZES;
 	if (!api || api->abi != RENDER_MODULE_ABI || memcmp(api->sizes, sizes, sizeof sizes) != 0 ||
 	    !api->version || strcmp(api->version, rw_version()) != 0) {
 		diag_fail(d,

@@ -5,9 +5,11 @@
 #include "commands/common.h"
 #include "commands/run.h"
 #include "cli/output.h"
+#include "cli/renderer.h"
 #include "cli/report.h"
 #include "config/scenario.h"
 #include "railwave/units.h"
+#include "render.h"
 
 #include <assert.h>
 #include <math.h>
@@ -26,6 +28,7 @@ enum {
 	OPT_OUT,
 	OPT_SNAPSHOT,
 	OPT_SUMMARY,
+	OPT_PNG,
 };
 
 /* run's own options; the variation options come first (commands/common.h) */
@@ -37,6 +40,7 @@ static const struct option run_own_options[] = {
     {"out", required_argument, NULL, OPT_OUT},
     {"snapshot", required_argument, NULL, OPT_SNAPSHOT},
     {"summary", required_argument, NULL, OPT_SUMMARY},
+    {"png", required_argument, NULL, OPT_PNG},
     {NULL, 0, NULL, 0},
 };
 
@@ -82,6 +86,10 @@ void run_help(FILE *f)
 	      "                         max_deflection_mm (under a wheel),\n"
 	      "                         max_uplift_mm (anywhere, sampled every --interval),\n"
 	      "                         and the inputs used\n"
+	      "  --png FILE             also draw the run against time as a PNG: each\n"
+	      "                         wheel's contact force (--model vehicle; the constant\n"
+	      "                         loads otherwise) above w under the leading wheel, as\n"
+	      "                         sampled every --interval (the renderer's module)\n"
 	      "  -h, --help             this help\n\n",
 	      f);
 	model_help(f);
@@ -139,6 +147,9 @@ static int run_option(void *ctx, int c, const char *arg, int argc, char **argv, 
 	case OPT_SUMMARY:
 		o->summary = arg;
 		return arg[0] ? EXIT_OK : diag_usage(d, "--summary '': empty file name");
+	case OPT_PNG:
+		o->png = arg;
+		return arg[0] ? EXIT_OK : diag_usage(d, "--png '': empty file name");
 	default:
 		return diag_usage(d, "internal error: option %d", c);
 	}
@@ -420,6 +431,118 @@ void run_csv(textbuf *tb, const run_result *res)
 	}
 }
 
+int run_plot_thin(const run_result *res, int k, int buckets, double *t, double *y)
+{
+	int m = 0;
+	for (int b = 0; b < buckets; b++) {
+		long i0 = res->count * b / buckets, i1 = res->count * (b + 1) / buckets;
+		if (i1 <= i0)
+			continue;
+		long lo = i0, hi = i0;
+		for (long i = i0; i < i1; i++) {
+			double v = res->rows[(size_t)res->cols * (size_t)i + (size_t)k];
+			if (v < res->rows[(size_t)res->cols * (size_t)lo + (size_t)k])
+				lo = i;
+			if (v > res->rows[(size_t)res->cols * (size_t)hi + (size_t)k])
+				hi = i;
+		}
+		long pick[4] = {i0, lo < hi ? lo : hi, lo < hi ? hi : lo, i1 - 1};
+		for (int q = 0; q < 4; q++) {
+			if (q > 0 && pick[q] == pick[q - 1])
+				continue;
+			double v[RUN_MAX_COLUMNS];
+			run_row_values(res, pick[q], v);
+			t[m] = v[0];
+			y[m] = v[k];
+			m++;
+		}
+	}
+	return m;
+}
+
+#define RUN_PLOT_BUCKETS 2000 /* about one a pixel column of the plot */
+
+int run_plot(const char *path, const run_result *res, diag *d)
+{
+	const render_api *rm = renderer_open("--png", d);
+	if (!rm)
+		return EXIT_RUNTIME;
+	const scenario *s = res->scn;
+	const rw_loads *loads = &s->vehicle.loads;
+	const int wheels = loads->wheel_count, cap = 4 * RUN_PLOT_BUCKETS;
+	int w_col = -1, force_col[RW_MAX_WHEELS];
+	for (int j = 0; j < wheels; j++)
+		force_col[j] = -1;
+	for (int k = 0; k < res->cols; k++) {
+		if (res->col[k].kind == RUN_COL_W)
+			w_col = k;
+		else if (res->col[k].kind == RUN_COL_FORCE && res->col[k].index < wheels)
+			force_col[res->col[k].index] = k;
+	}
+	render_series *series = calloc((size_t)wheels + 1, sizeof *series);
+	double *xy = malloc(sizeof *xy * 2 * (size_t)cap * ((size_t)wheels + 1));
+	if (!series || !xy || w_col < 0 || res->count < 1) {
+		free(series);
+		free(xy);
+		return diag_fail(d, "--png: %s",
+		                 res->count < 1 ? "no rows to draw" : "out of memory");
+	}
+	double t_end = res->rows[(size_t)res->cols * (size_t)(res->count - 1)];
+	double lo = HUGE_VAL, hi = -HUGE_VAL;
+	for (int j = 0; j < wheels; j++) {
+		render_series *f = &series[j];
+		double *t = xy + 2L * cap * j, *y = t + cap;
+		if (force_col[j] >= 0) {
+			f->count = run_plot_thin(res, force_col[j], RUN_PLOT_BUCKETS, t, y);
+		} else { /* constant loads: the load itself, all along */
+			t[0] = res->rows[0];
+			t[1] = t_end;
+			y[0] = y[1] = rw_n_to_kn(loads->wheels[j].load);
+			f->count = 2;
+		}
+		lo = fmin(lo, rw_n_to_kn(loads->wheels[j].load));
+		hi = fmax(hi, rw_n_to_kn(loads->wheels[j].load));
+		snprintf(f->label, sizeof f->label, "wheel %d (%+.2f m)", j + 1,
+		         loads->wheels[j].offset);
+		f->x = t;
+		f->y = y;
+		f->colour = j;
+		f->dashed = false;
+		f->marker = -1;
+	}
+	render_series *w = &series[wheels];
+	double *wt = xy + 2L * cap * wheels;
+	w->count = run_plot_thin(res, w_col, RUN_PLOT_BUCKETS, wt, wt + cap);
+	w->x = wt;
+	w->y = wt + cap;
+	w->colour = 0; /* the leading wheel's */
+	w->marker = -1;
+	snprintf(w->label, sizeof w->label, "w under wheel 1");
+	char model[REPORT_MODEL_TEXT_CAP], irr[160], title[320], sub[640];
+	const bool vehicle = s->model == MODEL_VEHICLE;
+	if (vehicle)
+		report_irregularity_text(s, irr, sizeof irr);
+	snprintf(title, sizeof title, "%s at %g km/h, %s: %s and rail deflection against time",
+	         loads->name, rw_ms_to_kmh(s->speed), vehicle ? irr : "constant loads",
+	         vehicle ? "contact forces" : "wheel loads");
+	snprintf(sub, sizeof sub,
+	         "%s; track %s, %s, modulus %g MPa; static wheel loads %.4g to %.4g kN; "
+	         "sampled every %g s (dt %g s)",
+	         report_model_text(s, model, sizeof model), s->track_name, s->season,
+	         rw_pa_to_mpa(s->track.modulus), lo, hi,
+	         res->count > 1 ? res->rows[(size_t)res->cols] - res->rows[0] : res->dt, res->dt);
+	render_panel panel[2] = {
+	    {"time t, s", vehicle ? "contact force, kN" : "wheel load, kN", series, wheels, true},
+	    {"time t, s", "w under the leading wheel, mm", w, 1, true},
+	};
+	render_plot_def def = {1600, 1000, title, sub, "wheel (offset)", 1, panel, 2};
+	char err[RENDER_ERROR_CAP] = "";
+	render_status st = rm->plot_write(path, &def, err, sizeof err);
+	free(series);
+	free(xy);
+	return st == RENDER_OK ? EXIT_OK : diag_fail(d, "--png '%s': %s", path, err);
+}
+
 void run_summary_json(textbuf *tb, const run_result *res)
 {
 	const run_extremes *e = &res->ext;
@@ -453,8 +576,10 @@ int run_write(const run_opts *o, const run_result *res, bool to_stdout, diag *d)
 {
 	textbuf tb;
 	textbuf_init(&tb);
-	int rc = EXIT_OK;
-	if (o->has_snapshot && o->snapshot_file) {
+	/* the plot first: the renderer is the likeliest to fail, and then no
+	 * other file has been written */
+	int rc = o->png ? run_plot(o->png, res, d) : EXIT_OK;
+	if (!rc && o->has_snapshot && o->snapshot_file) {
 		run_snapshot_csv(&tb, res);
 		rc = output_file(&tb, o->snapshot_file, "--snapshot", d);
 		textbuf_free(&tb);
@@ -498,6 +623,9 @@ int run_compute(const run_opts *o, run_result *res, diag *d)
 		rc = scenario_apply_variation(res->scn, &o->var, d);
 	if (!rc)
 		rc = scenario_apply_model(res->scn, &o->phys, &o->model, &res->irr, d);
+	/* bad input first, then a missing renderer, then the run */
+	if (!rc && o->png && !renderer_open("--png", d))
+		rc = EXIT_RUNTIME;
 	if (!rc)
 		rc = run_solve(o, res->scn, res, d);
 	return rc;

@@ -19,6 +19,7 @@ typedef struct run_opts {
 	variation_opts var;
 	model_opts model;
 	const char *summary; /* --summary FILE: the run's extremes as JSON */
+	const char *png;     /* --png FILE: forces and w against time, drawn */
 	double start;        /* m */
 	bool has_distance, has_duration;
 	double distance, duration; /* m, s */
@@ -87,9 +88,17 @@ void run_row_values(const run_result *res, long i, double *v);
 void run_snapshot_values(const run_result *res, int i, double v[2]);
 void run_csv(textbuf *tb, const run_result *res);
 void run_snapshot_csv(textbuf *tb, const run_result *res);
+/* Column k of the rows as (t, value) pairs in the CSV's units, thinned to
+ * the first, smallest, largest and last value of each of `buckets` equal
+ * spans of the rows, in time order, so an impact's peak survives however
+ * long the run; returns the points written (at most 4 buckets). */
+int run_plot_thin(const run_result *res, int k, int buckets, double *t, double *y);
+/* --png: the run against time (each wheel's contact force above w under
+ * the leading wheel), drawn by the renderer module. */
+int run_plot(const char *path, const run_result *res, diag *d);
 /* The run's extremes and inputs as JSON (--summary). */
 void run_summary_json(textbuf *tb, const run_result *res);
-/* The snapshot file (when asked for), the summary (when asked for), then
+/* The plot, the snapshot file and the summary (each when asked for), then
  * the CSV to --out, or without --out to standard output when to_stdout. */
 int run_write(const run_opts *o, const run_result *res, bool to_stdout, diag *d);
 

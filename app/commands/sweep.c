@@ -73,7 +73,9 @@ void sweep_help(FILE *f)
 	      "  --speeds FROM:TO:STEP  km/h, TO included; or one speed; default 60:120:10\n"
 	      "                         (or --speed)\n"
 	      "  --png FILE             also draw max deflection against speed, one line per\n"
-	      "                         vehicle and foundation (paper Fig. 4), 1600x1000 px\n"
+	      "                         vehicle and foundation (paper Fig. 4), 1600x1000 px;\n"
+	      "                         with --model vehicle beside the max contact force\n"
+	      "                         and the dynamic factor, 2400x1000 px\n"
 	      "  -h, --help             this help\n\n"
 	      "With --model vehicle every case runs in the time domain: the coupled vehicle\n"
 	      "starts in static equilibrium, runs four e-foldings of its least damped mode\n"
@@ -577,58 +579,19 @@ void sweep_csv(textbuf *tb, const sweep_grid *g)
 	}
 }
 
-/* --png: max deflection against speed, one series per vehicle and
- * foundation, drawn by the renderer's chart code (render_plot_sweep). */
-int sweep_plot(const char *path, const sweep_grid *g, diag *d)
+/* The subtitle of the sweep plot: the model and what all cases share. */
+static void sweep_plot_subtitle(const sweep_grid *g, char *sub, size_t cap)
 {
-	const render_api *rm = renderer_open("--png", d);
-	if (!rm)
-		return EXIT_RUNTIME;
-	int n = g->vehicle_count * g->foundation_count;
-	render_series *series = calloc((size_t)n, sizeof *series);
-	double *xy = malloc(sizeof *xy * 2 * (size_t)g->case_count);
-	if (!series || !xy) {
-		free(series);
-		free(xy);
-		return diag_fail(d, "out of memory for the plot");
-	}
-	/* the cases are ordered vehicle, foundation, speed: one run per series */
-	for (int k = 0; k < n; k++) {
-		render_series *s = &series[k];
-		const sweep_case *c0 = &g->cases[(long)k * g->speed_count];
-		const sweep_foundation *f = &g->foundations[c0->foundation];
-		snprintf(s->label, sizeof s->label, "%s, %s %g MPa",
-		         g->vehicles[c0->vehicle].loads.name, f->season, rw_pa_to_mpa(f->modulus));
-		double *x = xy + 2L * k * g->speed_count, *y = x + g->speed_count;
-		for (int i = 0; i < g->speed_count; i++) {
-			x[i] = rw_ms_to_kmh(g->speeds[i]);
-			y[i] = rw_m_to_mm(c0[i].metrics.max_deflection);
-		}
-		s->count = g->speed_count;
-		s->x = x;
-		s->y = y;
-		s->vehicle = c0->vehicle;
-		s->foundation = c0->foundation;
-	}
-	char title[160], err[RENDER_ERROR_CAP] = "";
-	const bool vehicle = g->base->model == MODEL_VEHICLE;
-	snprintf(title, sizeof title, "Max rail deflection against speed (%s)",
-	         vehicle                     ? "coupled vehicle, time domain"
-	         : g->method == METHOD_EXACT ? "exact steady-state solver"
-	                                     : "finite-element solver");
-	char sub[320];
 	const rw_track_def *t = &g->base->track;
-	if (vehicle) {
-		char irr[160];
-		report_irregularity_text(g->base, irr, sizeof irr);
-		snprintf(sub, sizeof sub,
-		         "masses and springs, %s contact, %s support; rail %s, damping %g "
-		         "kN\xc2\xb7s/m\xc2\xb2; extremes over %g m; %s",
+	if (g->base->model == MODEL_VEHICLE) {
+		snprintf(sub, cap,
+		         "coupled vehicle (masses and springs), %s contact, %s support; rail %s, "
+		         "damping %g kN\xc2\xb7s/m\xc2\xb2; extremes over %g m after the lead-in",
 		         g->base->coupling.contact == RW_CONTACT_HERTZ ? "Hertz" : "linearised",
 		         model_support_name(t->support.law), t->rail.name, rw_ns_to_kns(t->damping),
-		         g->distance, irr);
+		         g->distance);
 	} else if (t->support.law != RW_SUPPORT_LINEAR || t->support.friction > 0.0) {
-		snprintf(sub, sizeof sub,
+		snprintf(sub, cap,
 		         "constant moving loads, beam on a %s foundation%s; rail %s, damping %g "
 		         "kN\xc2\xb7s/m\xc2\xb2, added mass %g kg/m",
 		         model_support_name(t->support.law),
@@ -636,12 +599,89 @@ int sweep_plot(const char *path, const sweep_grid *g, diag *d)
 		         rw_ns_to_kns(t->damping), t->added_mass);
 	} else {
 		snprintf(
-		    sub, sizeof sub,
+		    sub, cap,
 		    "constant moving loads, beam on a viscoelastic Winkler foundation; rail %s, "
 		    "damping %g kN\xc2\xb7s/m\xc2\xb2, added mass %g kg/m",
 		    t->rail.name, rw_ns_to_kns(t->damping), t->added_mass);
 	}
-	render_status st = rm->plot_sweep(path, 1600, 1000, title, sub, series, n, err, sizeof err);
+}
+
+/* The value of case c that panel p of the plot shows, in its unit; NAN for
+ * a case that failed. */
+static double sweep_plot_value(const sweep_case *c, int p, bool vehicle)
+{
+	if (c->status != RW_OK)
+		return NAN;
+	if (!vehicle || p == 2)
+		return rw_m_to_mm(c->metrics.max_deflection);
+	return p == 0 ? rw_n_to_kn(c->ext.max_force) : c->ext.dynamic_factor;
+}
+
+/* --png: max deflection against speed, one line per vehicle and
+ * foundation (the paper's Fig. 4); for the coupled vehicle beside the max
+ * contact force and the dynamic factor. Drawn by the renderer's chart code
+ * (render_plot_write). */
+int sweep_plot(const char *path, const sweep_grid *g, diag *d)
+{
+	const render_api *rm = renderer_open("--png", d);
+	if (!rm)
+		return EXIT_RUNTIME;
+	const bool vehicle = g->base->model == MODEL_VEHICLE;
+	const int panels = vehicle ? 3 : 1, n = g->vehicle_count * g->foundation_count;
+	render_series *series = calloc((size_t)(n * panels), sizeof *series);
+	double *xy = malloc(sizeof *xy * (size_t)(1 + panels) * (size_t)g->case_count);
+	if (!series || !xy) {
+		free(series);
+		free(xy);
+		return diag_fail(d, "out of memory for the plot");
+	}
+	/* the cases are ordered vehicle, foundation, speed: one run per series;
+	 * the speeds first, then each panel's values */
+	double *speed = xy;
+	for (long i = 0; i < g->case_count; i++)
+		speed[i] = rw_ms_to_kmh(g->speeds[g->cases[i].speed]);
+	for (int p = 0; p < panels; p++)
+		for (int k = 0; k < n; k++) {
+			render_series *s = &series[p * n + k];
+			const long first = (long)k * g->speed_count;
+			const sweep_case *c0 = &g->cases[first];
+			const sweep_foundation *f = &g->foundations[c0->foundation];
+			snprintf(s->label, sizeof s->label, "%s, %s %g MPa",
+			         g->vehicles[c0->vehicle].loads.name, f->season,
+			         rw_pa_to_mpa(f->modulus));
+			double *y = xy + (1 + p) * g->case_count + first;
+			for (int i = 0; i < g->speed_count; i++)
+				y[i] = sweep_plot_value(&c0[i], p, vehicle);
+			s->count = g->speed_count;
+			s->x = speed + first;
+			s->y = y;
+			s->colour = c0->vehicle;
+			s->dashed = c0->foundation % 2;
+			s->marker = c0->foundation % 4;
+		}
+	char title[320], irr[160], sub[320], err[RENDER_ERROR_CAP] = "";
+	render_panel panel[3] = {
+	    {"speed, km/h", "max deflection w, mm", series, n, false},
+	};
+	if (vehicle) {
+		report_irregularity_text(g->base, irr, sizeof irr);
+		snprintf(title, sizeof title, "Coupled vehicle against speed, time domain: %s",
+		         irr);
+		panel[0] =
+		    (render_panel){"speed, km/h", "max wheel-rail force, kN", series, n, true};
+		panel[1] = (render_panel){"speed, km/h", "dynamic factor (max force / static)",
+		                          series + n, n, true};
+		panel[2] =
+		    (render_panel){"speed, km/h", "max deflection w, mm", series + 2 * n, n, false};
+	} else {
+		snprintf(title, sizeof title, "Max rail deflection against speed (%s)",
+		         g->method == METHOD_EXACT ? "exact steady-state solver"
+		                                   : "finite-element solver");
+	}
+	sweep_plot_subtitle(g, sub, sizeof sub);
+	render_plot_def def = {vehicle ? 2400 : 1600, 1000,   title, sub,
+	                       "vehicle, foundation", panels, panel, panels};
+	render_status st = rm->plot_write(path, &def, err, sizeof err);
 	free(series);
 	free(xy);
 	return st == RENDER_OK ? EXIT_OK : diag_fail(d, "--png '%s': %s", path, err);

@@ -21,13 +21,13 @@
 
 #include "render.h"
 
-#define RENDER_MODULE_ABI    2
+#define RENDER_MODULE_ABI    3
 #define RENDER_MODULE_FILE   "railwave-render.so"
 #define RENDER_MODULE_SYMBOL "railwave_render_module"
 
 typedef struct render_api {
 	int abi;             /* RENDER_MODULE_ABI */
-	size_t sizes[6];     /* RENDER_API_SIZES: of the table and what it passes */
+	size_t sizes[8];     /* RENDER_API_SIZES: of the table and what it passes */
 	const char *version; /* of the module's librailwave headers, RW_VERSION_STRING */
 
 	const char *(*status_message)(render_status status);
@@ -57,16 +57,16 @@ typedef struct render_api {
 	void (*recorder_progress_get)(render_recorder *rec, render_recorder_progress *out);
 	render_status (*recorder_finish)(render_recorder *rec, bool abandon, char *err, size_t cap);
 
-	render_status (*plot_sweep)(const char *path, int width, int height, const char *title,
-	                            const char *subtitle, const render_series *series, int count,
-	                            char *err, size_t cap);
+	render_status (*plot_write)(const char *path, const render_plot_def *def, char *err,
+	                            size_t cap);
 } render_api;
 
 /* The sizes a caller compiled with, to compare with api->sizes. */
 #define RENDER_API_SIZES                                                                           \
 	{                                                                                          \
 		sizeof(render_api), sizeof(render_def), sizeof(render_snapshot),                   \
-		    sizeof(render_image), sizeof(render_series), sizeof(render_recorder_progress)  \
+		    sizeof(render_image), sizeof(render_series), sizeof(render_recorder_progress), \
+		    sizeof(render_panel), sizeof(render_plot_def)                                  \
 	}
 
 typedef const render_api *(*render_module_fn)(void);

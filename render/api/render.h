@@ -14,8 +14,9 @@
  *     while the next one renders;
  *   - render_recorder: all of the above behind four calls, for the
  *     explorer's "record the next N seconds" key;
- *   - render_plot_sweep: the max-deflection-against-speed figure (paper
- *     Fig. 4) with the same text and chart code.
+ *   - render_plot_*: the figures of sweep --png (paper Fig. 4 and, for the
+ *     coupled vehicle, the forces) and run --png (the time histories),
+ *     with the same text and chart code.
  *
  * SI inside (m, s, N, Pa), like the core; the frames speak mm, km/h, kN and
  * MPa, converted in one place (railwave/units.h). w is positive downward and
@@ -315,25 +316,61 @@ void render_recorder_progress_get(render_recorder *rec, render_recorder_progress
  * worker and frees everything; returns the first failure. */
 render_status render_recorder_finish(render_recorder *rec, bool abandon, char *err, size_t cap);
 
-/* ------------------------------------------------------------ sweep plot */
+/* ----------------------------------------------------------------- plots */
 
+/* One line of a plot: data in the panel's units, a style, a legend text. */
 typedef struct render_series {
-	/* legend text, e.g. "A, summer 24 MPa": room for a vehicle name (31), a
-	 * season (15) and any %g */
+	/* legend text, e.g. "A, summer 24 MPa" or "wheel 3": room for a vehicle
+	 * name (31), a season (15) and any %g */
 	char label[96];
 	int count;
-	const double *x; /* speed, km/h */
-	const double *y; /* max deflection, mm */
-	int vehicle;     /* series of one vehicle share a colour */
-	int foundation;  /* ... and of one foundation a dash pattern and marker */
+	const double *x;
+	const double *y;
+	int colour;  /* index into the plots' palette (RENDER_PLOT_COLOURS, cycled) */
+	bool dashed; /* a dashed line */
+	int marker;  /* -1: none; 0 disc, 1 square, 2 triangle, 3 diamond at every point */
 } render_series;
 
-/* Max deflection against speed, one line per series, with axes, units,
- * grid and legend, written to path (PNG, width x height px). subtitle
- * (may be NULL) names the model and the fixed inputs. */
-render_status render_plot_sweep(const char *path, int width, int height, const char *title,
-                                const char *subtitle, const render_series *series, int count,
-                                char *err, size_t cap);
+#define RENDER_PLOT_COLOURS    12
+#define RENDER_PLOT_MAX_PANELS 6
+
+/* One chart of a figure: its axes' titles (with units) and its lines. The
+ * y axis spans the data and, unless y_from_data, zero. */
+typedef struct render_panel {
+	const char *xlabel, *ylabel;
+	const render_series *series;
+	int count;
+	bool y_from_data; /* the y range from the data alone (a force around its static value) */
+} render_panel;
+
+/* A figure of 1 to RENDER_PLOT_MAX_PANELS panels in `columns` columns,
+ * under a title and a subtitle (may be NULL; the model and its fixed
+ * inputs, broken into two lines after a "; " when too wide), with the
+ * legend of the first panel's series (all panels' lines share it: series
+ * i of every panel has its style) right of the panels. */
+typedef struct render_plot_def {
+	int width, height; /* px */
+	const char *title, *subtitle;
+	const char *legend_title; /* NULL: none */
+	int columns;
+	const render_panel *panels;
+	int count;
+} render_plot_def;
+
+/* Where a panel was drawn: its plot area in px (origin top left, y down)
+ * and the data range it spans, so a test can find a curve. */
+typedef struct render_plot_box {
+	double x0, y0, x1, y1;
+	double xmin, xmax, ymin, ymax;
+} render_plot_box;
+
+/* Draws the figure into img (def->width x def->height, allocated by the
+ * caller); boxes (may be NULL) receives def->count boxes. */
+render_status render_plot_draw(render_image *img, const render_plot_def *def,
+                               render_plot_box *boxes, char *err, size_t cap);
+/* Draws and writes it to path (PNG), whole or not at all. */
+render_status render_plot_write(const char *path, const render_plot_def *def, char *err,
+                                size_t cap);
 
 #ifdef __cplusplus
 }

@@ -301,6 +301,12 @@ class Keywords(unittest.TestCase):
                 raise
             with open(out, "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            # run(png=...) draws the run and still returns its columns
+            out = os.path.join(d, "run.png")
+            r = railwave.run(model="vehicle", vehicle="quarter", distance=2, png=out)
+            self.assertIn("force_kN_1", r)
+            with open(out, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
     def test_lists_and_tuples_are_written_as_the_options_are(self):
         a = railwave.profile(loads=[(0, 115), (-2.5, 90)])

@@ -123,7 +123,9 @@ def run(**options):
     holds ``snapshot``, the whole field at that time (``x_m``, ``w_mm``);
     ``snapshot=(T, FILE)`` writes it to FILE too, as ``--snapshot T FILE``
     does. ``out=FILE`` writes the CSV as well; ``summary=FILE`` writes the
-    run's extremes as JSON and returns them as ``summary`` (a dict).
+    run's extremes as JSON and returns them as ``summary`` (a dict);
+    ``png=FILE`` draws the contact forces and w against time, as
+    ``--png`` does.
     """
     snapshot = options.pop("snapshot", None)
     t = f = None
