@@ -38,6 +38,7 @@ static const command commands[] = {
     {"profile", cmd_profile, "steady-state profile under the vehicle (CSV or JSON)"},
     {"run", cmd_run, "time-domain run along a track whose support varies (CSV)"},
     {"sweep", cmd_sweep, "metrics over vehicles x seasons x speeds, on all cores (CSV)"},
+    {"merge", cmd_merge, "the shards of a sweep (--shard I/N) put together (CSV)"},
     {"presets", cmd_presets, "the built-in rails, seasons, tracks and vehicles"},
     {"modes", cmd_modes, "natural frequencies, P2 and the speeds excitations meet them"},
     {"tui", cmd_tui, "the terminal explorer (also: railwave alone, on a terminal)"},
@@ -86,11 +87,11 @@ static int dispatch(int argc, char **argv, diag *d)
 		return diag_usage(
 		    d,
 		    "unknown option '%s' (expected a subcommand: profile, run, sweep, "
-		    "presets, modes, tui, render; see railwave --help)",
+		    "merge, presets, modes, tui, render; see railwave --help)",
 		    name);
 	return diag_usage(d,
-	                  "unknown subcommand '%s' (expected profile, run, sweep, presets, modes, "
-	                  "tui or render; see railwave --help)",
+	                  "unknown subcommand '%s' (expected profile, run, sweep, merge, presets, "
+	                  "modes, tui or render; see railwave --help)",
 	                  name);
 }
 

@@ -68,6 +68,8 @@ app_cmd_src = app_presets_src + files(
   'commands/profile.c',
   'commands/run.c',
   'commands/sweep.c',
+  'commands/journal.c',
+  'commands/merge.c',
   'commands/presets.c',
   'commands/modes.c',
   'commands/render.c',

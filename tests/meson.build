@@ -43,6 +43,9 @@ if python.found()
   test('coupled model on the command line', have_python ? py : python,
     args : [files('app/coupled_test.py'), railwave_exe],
     timeout : 600)
+  test('sweep shards, merge and resume', python,
+    args : [files('app/shard_test.py'), railwave_exe],
+    timeout : 300)
   # the interpreter with numpy when there is one: without it the eigenvalue
   # checks are skipped
   test('modes against independent eigenvalues', have_python ? py : python,

@@ -13,6 +13,7 @@
 int cmd_profile(int argc, char **argv, diag *d);
 int cmd_run(int argc, char **argv, diag *d);
 int cmd_sweep(int argc, char **argv, diag *d);
+int cmd_merge(int argc, char **argv, diag *d);
 int cmd_presets(int argc, char **argv, diag *d);
 int cmd_modes(int argc, char **argv, diag *d);
 int cmd_render(int argc, char **argv, diag *d);

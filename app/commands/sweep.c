@@ -12,11 +12,20 @@
 #include "cli/renderer.h"
 #include "render.h"
 
+#include "commands/journal.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <inttypes.h>
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <time.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define SWEEP_MAX_SPEEDS       10001
@@ -42,6 +51,10 @@ enum {
 	OPT_PNG,
 	OPT_DISTANCE,
 	OPT_JOINTS,
+	OPT_OUT,
+	OPT_RESUME,
+	OPT_PROGRESS,
+	OPT_SHARD,
 };
 
 static const struct option sweep_options[] = {
@@ -53,6 +66,10 @@ static const struct option sweep_options[] = {
     {"png", required_argument, NULL, OPT_PNG},
     {"distance", required_argument, NULL, OPT_DISTANCE},
     {"joints", required_argument, NULL, OPT_JOINTS},
+    {"out", required_argument, NULL, OPT_OUT},
+    {"resume", no_argument, NULL, OPT_RESUME},
+    {"progress", no_argument, NULL, OPT_PROGRESS},
+    {"shard", required_argument, NULL, OPT_SHARD},
     {NULL, 0, NULL, 0},
 };
 
@@ -76,6 +93,20 @@ void sweep_help(FILE *f)
 	      "                         vehicle and foundation (paper Fig. 4), 1600x1000 px;\n"
 	      "                         with --model vehicle beside the max contact force\n"
 	      "                         and the dynamic factor, 2400x1000 px\n"
+	      "  --out FILE             write the CSV to FILE (whole, when every unit is\n"
+	      "                         done) instead of standard output; meanwhile\n"
+	      "                         FILE.journal keeps each finished unit (synced within\n"
+	      "                         a second), so a sweep killed at any point goes on\n"
+	      "                         with --resume\n"
+	      "  --resume               with --out: compute only the units FILE.journal does\n"
+	      "                         not hold (the same command otherwise); the result\n"
+	      "                         is the bytes of an uninterrupted sweep\n"
+	      "  --shard I/N            compute only the units (cases) whose index is I mod N\n"
+	      "                         (0 <= I < N), for job arrays; the CSV then starts\n"
+	      "                         with a line '# railwave sweep shard I/N of ...' that\n"
+	      "                         railwave merge checks\n"
+	      "  --progress             units done, rate and time left on standard error\n"
+	      "                         (shown anyway when it is a terminal)\n"
 	      "  -h, --help             this help\n\n"
 	      "With --model vehicle every case runs in the time domain: the coupled vehicle\n"
 	      "starts in static equilibrium, runs four e-foldings of its least damped mode\n"
@@ -93,10 +124,66 @@ void sweep_help(FILE *f)
 	phys_help(f);
 }
 
+/* An option that only says where the output goes: its words are left out
+ * of the fingerprint (getopt has just consumed them: optind is past them). */
+static void sweep_skip(sweep_opts *o, const char *arg, char **argv)
+{
+	int last = optind - 1;
+	if (o->skip_count + 2 > (int)(sizeof o->skip / sizeof o->skip[0]) || last < 1)
+		return; /* more than the table holds: given twice over, refused below */
+	if (arg && argv[last] == arg && last > 1)
+		o->skip[o->skip_count++] = last - 1; /* "--out FILE": two words */
+	o->skip[o->skip_count++] = last;
+}
+
+/* "I/N": 0 <= I < N <= 10^6. */
+static int sweep_shard_option(sweep_opts *o, const char *arg, diag *d)
+{
+	char *end;
+	errno = 0;
+	long i = strtol(arg, &end, 10), n = -1;
+	if (end != arg && *end == '/' && arg[0] >= '0' && arg[0] <= '9') {
+		const char *p = end + 1;
+		n = *p >= '0' && *p <= '9' ? strtol(p, &end, 10) : -1;
+	}
+	if (errno || n < 1 || *end != '\0' || n > 1000000 || i < 0 || i >= n)
+		return diag_usage(d,
+		                  "--shard '%s': expected I/N with whole numbers 0 <= I < N <= "
+		                  "1000000",
+		                  arg);
+	o->has_shard = true;
+	o->shard = i;
+	o->shards = n;
+	return EXIT_OK;
+}
+
 /* The lists are parsed once the whole command line is known. */
 static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv, diag *d)
 {
 	sweep_opts *o = ctx;
+	(void)argc;
+	switch (c) {
+	case OPT_OUT:
+		sweep_skip(o, arg, argv);
+		o->out = arg;
+		return arg[0] ? EXIT_OK : diag_usage(d, "--out '': empty file name");
+	case OPT_RESUME:
+		sweep_skip(o, NULL, argv);
+		o->resume = true;
+		return EXIT_OK;
+	case OPT_PROGRESS:
+		sweep_skip(o, NULL, argv);
+		o->progress = true;
+		return EXIT_OK;
+	case OPT_SHARD:
+		sweep_skip(o, arg, argv);
+		return sweep_shard_option(o, arg, d);
+	case OPT_PNG:
+		sweep_skip(o, arg, argv);
+		break;
+	default:
+		break;
+	}
 	if (model_is_option(c))
 		return model_option(&o->model, c, arg, d);
 	if (c == OPT_JOINTS)
@@ -142,6 +229,16 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 		                  o->phys.season ? "--season" : "--modulus");
 	if (o->speeds && o->phys.has_speed)
 		return diag_usage(d, "--speeds '%s' with --speed: give one of them", o->speeds);
+	if (o->resume && !o->out)
+		return diag_usage(d,
+		                  "--resume without --out: the journal to resume is FILE.journal "
+		                  "of --out FILE");
+	if (o->png && o->has_shard)
+		return diag_usage(
+		    d,
+		    "--png '%s' with --shard %ld/%ld: a shard holds part of the sweep "
+		    "(merge the shards, or draw the whole sweep)",
+		    o->png, o->shard, o->shards);
 	if (o->model.model != MODEL_VEHICLE) {
 		if (o->has_distance)
 			return diag_usage(
@@ -288,6 +385,13 @@ static int sweep_build(const sweep_opts *o, const scenario *base, sweep_grid *g,
 	g->cases = calloc((size_t)g->case_count, sizeof *g->cases);
 	if (!g->cases)
 		return diag_fail(d, "out of memory for %ld cases", g->case_count);
+	g->unit_count = g->case_count;
+	g->shards = o->has_shard ? o->shards : 1;
+	g->shard = o->has_shard ? o->shard : 0;
+	g->row = calloc((size_t)g->unit_count, sizeof *g->row);
+	g->restored = calloc((size_t)g->unit_count, 1);
+	if (!g->row || !g->restored)
+		return diag_fail(d, "out of memory for %ld units", g->unit_count);
 	long k = 0;
 	for (int vi = 0; vi < g->vehicle_count; vi++)
 		for (int fi = 0; fi < g->foundation_count; fi++)
@@ -340,12 +444,30 @@ static double sweep_settle_time(const rw_fe *fe)
 	return fmin(fmax(t, SWEEP_SETTLE_MIN_S), SWEEP_SETTLE_MAX_S);
 }
 
+/* Set by SIGINT, SIGTERM and SIGHUP (cmd_sweep): the workers stop within a
+ * step, the unit in progress abandoned. */
+static volatile sig_atomic_t sweep_stop;
+
+static void sweep_on_signal(int sig)
+{
+	(void)sig;
+	sweep_stop = 1;
+}
+
 /* --model vehicle: settle, then measure over the distance, the field's
  * metrics every SWEEP_SAMPLE_M. */
 static rw_status sweep_run_vehicle(const sweep_grid *g, rw_fe *fe, sweep_case *c)
 {
 	const double dt = rw_fe_dt(fe), speed = g->speeds[c->speed];
-	rw_status st = scenario_fe_step(fe, lround(sweep_settle_time(fe) / dt));
+	rw_status st = RW_OK;
+	/* the lead-in in pieces of about 0.1 s, so a signal is heard */
+	for (long left = lround(sweep_settle_time(fe) / dt);
+	     st == RW_OK && left > 0 && !sweep_stop;) {
+		long n = lround(0.1 / dt) > 0 ? lround(0.1 / dt) : 1;
+		n = n < left ? n : left;
+		st = scenario_fe_step(fe, n);
+		left -= n;
+	}
 	long steps = lround(g->distance / (speed * dt));
 	long every = lround(SWEEP_SAMPLE_M / (speed * dt));
 	if (every < 1)
@@ -354,7 +476,7 @@ static rw_status sweep_run_vehicle(const sweep_grid *g, rw_fe *fe, sweep_case *c
 	extremes_step(&c->ext, fe);
 	if (st == RW_OK)
 		st = extremes_sample(&c->ext, fe, true);
-	for (long i = 1; st == RW_OK && i <= steps; i++) {
+	for (long i = 1; st == RW_OK && i <= steps && !sweep_stop; i++) {
 		st = rw_fe_step(fe, 1);
 		extremes_step(&c->ext, fe);
 		if (st == RW_OK && (i % every == 0 || i == steps))
@@ -447,17 +569,80 @@ static rw_status sweep_solve_case(const sweep_grid *g, sweep_case *c)
 	return st;
 }
 
+/* Progress on standard error: units done of this run's, their rate and
+ * the time left, redrawn in place on a terminal at most 4 times a second,
+ * a line every 10 s otherwise (--progress). */
+typedef struct sweep_progress {
+	bool tty;
+	long total, done;
+	double t0, shown;
+	pthread_mutex_t lock;
+} sweep_progress;
+
+static double sweep_clock(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void sweep_progress_show(sweep_progress *p, bool last)
+{
+	double now = sweep_clock();
+	if (!last && now - p->shown < (p->tty ? 0.25 : 10.0))
+		return;
+	p->shown = now;
+	double rate = (double)p->done / fmax(now - p->t0, 1e-9);
+	char left[48] = "";
+	if (!last && p->done > 0)
+		snprintf(left, sizeof left, ", about %.0f s left",
+		         (double)(p->total - p->done) / rate);
+	fprintf(stderr, "%ssweep: %ld/%ld units, %.3g units/s%s%s", p->tty ? "\r\033[K" : "",
+	        p->done, p->total, rate, left, p->tty && !last ? "" : "\n");
+	fflush(stderr);
+}
+
+/* Unit u's row, formatted once it is computed; NULL when out of memory
+ * (the sweep then fails). */
+static char *sweep_format_row(const sweep_grid *g, long u)
+{
+	textbuf tb;
+	textbuf_init(&tb);
+	sweep_csv_row(&tb, g, u);
+	if (tb.failed || !tb.data) {
+		textbuf_free(&tb);
+		return NULL;
+	}
+	tb.data[tb.len - 1] = '\0'; /* the line break */
+	return tb.data;
+}
+
 static void *sweep_worker(void *arg)
 {
 	sweep_grid *g = arg;
 	for (;;) {
-		long k = atomic_fetch_add(&g->next, 1);
-		if (k >= g->case_count)
+		long u = atomic_fetch_add(&g->next, 1);
+		if (u >= g->unit_count || sweep_stop)
 			return NULL;
-		sweep_case *c = &g->cases[k];
+		if (u % g->shards != g->shard || g->row[u])
+			continue; /* another shard's, or done before an interruption */
+		sweep_case *c = &g->cases[u];
 		c->status = sweep_solve_case(g, c);
+		if (sweep_stop)
+			return NULL; /* abandoned part-way */
 		if (c->status == RW_OK && !report_metrics_finite(&c->metrics))
 			c->status = RW_ERR_NONFINITE;
+		if (c->status != RW_OK)
+			continue; /* reported in row order once all have run */
+		c->status = (g->row[u] = sweep_format_row(g, u)) ? RW_OK : RW_ERR_NOMEM;
+		if (g->row[u] && g->journal)
+			journal_add(g->journal, u, g->row[u]);
+		if (g->progress) {
+			pthread_mutex_lock(&g->progress->lock);
+			g->progress->done++;
+			sweep_progress_show(g->progress, false);
+			pthread_mutex_unlock(&g->progress->lock);
+		}
 	}
 }
 
@@ -491,8 +676,10 @@ static int sweep_check(const sweep_grid *g, const irregularity_opts *o, const ir
                        diag *d)
 {
 	int rc = sweep_check_cases(g, d);
-	for (long k = 0; !rc && o->profile && k < g->case_count; k++) {
+	for (long k = g->shard; !rc && o->profile && k < g->case_count; k += g->shards) {
 		const sweep_case *c = &g->cases[k];
+		if (g->restored[k])
+			continue; /* checked by the run that computed it */
 		double from = -rw_loads_length(&g->vehicles[c->vehicle].loads);
 		rc = irregularity_check_range(o, irr, from, c->x_end, d);
 	}
@@ -501,7 +688,7 @@ static int sweep_check(const sweep_grid *g, const irregularity_opts *o, const ir
 
 static int sweep_check_cases(const sweep_grid *g, diag *d)
 {
-	for (long k = 0; k < g->case_count; k++) {
+	for (long k = g->shard; k < g->case_count; k += g->shards) {
 		const sweep_case *c = &g->cases[k];
 		if (c->status == RW_OK)
 			continue;
@@ -545,38 +732,152 @@ static void sweep_csv_text(textbuf *tb, const char *s)
 	textbuf_printf(tb, "\"");
 }
 
-void sweep_csv(textbuf *tb, const sweep_grid *g)
+static void sweep_csv_header(textbuf *tb, const sweep_grid *g)
 {
-	const bool vehicle = g->base->model == MODEL_VEHICLE;
 	textbuf_printf(tb, "vehicle,season,modulus_MPa,speed_kmh");
 	for (int i = 0; i < report_metric_count(); i++)
 		textbuf_printf(tb, ",%s", report_metric_key(i));
-	if (vehicle)
+	if (g->base->model == MODEL_VEHICLE)
 		textbuf_printf(tb, ",max_force_kN,min_force_kN,dynamic_factor,contact_loss_s");
 	textbuf_putc(tb, '\n');
-	for (long k = 0; k < g->case_count; k++) {
-		const sweep_case *c = &g->cases[k];
-		const sweep_foundation *f = &g->foundations[c->foundation];
-		sweep_csv_text(tb, g->vehicles[c->vehicle].loads.name);
-		textbuf_printf(tb, ",%s,", f->season);
-		report_number(tb, rw_pa_to_mpa(f->modulus));
+}
+
+void sweep_csv_row(textbuf *tb, const sweep_grid *g, long u)
+{
+	const sweep_case *c = &g->cases[u];
+	const sweep_foundation *f = &g->foundations[c->foundation];
+	sweep_csv_text(tb, g->vehicles[c->vehicle].loads.name);
+	textbuf_printf(tb, ",%s,", f->season);
+	report_number(tb, rw_pa_to_mpa(f->modulus));
+	textbuf_putc(tb, ',');
+	report_number(tb, rw_ms_to_kmh(g->speeds[c->speed]));
+	for (int i = 0; i < report_metric_count(); i++) {
 		textbuf_putc(tb, ',');
-		report_number(tb, rw_ms_to_kmh(g->speeds[c->speed]));
-		for (int i = 0; i < report_metric_count(); i++) {
-			textbuf_putc(tb, ',');
-			report_number(tb, report_metric_value(&c->metrics, i));
-		}
-		if (vehicle) {
-			const double v[4] = {rw_n_to_kn(c->ext.max_force),
-			                     rw_n_to_kn(c->ext.min_force), c->ext.dynamic_factor,
-			                     c->ext.contact_loss};
-			for (int i = 0; i < 4; i++) {
-				textbuf_putc(tb, ',');
-				report_number(tb, v[i]);
-			}
-		}
-		textbuf_putc(tb, '\n');
+		report_number(tb, report_metric_value(&c->metrics, i));
 	}
+	if (g->base->model == MODEL_VEHICLE) {
+		const double v[4] = {rw_n_to_kn(c->ext.max_force), rw_n_to_kn(c->ext.min_force),
+		                     c->ext.dynamic_factor, c->ext.contact_loss};
+		for (int i = 0; i < 4; i++) {
+			textbuf_putc(tb, ',');
+			report_number(tb, v[i]);
+		}
+	}
+	textbuf_putc(tb, '\n');
+}
+
+/* The first line of a shard's CSV. */
+static void sweep_shard_line(textbuf *tb, const sweep_grid *g, const char *fingerprint)
+{
+	textbuf_printf(tb, "# railwave sweep shard %ld/%ld of %s; units %ld\n", g->shard, g->shards,
+	               fingerprint, g->unit_count);
+}
+
+void sweep_csv(textbuf *tb, const sweep_grid *g)
+{
+	sweep_csv_header(tb, g);
+	for (long u = g->shard; u < g->unit_count; u += g->shards) {
+		if (g->row[u]) {
+			textbuf_printf(tb, "%s\n", g->row[u]);
+		} else {
+			sweep_csv_row(tb, g, u);
+		}
+	}
+}
+
+void sweep_fingerprint(const sweep_opts *o, char out[17])
+{
+	/* FNV-1a, 64 bits, over the version and the words, each ended by a 0 */
+	uint64_t h = 0xcbf29ce484222325u;
+	const char *version = rw_version();
+	for (const char *p = version;; p++) {
+		h = (h ^ (unsigned char)*p) * 0x100000001b3u;
+		if (!*p)
+			break;
+	}
+	for (int i = 0; i < o->argc; i++) {
+		bool skip = false;
+		for (int k = 0; k < o->skip_count; k++)
+			skip |= o->skip[k] == i;
+		if (skip)
+			continue;
+		for (const char *p = o->argv[i];; p++) {
+			h = (h ^ (unsigned char)*p) * 0x100000001b3u;
+			if (!*p)
+				break;
+		}
+	}
+	snprintf(out, 17, "%016" PRIx64, h);
+}
+
+/* The number of fields of a CSV row (a quoted field may hold commas). */
+static int sweep_row_fields(const char *row, size_t len)
+{
+	int n = 1;
+	bool quoted = false;
+	for (size_t i = 0; i < len; i++) {
+		if (row[i] == '"')
+			quoted = !quoted;
+		else if (row[i] == ',' && !quoted)
+			n++;
+		else if (row[i] == '\n' || row[i] == '\r')
+			return -1;
+	}
+	return quoted ? -1 : n;
+}
+
+static int sweep_field_count(const sweep_grid *g)
+{
+	return 4 + report_metric_count() + (g->base->model == MODEL_VEHICLE ? 4 : 0);
+}
+
+/* A journal line of an interrupted run: a unit of this shard not seen
+ * yet, with a row of this sweep's shape. */
+static bool sweep_restore(void *ctx, long u, const char *row, size_t len)
+{
+	sweep_grid *g = ctx;
+	if (u >= g->unit_count || u % g->shards != g->shard || g->row[u] ||
+	    sweep_row_fields(row, len) != sweep_field_count(g))
+		return false;
+	g->row[u] = strndup(row, len);
+	if (!g->row[u])
+		return false;
+	g->restored[u] = 1;
+	return true;
+}
+
+/* The numbers the plot draws of a unit restored from the journal, read
+ * back from its row (which holds them to the CSV's precision). */
+static void sweep_case_from_row(const sweep_grid *g, long u)
+{
+	sweep_case *c = &g->cases[u];
+	const char *p = g->row[u];
+	int field = 0;
+	bool quoted = false;
+	for (; *p && field < 4; p++) {
+		if (*p == '"')
+			quoted = !quoted;
+		else if (*p == ',' && !quoted)
+			field++;
+	}
+	double v[64];
+	int n = 0;
+	while (n < (int)(sizeof v / sizeof v[0]) && *p) {
+		char *end;
+		v[n++] = strtod(p, &end);
+		p = *end == ',' ? end + 1 : end;
+		if (*end != ',')
+			break;
+	}
+	for (int i = 0; i < report_metric_count() && i < n; i++)
+		if (strcmp(report_metric_key(i), "max_deflection_mm") == 0)
+			c->metrics.max_deflection = rw_mm_to_m(v[i]);
+	int k = report_metric_count();
+	if (g->base->model == MODEL_VEHICLE && k + 2 < n) {
+		c->ext.max_force = rw_kn_to_n(v[k]);
+		c->ext.dynamic_factor = v[k + 2];
+	}
+	c->status = RW_OK;
 }
 
 /* The subtitle of the sweep plot: the model and what all cases share. */
@@ -727,6 +1028,8 @@ static int sweep_build_grid(const sweep_opts *o, const scenario *base, sweep_gri
 int sweep_parse(int argc, char **argv, sweep_opts *o, bool *help, diag *d)
 {
 	memset(o, 0, sizeof *o);
+	o->argc = argc;
+	o->argv = argv;
 	model_opts_init(&o->model);
 	struct option table[40];
 	options_join(table, sizeof table / sizeof table[0], sweep_options, model_option_table());
@@ -771,11 +1074,61 @@ void sweep_result_free(sweep_result *res)
 	if (res->grid) {
 		free(res->grid->speeds);
 		free(res->grid->cases);
+		for (long u = 0; res->grid->row && u < res->grid->unit_count; u++)
+			free(res->grid->row[u]);
+		free(res->grid->row);
+		free(res->grid->restored);
 	}
 	free(res->grid);
 	free(res->base);
 	irregularity_def_free(&res->irr);
 	memset(res, 0, sizeof *res);
+}
+
+/* Writes the finished sweep to --out or standard output. */
+static int sweep_write(const sweep_opts *o, const sweep_grid *g, diag *d)
+{
+	textbuf tb;
+	textbuf_init(&tb);
+	if (o->has_shard) {
+		char fp[17];
+		sweep_fingerprint(o, fp);
+		sweep_shard_line(&tb, g, fp);
+	}
+	sweep_csv(&tb, g);
+	int rc = o->out ? output_file(&tb, o->out, "--out", d) : output_stdout(&tb, d);
+	textbuf_free(&tb);
+	return rc;
+}
+
+/* --out FILE names a file that can be replaced (not a device or a pipe):
+ * only then is there a journal beside it. */
+static bool sweep_out_is_file(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) != 0 ? errno == ENOENT : S_ISREG(st.st_mode);
+}
+
+static int sweep_start_journal(const sweep_opts *o, sweep_grid *g, journal *j, diag *d)
+{
+	if (!o->out || !sweep_out_is_file(o->out)) {
+		if (o->resume)
+			return diag_usage(d,
+			                  "--resume with --out '%s': not a regular file, which has "
+			                  "no journal",
+			                  o->out);
+		return EXIT_OK;
+	}
+	char fp[17], header[160];
+	sweep_fingerprint(o, fp);
+	snprintf(header, sizeof header,
+	         "# railwave sweep journal of %s; shard %ld/%ld; units %ld\n", fp, g->shard,
+	         g->shards, g->unit_count);
+	long restored = 0;
+	int rc = journal_open(j, o->out, header, o->resume, sweep_restore, g, &restored, d);
+	if (!rc)
+		g->journal = j;
+	return rc;
 }
 
 int cmd_sweep(int argc, char **argv, diag *d)
@@ -791,19 +1144,62 @@ int cmd_sweep(int argc, char **argv, diag *d)
 	}
 	/* bad input first, then a missing renderer, then the grid runs */
 	sweep_result res;
+	journal j;
 	rc = sweep_prepare(&o, &res, d);
 	if (!rc && o.png && !renderer_open("--png", d))
 		rc = EXIT_RUNTIME;
 	if (!rc)
-		rc = sweep_solve(&res, d);
+		rc = sweep_start_journal(&o, res.grid, &j, d);
+	if (rc) {
+		sweep_result_free(&res);
+		return rc;
+	}
+	sweep_grid *g = res.grid;
+	sweep_progress prog = {isatty(STDERR_FILENO) != 0, 0, 0, sweep_clock(), 0.0,
+	                       PTHREAD_MUTEX_INITIALIZER};
+	for (long u = g->shard; u < g->unit_count; u += g->shards)
+		prog.total += g->row[u] == NULL;
+	/* a sweep of a few seconds says nothing, unless asked */
+	if (o.progress || (prog.tty && prog.total > 1))
+		g->progress = &prog;
+	struct sigaction sa, old[3];
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = sweep_on_signal;
+	sigemptyset(&sa.sa_mask);
+	const int sigs[3] = {SIGINT, SIGTERM, SIGHUP};
+	for (int i = 0; i < 3; i++)
+		sigaction(sigs[i], &sa, &old[i]);
+	rc = sweep_solve(&res, d);
+	if (g->progress && prog.done > 0)
+		sweep_progress_show(&prog, true);
+	for (int i = 0; i < 3; i++)
+		sigaction(sigs[i], &old[i], NULL);
+	if (sweep_stop) {
+		long kept = 0;
+		for (long u = g->shard; u < g->unit_count; u += g->shards)
+			kept += g->row[u] != NULL;
+		int e = g->journal ? journal_close(g->journal, false) : 0;
+		rc = g->journal && !e
+		         ? diag_fail(d,
+		                     "interrupted: %ld of %ld units are done and kept in '%s'; "
+		                     "the same command with --resume goes on from there",
+		                     kept, (g->unit_count - g->shard + g->shards - 1) / g->shards,
+		                     j.path)
+		         : diag_fail(d, "interrupted; nothing was written");
+		sweep_result_free(&res);
+		return rc;
+	}
+	for (long u = 0; !rc && o.png && u < g->unit_count; u++)
+		if (g->restored[u])
+			sweep_case_from_row(g, u);
 	if (!rc && o.png)
-		rc = sweep_plot(o.png, res.grid, d);
-	if (!rc) {
-		textbuf tb;
-		textbuf_init(&tb);
-		sweep_csv(&tb, res.grid);
-		rc = output_stdout(&tb, d);
-		textbuf_free(&tb);
+		rc = sweep_plot(o.png, g, d);
+	if (!rc)
+		rc = sweep_write(&o, g, d);
+	if (g->journal) {
+		/* kept when the output failed: its units are still good; once the
+		 * output is in place its errors no longer matter */
+		(void)journal_close(g->journal, rc == EXIT_OK);
 	}
 	sweep_result_free(&res);
 	return rc;

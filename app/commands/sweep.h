@@ -27,6 +27,17 @@ typedef struct sweep_opts {
 	scenario_method method;
 	const char *vehicles, *seasons, *moduli, *speeds;
 	const char *png; /* --png FILE: the plot of max deflection against speed */
+	const char *out; /* --out FILE: the CSV to a file (with a journal to resume from) */
+	bool resume;     /* --resume: continue the journal of an interrupted --out */
+	bool progress;   /* --progress: report on standard error even when not a terminal */
+	bool has_shard;
+	long shard, shards; /* --shard I/N: the units with index = I mod N */
+	/* the command line, for the sweep's fingerprint: argv without the
+	 * options that only say where the output goes (skip[] indices) */
+	int argc;
+	char **argv;
+	int skip[16];
+	int skip_count;
 } sweep_opts;
 
 /* One foundation of the grid: a season's default modulus or a custom one. */
@@ -58,6 +69,16 @@ typedef struct sweep_grid {
 	int speed_count;
 	sweep_case *cases;
 	long case_count;
+	/* The units of work: one per case (and realisation); this process
+	 * computes those of its shard that are not done yet. row[u] is unit
+	 * u's CSV row (no line break) once it is done, from this run or from
+	 * the journal of an interrupted one. */
+	long unit_count;
+	long shard, shards;
+	char **row;
+	unsigned char *restored; /* row[u] came from the journal: cases[u] holds no numbers */
+	struct journal *journal; /* NULL: none (standard output, a device, a shard's stdout) */
+	struct sweep_progress *progress;
 	atomic_long next;
 } sweep_grid;
 
@@ -82,7 +103,15 @@ int sweep_compute(const sweep_opts *o, sweep_result *res, diag *d);
 int sweep_prepare(const sweep_opts *o, sweep_result *res, diag *d);
 int sweep_solve(sweep_result *res, diag *d);
 void sweep_result_free(sweep_result *res);
+/* The CSV of the units of this shard, in order: with shards, after a
+ * first line "# railwave sweep shard I/N of FINGERPRINT; units U" that
+ * railwave merge checks. */
 void sweep_csv(textbuf *tb, const sweep_grid *g);
+/* Unit u's row with its line break, from its case's numbers. */
+void sweep_csv_row(textbuf *tb, const sweep_grid *g, long u);
+/* The sweep's fingerprint: 16 hex digits of a hash of railwave's version
+ * and the command line less --out, --shard, --resume, --progress, --png. */
+void sweep_fingerprint(const sweep_opts *o, char out[17]);
 /* --png: max deflection against speed (needs the renderer module). */
 int sweep_plot(const char *path, const sweep_grid *g, diag *d);
 

@@ -271,7 +271,12 @@ _railwave()
             fi
             return 0
         fi
-        # no positional arguments: options, even for an empty word
+        # merge takes the shards' files; the others no positional arguments:
+        # options, even for an empty word
+        if [[ $sub == merge && $cur != -* ]]; then
+            _railwave_files '*.csv'
+            return 0
+        fi
         [[ -z $cur || $cur == -* ]] || return 0
     fi
     while read -r line; do

@@ -96,9 +96,9 @@ class Completion(unittest.TestCase):
 
     def test_subcommands(self):
         self.assertCompletes("railwave pr", ["presets", "profile"])
-        self.assertCompletes("railwave ", ["profile", "run", "sweep", "presets", "modes",
-                                           "tui", "render"])
-        self.assertCompletes("railwave m", ["modes"])
+        self.assertCompletes("railwave ", ["profile", "run", "sweep", "merge", "presets",
+                                           "modes", "tui", "render"])
+        self.assertCompletes("railwave m", ["merge", "modes"])
         self.assertCompletes("railwave --v", ["--version"])
 
     def test_options_by_prefix(self):
@@ -164,6 +164,10 @@ class Completion(unittest.TestCase):
         if self.has_tui:
             self.assertCompletes("railwave tui --record-dir ", ["frames"])
         self.assertCompletes("railwave render --font n", ["notes.txt"])
+        # merge takes the shards' CSV files (and directories to go into)
+        self.assertCompletes("railwave merge ", ["run.csv", "frames"])
+        self.assertCompletes("railwave merge run.csv --o", ["--out"])
+        self.assertCompletes("railwave sweep --out ", everything)
 
     def test_values_are_counted(self):
         # --snapshot T FILE: nothing for the time, files for the file

@@ -102,7 +102,7 @@ class ManPage(unittest.TestCase):
         cls.helps = {sub: help_text(sub) for sub in cls.subs}
 
     def test_every_subcommand_has_a_subsection(self):
-        self.assertEqual(len(self.subs), 7, self.subs)
+        self.assertEqual(len(self.subs), 8, self.subs)
         subsections = [h[len("SS railwave "):] for h in self.sections
                        if h.startswith("SS railwave ")]
         self.assertEqual(subsections, self.subs)

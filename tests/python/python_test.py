@@ -226,6 +226,15 @@ class Errors(unittest.TestCase):
                 self.assertIsInstance(e.exception, railwave.Error)
                 self.assertIsInstance(e.exception, ValueError if rc == 2 else RuntimeError)
 
+    def test_the_command_lines_files_and_shards_are_refused(self):
+        # the module returns the table: files, journals and shards are the
+        # command line's, and asking for them here is an input error, not
+        # silently ignored
+        for kw in ({"out": "x.csv"}, {"shard": "0/2"}):
+            with self.subTest(kw=kw), self.assertRaises(railwave.InputError) as e:
+                railwave.sweep(speeds=60, **kw)
+            self.assertIn("command line", str(e.exception))
+
 
 class Keywords(unittest.TestCase):
     def test_numbers_lists_and_numpy_values_mean_what_the_options_mean(self):
