@@ -46,6 +46,9 @@ if python.found()
   test('sweep shards, merge and resume', python,
     args : [files('app/shard_test.py'), railwave_exe],
     timeout : 300)
+  test('Monte Carlo sweeps', python,
+    args : [files('app/montecarlo_test.py'), railwave_exe],
+    timeout : 600)
   # the interpreter with numpy when there is one: without it the eigenvalue
   # checks are skipped
   test('modes against independent eigenvalues', have_python ? py : python,

@@ -39,8 +39,9 @@
 /* --model vehicle: how long the vehicle runs before the measurement, at
  * most: four e-foldings of its least damped mode (its start's transient
  * down to 2 %), within these bounds, s */
-#define SWEEP_SETTLE_MIN_S 1.0
-#define SWEEP_SETTLE_MAX_S 20.0
+#define SWEEP_SETTLE_MIN_S   1.0
+#define SWEEP_SETTLE_MAX_S   20.0
+#define SWEEP_SETTLE_LOADS_S 0.1 /* constant loads: at least, s */
 
 enum {
 	OPT_METHOD = OPT_COMMAND_FIRST,
@@ -55,6 +56,9 @@ enum {
 	OPT_RESUME,
 	OPT_PROGRESS,
 	OPT_SHARD,
+	OPT_REALISATIONS,
+	OPT_STATS,
+	OPT_RANDOM,
 };
 
 static const struct option sweep_options[] = {
@@ -70,10 +74,14 @@ static const struct option sweep_options[] = {
     {"resume", no_argument, NULL, OPT_RESUME},
     {"progress", no_argument, NULL, OPT_PROGRESS},
     {"shard", required_argument, NULL, OPT_SHARD},
+    {"realisations", required_argument, NULL, OPT_REALISATIONS},
+    {"stats", required_argument, NULL, OPT_STATS},
+    {"random-stiffness", required_argument, NULL, OPT_RANDOM},
     {NULL, 0, NULL, 0},
 };
 
 static const num_spec NUM_SWEEP_DISTANCE = {"m", 0.0, 1e5, true};
+static const num_spec NUM_REALISATIONS = {"realisations", 1.0, 100000.0, false};
 
 void sweep_help(FILE *f)
 {
@@ -106,7 +114,28 @@ void sweep_help(FILE *f)
 	      "                         with a line '# railwave sweep shard I/N of ...' that\n"
 	      "                         railwave merge checks\n"
 	      "  --progress             units done, rate and time left on standard error\n"
-	      "                         (shown anyway when it is a terminal)\n"
+	      "                         (shown anyway when it is a terminal)\n",
+	      f);
+	fputs("  --realisations N       Monte Carlo: N time-domain runs per case (1 to\n"
+	      "                         100000), each over its own realisation of what is\n"
+	      "                         random in the track (--random-stiffness, and with\n"
+	      "                         --model vehicle --track-class); realisation r's\n"
+	      "                         seed comes from --seed and r alone (the seed column),\n"
+	      "                         the same whatever the grid or the shard. Rows per\n"
+	      "                         case and realisation, with realisation,seed after\n"
+	      "                         speed_kmh; the metrics are extremes over --distance\n"
+	      "                         after a lead-in, as for --model vehicle. Needs\n"
+	      "                         --method fe with constant loads\n"
+	      "  --random-stiffness LO:HI:CORR_M:SEED  with --realisations: the foundation\n"
+	      "                         is a random modulus field, uniform within LO..HI MPa\n"
+	      "                         with correlation length CORR_M (season 'random',\n"
+	      "                         modulus_MPa its mean); its SEED is replaced by each\n"
+	      "                         realisation's\n"
+	      "  --stats FILE           with --realisations 2 or more: one row per case\n"
+	      "                         with realisations and, for every value K of the rows,\n"
+	      "                         K_mean, K_std (sample), K_min, K_max and K_design\n"
+	      "                         (mean + 2.5 std, the probable maximum of the\n"
+	      "                         strength method), from the rows as printed\n"
 	      "  -h, --help             this help\n\n"
 	      "With --model vehicle every case runs in the time domain: the coupled vehicle\n"
 	      "starts in static equilibrium, runs four e-foldings of its least damped mode\n"
@@ -181,6 +210,22 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 	case OPT_PNG:
 		sweep_skip(o, arg, argv);
 		break;
+	case OPT_STATS:
+		sweep_skip(o, arg, argv);
+		o->stats = arg;
+		return arg[0] ? EXIT_OK : diag_usage(d, "--stats '': empty file name");
+	case OPT_RANDOM:
+		return variation_option(&o->var, OPT_VAR_RANDOM, arg, d);
+	case OPT_REALISATIONS: {
+		double n;
+		int rc = opt_number("--realisations", arg, &NUM_REALISATIONS, &n, d);
+		if (!rc && n != floor(n))
+			rc = diag_usage(
+			    d, "--realisations %s: expected a whole number, 1 to 100000", arg);
+		o->has_realisations = true;
+		o->realisations = (long)n;
+		return rc;
+	}
 	default:
 		break;
 	}
@@ -229,6 +274,53 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 		                  o->phys.season ? "--season" : "--modulus");
 	if (o->speeds && o->phys.has_speed)
 		return diag_usage(d, "--speeds '%s' with --speed: give one of them", o->speeds);
+	if (o->has_realisations) {
+		bool vehicle = o->model.model == MODEL_VEHICLE;
+		if (!vehicle && (!o->has_method || o->method != METHOD_FE))
+			return diag_usage(
+			    d,
+			    "--realisations %ld with --method exact: the realisations "
+			    "are time-domain runs (give --method fe, or --model "
+			    "vehicle)",
+			    o->realisations);
+		if (!o->var.random && !(vehicle && o->model.irr.track_class > 0))
+			return diag_usage(
+			    d,
+			    "--realisations %ld: nothing in the track is random (give "
+			    "--random-stiffness LO:HI:CORR_M:SEED, or with --model "
+			    "vehicle --track-class)",
+			    o->realisations);
+	} else if (o->var.random) {
+		return diag_usage(d,
+		                  "--random-stiffness '%s' without --realisations: a sweep over a "
+		                  "random track takes N realisations of it (--realisations N)",
+		                  o->var.random);
+	}
+	if (o->stats && (!o->has_realisations || o->realisations < 2))
+		return diag_usage(d,
+		                  "--stats '%s' needs --realisations 2 or more (a sample standard "
+		                  "deviation)",
+		                  o->stats);
+	if (o->stats && o->has_shard)
+		return diag_usage(d,
+		                  "--stats '%s' with --shard %ld/%ld: a shard holds part of each "
+		                  "case's realisations (run the statistics on the merged sweep)",
+		                  o->stats, o->shard, o->shards);
+	if (o->var.random && (o->seasons || o->moduli || o->phys.season || o->phys.has_modulus))
+		return diag_usage(d,
+		                  "--random-stiffness '%s' with %s: the random field is the "
+		                  "foundation's modulus; give one of them",
+		                  o->var.random,
+		                  o->seasons       ? "--seasons"
+		                  : o->moduli      ? "--moduli"
+		                  : o->phys.season ? "--season"
+		                                   : "--modulus");
+	if (o->png && o->has_realisations)
+		return diag_usage(d,
+		                  "--png '%s' with --realisations: the plot of a Monte Carlo sweep "
+		                  "is not drawn yet (write --stats FILE and plot its _mean and "
+		                  "_std columns)",
+		                  o->png);
 	if (o->resume && !o->out)
 		return diag_usage(d,
 		                  "--resume without --out: the journal to resume is FILE.journal "
@@ -240,7 +332,7 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 		    "(merge the shards, or draw the whole sweep)",
 		    o->png, o->shard, o->shards);
 	if (o->model.model != MODEL_VEHICLE) {
-		if (o->has_distance)
+		if (o->has_distance && !o->has_realisations)
 			return diag_usage(
 			    d,
 			    "--distance %g without --model vehicle: constant loads have a "
@@ -289,6 +381,13 @@ static int sweep_vehicles(const sweep_opts *o, const scenario *base, sweep_grid 
 
 static int sweep_foundations(const sweep_opts *o, const scenario *base, sweep_grid *g, diag *d)
 {
+	if (base->track.random.enabled) {
+		/* the field is the foundation: k uniform in [lo, hi], its mean */
+		snprintf(g->foundations[0].season, sizeof g->foundations[0].season, "random");
+		g->foundations[0].modulus = 0.5 * (base->track.random.lo + base->track.random.hi);
+		g->foundation_count = 1;
+		return EXIT_OK;
+	}
 	bool explicit_one = o->phys.season || o->phys.has_modulus || o->phys.track;
 	if (!o->seasons && !o->moduli && explicit_one) {
 		snprintf(g->foundations[0].season, sizeof g->foundations[0].season, "%s",
@@ -369,6 +468,16 @@ static int sweep_speeds(const sweep_opts *o, const scenario *base, sweep_grid *g
 	return EXIT_OK;
 }
 
+uint64_t sweep_realisation_seed(uint64_t seed, long r)
+{
+	/* splitmix64's output for the state seed + (r + 1) gamma: realisation
+	 * r depends on the seed and r only, and neighbours are unrelated */
+	uint64_t z = seed + (uint64_t)(r + 1) * 0x9e3779b97f4a7c15u;
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+	return z ^ (z >> 31);
+}
+
 static int sweep_build(const sweep_opts *o, const scenario *base, sweep_grid *g, diag *d)
 {
 	int rc = sweep_vehicles(o, base, g, d);
@@ -379,13 +488,16 @@ static int sweep_build(const sweep_opts *o, const scenario *base, sweep_grid *g,
 	if (rc)
 		return rc;
 	g->case_count = (long)g->vehicle_count * g->foundation_count * g->speed_count;
-	if (g->case_count > SWEEP_MAX_CASES)
-		return diag_usage(d, "sweep: %ld cases, more than %ld", g->case_count,
-		                  SWEEP_MAX_CASES);
-	g->cases = calloc((size_t)g->case_count, sizeof *g->cases);
+	g->realisations = o->has_realisations ? o->realisations : 1;
+	g->monte_carlo = o->has_realisations;
+	g->master_seed = o->master_seed;
+	if (g->case_count * g->realisations > SWEEP_MAX_CASES)
+		return diag_usage(d, "sweep: %ld cases x %ld realisations, more than %ld runs",
+		                  g->case_count, g->realisations, SWEEP_MAX_CASES);
+	g->unit_count = g->case_count * g->realisations;
+	g->cases = calloc((size_t)g->unit_count, sizeof *g->cases);
 	if (!g->cases)
-		return diag_fail(d, "out of memory for %ld cases", g->case_count);
-	g->unit_count = g->case_count;
+		return diag_fail(d, "out of memory for %ld cases", g->unit_count);
 	g->shards = o->has_shard ? o->shards : 1;
 	g->shard = o->has_shard ? o->shard : 0;
 	g->row = calloc((size_t)g->unit_count, sizeof *g->row);
@@ -396,17 +508,25 @@ static int sweep_build(const sweep_opts *o, const scenario *base, sweep_grid *g,
 	for (int vi = 0; vi < g->vehicle_count; vi++)
 		for (int fi = 0; fi < g->foundation_count; fi++)
 			for (int si = 0; si < g->speed_count; si++)
-				g->cases[k++] =
-				    (sweep_case){.vehicle = vi, .foundation = fi, .speed = si};
+				for (long r = 0; r < g->realisations; r++)
+					g->cases[k++] = (sweep_case){
+					    .vehicle = vi,
+					    .foundation = fi,
+					    .speed = si,
+					    .realisation = r,
+					    .seed = sweep_realisation_seed(g->master_seed, r)};
 	return EXIT_OK;
 }
 
-/* The track of one foundation of the grid. */
-static rw_status sweep_track(const sweep_grid *g, int foundation, rw_track_def *def,
+/* The track of one foundation of the grid; a random field drawn from the
+ * seed (a realisation's; the first one's for the checks before the run). */
+static rw_status sweep_track(const sweep_grid *g, int foundation, uint64_t seed, rw_track_def *def,
                              rw_track *track)
 {
 	*def = g->base->track;
 	def->modulus = g->foundations[foundation].modulus;
+	if (def->random.enabled && g->monte_carlo)
+		def->random.seed = sweep_realisation_seed(seed, 0); /* apart from the profile's */
 	return rw_track_init(track, def);
 }
 
@@ -414,11 +534,11 @@ static rw_status sweep_track(const sweep_grid *g, int foundation, rw_track_def *
  * FE would run the whole of its step budget and then not settle. */
 static int sweep_check_undamped(const sweep_grid *g, diag *d)
 {
-	for (long k = 0; k < g->case_count; k++) {
+	for (long k = 0; k < g->unit_count; k += g->realisations) {
 		const sweep_case *c = &g->cases[k];
 		rw_track_def def;
 		rw_track track;
-		if (sweep_track(g, c->foundation, &def, &track) != RW_OK)
+		if (sweep_track(g, c->foundation, c->seed, &def, &track) != RW_OK)
 			continue; /* reported by sweep_check */
 		rw_beam beam = rw_track_beam_at(&track, 0.0);
 		double speed = g->speeds[c->speed];
@@ -432,9 +552,16 @@ static int sweep_check_undamped(const sweep_grid *g, diag *d)
 }
 
 /* How long the coupled vehicle runs after the rail settled before it is
- * measured: four e-foldings of its least damped rigid-track mode. */
+ * measured: four e-foldings of its least damped rigid-track mode. Constant
+ * loads over a random track (a Monte Carlo sweep): eight e-foldings of the
+ * rail's own transient, whose amplitude decays as exp(-c t / 2m). */
 static double sweep_settle_time(const rw_fe *fe)
 {
+	if (!rw_fe_vehicle(fe)) {
+		rw_beam b = rw_track_beam_at(rw_fe_track(fe), rw_fe_position(fe));
+		double t = b.damping > 0.0 ? 16.0 * b.mass / b.damping : HUGE_VAL;
+		return fmin(fmax(t, SWEEP_SETTLE_LOADS_S), SWEEP_SETTLE_MAX_S);
+	}
 	rw_mode modes[RW_MAX_VEHICLE_DOFS];
 	int n = rw_vehicle_modes(rw_fe_vehicle(fe), modes, RW_MAX_VEHICLE_DOFS);
 	double rate = HUGE_VAL; /* 1/s */
@@ -504,7 +631,7 @@ static int sweep_check_vehicle_runs(const sweep_grid *g, diag *d)
 		for (int fi = 0; fi < g->foundation_count; fi++) {
 			rw_track_def def;
 			rw_track track;
-			if (sweep_track(g, fi, &def, &track) != RW_OK)
+			if (sweep_track(g, fi, g->cases[0].seed, &def, &track) != RW_OK)
 				continue; /* reported by the case */
 			rw_fe_def fd = rw_fe_default_def();
 			fd.element = g->base->element;
@@ -534,7 +661,7 @@ static rw_status sweep_solve_case(const sweep_grid *g, sweep_case *c)
 {
 	rw_track_def def;
 	rw_track track;
-	rw_status st = sweep_track(g, c->foundation, &def, &track);
+	rw_status st = sweep_track(g, c->foundation, c->seed, &def, &track);
 	if (st != RW_OK)
 		return st;
 	const rw_loads *vehicle = &g->vehicles[c->vehicle].loads;
@@ -550,14 +677,17 @@ static rw_status sweep_solve_case(const sweep_grid *g, sweep_case *c)
 	fd.dt = g->base->dt;
 	fd.speed = speed;
 	rw_fe *fe = NULL;
+	rw_coupling_def coupling = g->base->coupling;
+	if (g->monte_carlo)
+		coupling.irregularity.seed = c->seed;
 	if (g->base->model == MODEL_VEHICLE)
-		st = rw_fe_create_coupled(&fe, &track, &g->vehicle_defs[c->vehicle],
-		                          &g->base->coupling, &fd);
+		st =
+		    rw_fe_create_coupled(&fe, &track, &g->vehicle_defs[c->vehicle], &coupling, &fd);
 	else
 		st = rw_fe_create(&fe, &track, vehicle, &fd);
 	if (st != RW_OK)
 		return st;
-	if (g->base->model == MODEL_VEHICLE) {
+	if (g->base->model == MODEL_VEHICLE || g->monte_carlo) {
 		st =
 		    sweep_run_vehicle(g, fe, c); /* its own settling: irregularities never settle */
 	} else {
@@ -650,8 +780,8 @@ static void sweep_run(sweep_grid *g)
 {
 	long cpus = sysconf(_SC_NPROCESSORS_ONLN);
 	long n = cpus < 1 ? 1 : cpus;
-	if (n > g->case_count)
-		n = g->case_count;
+	if (n > g->unit_count)
+		n = g->unit_count;
 	if (n > 256)
 		n = 256;
 	pthread_t threads[256];
@@ -676,7 +806,7 @@ static int sweep_check(const sweep_grid *g, const irregularity_opts *o, const ir
                        diag *d)
 {
 	int rc = sweep_check_cases(g, d);
-	for (long k = g->shard; !rc && o->profile && k < g->case_count; k += g->shards) {
+	for (long k = g->shard; !rc && o->profile && k < g->unit_count; k += g->shards) {
 		const sweep_case *c = &g->cases[k];
 		if (g->restored[k])
 			continue; /* checked by the run that computed it */
@@ -688,7 +818,7 @@ static int sweep_check(const sweep_grid *g, const irregularity_opts *o, const ir
 
 static int sweep_check_cases(const sweep_grid *g, diag *d)
 {
-	for (long k = g->shard; k < g->case_count; k += g->shards) {
+	for (long k = g->shard; k < g->unit_count; k += g->shards) {
 		const sweep_case *c = &g->cases[k];
 		if (c->status == RW_OK)
 			continue;
@@ -734,7 +864,8 @@ static void sweep_csv_text(textbuf *tb, const char *s)
 
 static void sweep_csv_header(textbuf *tb, const sweep_grid *g)
 {
-	textbuf_printf(tb, "vehicle,season,modulus_MPa,speed_kmh");
+	textbuf_printf(tb, "vehicle,season,modulus_MPa,speed_kmh%s",
+	               g->monte_carlo ? ",realisation,seed" : "");
 	for (int i = 0; i < report_metric_count(); i++)
 		textbuf_printf(tb, ",%s", report_metric_key(i));
 	if (g->base->model == MODEL_VEHICLE)
@@ -751,6 +882,8 @@ void sweep_csv_row(textbuf *tb, const sweep_grid *g, long u)
 	report_number(tb, rw_pa_to_mpa(f->modulus));
 	textbuf_putc(tb, ',');
 	report_number(tb, rw_ms_to_kmh(g->speeds[c->speed]));
+	if (g->monte_carlo)
+		textbuf_printf(tb, ",%ld,%" PRIu64, c->realisation, c->seed);
 	for (int i = 0; i < report_metric_count(); i++) {
 		textbuf_putc(tb, ',');
 		report_number(tb, report_metric_value(&c->metrics, i));
@@ -828,7 +961,8 @@ static int sweep_row_fields(const char *row, size_t len)
 
 static int sweep_field_count(const sweep_grid *g)
 {
-	return 4 + report_metric_count() + (g->base->model == MODEL_VEHICLE ? 4 : 0);
+	return 4 + (g->monte_carlo ? 2 : 0) + report_metric_count() +
+	       (g->base->model == MODEL_VEHICLE ? 4 : 0);
 }
 
 /* A journal line of an interrupted run: a unit of this shard not seen
@@ -846,29 +980,45 @@ static bool sweep_restore(void *ctx, long u, const char *row, size_t len)
 	return true;
 }
 
-/* The numbers the plot draws of a unit restored from the journal, read
- * back from its row (which holds them to the CSV's precision). */
-static void sweep_case_from_row(const sweep_grid *g, long u)
+/* The numbers of a row after its first `skip` fields (the case's words);
+ * returns how many, at most cap. *text_end: where field `skip` starts. */
+static int sweep_row_numbers(const char *row, int skip, double *v, int cap, size_t *text_end)
 {
-	sweep_case *c = &g->cases[u];
-	const char *p = g->row[u];
+	const char *p = row;
 	int field = 0;
 	bool quoted = false;
-	for (; *p && field < 4; p++) {
+	for (; *p && field < skip; p++) {
 		if (*p == '"')
 			quoted = !quoted;
 		else if (*p == ',' && !quoted)
 			field++;
 	}
-	double v[64];
+	if (text_end)
+		*text_end = (size_t)(p - row);
 	int n = 0;
-	while (n < (int)(sizeof v / sizeof v[0]) && *p) {
+	while (n < cap && *p) {
 		char *end;
 		v[n++] = strtod(p, &end);
-		p = *end == ',' ? end + 1 : end;
 		if (*end != ',')
 			break;
+		p = end + 1;
 	}
+	return n;
+}
+
+/* The case's words: vehicle, season, modulus, speed (the realisation's
+ * own two follow in a Monte Carlo sweep). */
+#define SWEEP_CASE_FIELDS 4
+#define SWEEP_MAX_VALUES  64
+
+/* The numbers the plot draws of a unit restored from the journal, read
+ * back from its row (which holds them to the CSV's precision). */
+static void sweep_case_from_row(const sweep_grid *g, long u)
+{
+	sweep_case *c = &g->cases[u];
+	double v[SWEEP_MAX_VALUES];
+	int n = sweep_row_numbers(g->row[u], SWEEP_CASE_FIELDS + (g->monte_carlo ? 2 : 0), v,
+	                          SWEEP_MAX_VALUES, NULL);
 	for (int i = 0; i < report_metric_count() && i < n; i++)
 		if (strcmp(report_metric_key(i), "max_deflection_mm") == 0)
 			c->metrics.max_deflection = rw_mm_to_m(v[i]);
@@ -878,6 +1028,72 @@ static void sweep_case_from_row(const sweep_grid *g, long u)
 		c->ext.dynamic_factor = v[k + 2];
 	}
 	c->status = RW_OK;
+}
+
+/* --stats: per case, over its realisations, of every value its rows hold
+ * (so a recomputation from the CSV gives the same): the mean, the sample
+ * standard deviation, the extremes and the design value mean + 2.5 std,
+ * the probable maximum of the Russian strength method. */
+static int sweep_stats(const sweep_grid *g, const char *path, diag *d)
+{
+	const bool vehicle = g->base->model == MODEL_VEHICLE;
+	const char *keys[SWEEP_MAX_VALUES];
+	int m = 0;
+	for (int i = 0; i < report_metric_count(); i++)
+		keys[m++] = report_metric_key(i);
+	static const char *const extra[4] = {"max_force_kN", "min_force_kN", "dynamic_factor",
+	                                     "contact_loss_s"};
+	for (int i = 0; vehicle && i < 4; i++)
+		keys[m++] = extra[i];
+	static const char *const stat[5] = {"mean", "std", "min", "max", "design"};
+	textbuf tb;
+	textbuf_init(&tb);
+	textbuf_printf(&tb, "vehicle,season,modulus_MPa,speed_kmh,realisations");
+	for (int j = 0; j < m; j++)
+		for (int q = 0; q < 5; q++)
+			textbuf_printf(&tb, ",%s_%s", keys[j], stat[q]);
+	textbuf_putc(&tb, '\n');
+	const long R = g->realisations;
+	for (long k = 0; k < g->case_count; k++) {
+		double sum[SWEEP_MAX_VALUES] = {0}, lo[SWEEP_MAX_VALUES], hi[SWEEP_MAX_VALUES];
+		double v[SWEEP_MAX_VALUES], all[SWEEP_MAX_VALUES];
+		size_t words = 0;
+		for (long r = 0; r < R; r++) {
+			int n =
+			    sweep_row_numbers(g->row[k * R + r], SWEEP_CASE_FIELDS + 2, v, m, NULL);
+			for (int j = 0; j < m; j++) {
+				double x = j < n ? v[j] : (double)NAN;
+				sum[j] += x;
+				lo[j] = r == 0 ? x : fmin(lo[j], x);
+				hi[j] = r == 0 ? x : fmax(hi[j], x);
+			}
+		}
+		/* two passes for the variance: no cancellation */
+		double ss[SWEEP_MAX_VALUES] = {0};
+		for (int j = 0; j < m; j++)
+			all[j] = sum[j] / (double)R;
+		for (long r = 0; r < R; r++) {
+			int n =
+			    sweep_row_numbers(g->row[k * R + r], SWEEP_CASE_FIELDS + 2, v, m, NULL);
+			for (int j = 0; j < m && j < n; j++)
+				ss[j] += (v[j] - all[j]) * (v[j] - all[j]);
+		}
+		/* the case's words as its rows have them, less the trailing comma */
+		sweep_row_numbers(g->row[k * R], SWEEP_CASE_FIELDS, v, 0, &words);
+		textbuf_printf(&tb, "%.*s,%ld", (int)(words > 0 ? words - 1 : 0), g->row[k * R], R);
+		for (int j = 0; j < m; j++) {
+			double sd = sqrt(ss[j] / (double)(R - 1));
+			const double out[5] = {all[j], sd, lo[j], hi[j], all[j] + 2.5 * sd};
+			for (int q = 0; q < 5; q++) {
+				textbuf_putc(&tb, ',');
+				report_number(&tb, out[q]);
+			}
+		}
+		textbuf_putc(&tb, '\n');
+	}
+	int rc = output_file(&tb, path, "--stats", d);
+	textbuf_free(&tb);
+	return rc;
 }
 
 /* The subtitle of the sweep plot: the model and what all cases share. */
@@ -996,12 +1212,15 @@ static int sweep_build_grid(const sweep_opts *o, const scenario *base, sweep_gri
 	int rc = scenario_track_init(base, &track, d);
 	if (rc)
 		return rc;
-	if (base->model != MODEL_VEHICLE && !rw_track_is_uniform(&track))
+	bool random_only = base->track.random.enabled && base->track.segment_count == 0 &&
+	                   base->track.joints.spacing == 0.0;
+	if (base->model != MODEL_VEHICLE && !rw_track_is_uniform(&track) &&
+	    !(o->has_realisations && random_only))
 		return diag_usage(d,
 		                  "sweep: track '%s' is not uniform (segments, joints or a random "
 		                  "field); a sweep needs uniform track",
 		                  base->track_name);
-	if (base->model == MODEL_VEHICLE && base->track.random.enabled)
+	if (base->model == MODEL_VEHICLE && base->track.random.enabled && !o->has_realisations)
 		return diag_usage(d,
 		                  "sweep --model vehicle: track '%s' has a random modulus field, "
 		                  "which would replace the grid's foundations",
@@ -1015,7 +1234,7 @@ static int sweep_build_grid(const sweep_opts *o, const scenario *base, sweep_gri
 		    model_support_name(base->track.support.law),
 		    base->track.support.friction > 0.0 ? " and --support-friction" : "");
 	g->base = base;
-	g->method = base->model == MODEL_VEHICLE ? METHOD_FE : o->method;
+	g->method = base->model == MODEL_VEHICLE || o->has_realisations ? METHOD_FE : o->method;
 	g->distance = o->has_distance ? o->distance : SWEEP_DEFAULT_DISTANCE;
 	rc = sweep_build(o, base, g, d);
 	if (!rc)
@@ -1036,6 +1255,11 @@ int sweep_parse(int argc, char **argv, sweep_opts *o, bool *help, diag *d)
 	int rc = options_parse("sweep", argc, argv, &o->phys, table, sweep_option, o, help, d);
 	if (!rc && !*help)
 		rc = sweep_conflicts(o, d);
+	/* a Monte Carlo sweep's --seed draws its realisations, whatever the
+	 * model: with constant loads it is not the coupled model's option */
+	o->master_seed = o->model.irr.seed;
+	if (!rc && o->has_realisations && o->model.model != MODEL_VEHICLE)
+		o->model.irr.seed_text = NULL;
 	return rc;
 }
 
@@ -1194,6 +1418,8 @@ int cmd_sweep(int argc, char **argv, diag *d)
 			sweep_case_from_row(g, u);
 	if (!rc && o.png)
 		rc = sweep_plot(o.png, g, d);
+	if (!rc && o.stats)
+		rc = sweep_stats(g, o.stats, d);
 	if (!rc)
 		rc = sweep_write(&o, g, d);
 	if (g->journal) {

@@ -13,6 +13,7 @@
 
 #include <stdatomic.h>
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #define SWEEP_MAX_VEHICLES    32
@@ -30,6 +31,10 @@ typedef struct sweep_opts {
 	const char *out; /* --out FILE: the CSV to a file (with a journal to resume from) */
 	bool resume;     /* --resume: continue the journal of an interrupted --out */
 	bool progress;   /* --progress: report on standard error even when not a terminal */
+	bool has_realisations;
+	long realisations;    /* --realisations N */
+	uint64_t master_seed; /* --seed: realisation r's seed comes from it and r */
+	const char *stats;    /* --stats FILE: per case mean, std, min, max, design */
 	bool has_shard;
 	long shard, shards; /* --shard I/N: the units with index = I mod N */
 	/* the command line, for the sweep's fingerprint: argv without the
@@ -48,6 +53,8 @@ typedef struct sweep_foundation {
 
 typedef struct sweep_case {
 	int vehicle, foundation, speed;
+	long realisation; /* --realisations: which, from 0 */
+	uint64_t seed;    /* ... and its seed (sweep_realisation_seed) */
 	rw_status status;
 	rw_metrics metrics; /* --model vehicle: their extremes over the run */
 	run_extremes ext;   /* --model vehicle */
@@ -67,8 +74,11 @@ typedef struct sweep_grid {
 	int foundation_count;
 	double *speeds; /* m/s */
 	int speed_count;
-	sweep_case *cases;
-	long case_count;
+	sweep_case *cases; /* one per unit: case k's realisation r is unit k R + r */
+	long case_count;   /* vehicles x foundations x speeds */
+	long realisations; /* R: 1 without --realisations */
+	bool monte_carlo;  /* --realisations given: the realisation, seed columns */
+	uint64_t master_seed;
 	/* The units of work: one per case (and realisation); this process
 	 * computes those of its shard that are not done yet. row[u] is unit
 	 * u's CSV row (no line break) once it is done, from this run or from
@@ -109,6 +119,8 @@ void sweep_result_free(sweep_result *res);
 void sweep_csv(textbuf *tb, const sweep_grid *g);
 /* Unit u's row with its line break, from its case's numbers. */
 void sweep_csv_row(textbuf *tb, const sweep_grid *g, long u);
+/* The seed of realisation r of a Monte Carlo sweep of seed `seed`. */
+uint64_t sweep_realisation_seed(uint64_t seed, long r);
 /* The sweep's fingerprint: 16 hex digits of a hash of railwave's version
  * and the command line less --out, --shard, --resume, --progress, --png. */
 void sweep_fingerprint(const sweep_opts *o, char out[17]);

@@ -357,13 +357,13 @@ static const char *const sweep_keys[2] = {"modulus_MPa", "speed_kmh"};
 static PyObject *sweep_dict(const sweep_grid *g)
 {
 	PyObject *out = PyDict_New();
-	PyObject *veh = PyList_New(g->case_count), *season = PyList_New(g->case_count);
+	PyObject *veh = PyList_New(g->unit_count), *season = PyList_New(g->unit_count);
 	if (!out || !veh || !season) {
 		Py_XDECREF(veh);
 		Py_XDECREF(season);
 		return fail(out);
 	}
-	for (long k = 0; k < g->case_count; k++) {
+	for (long k = 0; k < g->unit_count; k++) {
 		const sweep_case *c = &g->cases[k];
 		PyObject *vn = PyUnicode_DecodeUTF8(
 		    g->vehicles[c->vehicle].loads.name,
@@ -386,18 +386,38 @@ static PyObject *sweep_dict(const sweep_grid *g)
 	if (!put(out, "season", season))
 		return fail(out);
 	columns c;
-	if (!columns_new(&c, 2, g->case_count))
+	if (!columns_new(&c, 2, g->unit_count))
 		return fail(out);
-	for (long k = 0; k < g->case_count; k++) {
+	for (long k = 0; k < g->unit_count; k++) {
 		c.data[0][k] = rw_pa_to_mpa(g->foundations[g->cases[k].foundation].modulus);
 		c.data[1][k] = rw_ms_to_kmh(g->speeds[g->cases[k].speed]);
 	}
 	if (!columns_put(&c, out, sweep_keys))
 		return fail(out);
-	for (int i = 0; i < report_metric_count(); i++) {
-		if (!columns_new(&c, 1, g->case_count))
+	if (g->monte_carlo) {
+		/* the seeds are 64-bit: as Python ints, not doubles */
+		static const char *const mc_keys[1] = {"realisation"};
+		if (!columns_new(&c, 1, g->unit_count))
 			return fail(out);
-		for (long k = 0; k < g->case_count; k++)
+		PyObject *seeds = PyList_New(g->unit_count);
+		if (!seeds)
+			return fail(out);
+		for (long k = 0; k < g->unit_count; k++) {
+			c.data[0][k] = (double)g->cases[k].realisation;
+			PyObject *sd = PyLong_FromUnsignedLongLong(g->cases[k].seed);
+			if (!sd) {
+				Py_DECREF(seeds);
+				return fail(out);
+			}
+			PyList_SET_ITEM(seeds, k, sd);
+		}
+		if (!columns_put(&c, out, mc_keys) || !put(out, "seed", seeds))
+			return fail(out);
+	}
+	for (int i = 0; i < report_metric_count(); i++) {
+		if (!columns_new(&c, 1, g->unit_count))
+			return fail(out);
+		for (long k = 0; k < g->unit_count; k++)
 			c.data[0][k] = report_metric_value(&g->cases[k].metrics, i);
 		const char *key = report_metric_key(i);
 		if (!columns_put(&c, out, &key))
@@ -406,9 +426,9 @@ static PyObject *sweep_dict(const sweep_grid *g)
 	if (g->base->model == MODEL_VEHICLE) {
 		static const char *const keys[4] = {"max_force_kN", "min_force_kN",
 		                                    "dynamic_factor", "contact_loss_s"};
-		if (!columns_new(&c, 4, g->case_count))
+		if (!columns_new(&c, 4, g->unit_count))
 			return fail(out);
-		for (long k = 0; k < g->case_count; k++) {
+		for (long k = 0; k < g->unit_count; k++) {
 			const run_extremes *e = &g->cases[k].ext;
 			c.data[0][k] = rw_n_to_kn(e->max_force);
 			c.data[1][k] = rw_n_to_kn(e->min_force);

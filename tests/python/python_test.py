@@ -226,6 +226,20 @@ class Errors(unittest.TestCase):
                 self.assertIsInstance(e.exception, railwave.Error)
                 self.assertIsInstance(e.exception, ValueError if rc == 2 else RuntimeError)
 
+    def test_a_monte_carlo_sweep_has_its_realisations_and_seeds(self):
+        kw = dict(method="fe", vehicle="A", speeds=60, distance=5, realisations=3,
+                  random_stiffness="50:150:3:1", seed=9)
+        r = railwave.sweep(**kw)
+        rc, out, err = cli("sweep", "--method", "fe", "--vehicle", "A", "--speeds", "60",
+                           "--distance", "5", "--realisations", "3", "--random-stiffness",
+                           "50:150:3:1", "--seed", "9")
+        self.assertEqual(rc, 0, err)
+        rows = [line.split(",") for line in out.splitlines()[1:]]
+        self.assertEqual(list(r["realisation"]), [0, 1, 2])
+        self.assertEqual(r["seed"], [int(row[5]) for row in rows])
+        for got, row in zip(r["max_deflection_mm"], rows):
+            self.assertEqual("%.6g" % got, row[6])
+
     def test_the_command_lines_files_and_shards_are_refused(self):
         # the module returns the table: files, journals and shards are the
         # command line's, and asking for them here is an input error, not
