@@ -329,6 +329,9 @@ typedef struct render_series {
 	int colour;  /* index into the plots' palette (RENDER_PLOT_COLOURS, cycled) */
 	bool dashed; /* a dashed line */
 	int marker;  /* -1: none; 0 disc, 1 square, 2 triangle, 3 diamond at every point */
+	/* a band from band_lo[k] to band_hi[k] at x[k], shaded in the line's
+	 * colour under it (mean +/- std); NULL: none */
+	const double *band_lo, *band_hi;
 } render_series;
 
 #define RENDER_PLOT_COLOURS    12

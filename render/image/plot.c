@@ -92,6 +92,10 @@ static void panel_range(const render_panel *pn, double r[4])
 			r[1] = fmax(r[1], x);
 			r[2] = fmin(r[2], y);
 			r[3] = fmax(r[3], y);
+			if (pn->series[i].band_lo && isfinite(pn->series[i].band_lo[k]))
+				r[2] = fmin(r[2], pn->series[i].band_lo[k]);
+			if (pn->series[i].band_hi && isfinite(pn->series[i].band_hi[k]))
+				r[3] = fmax(r[3], pn->series[i].band_hi[k]);
 		}
 	if (!(r[0] <= r[1])) {
 		r[0] = r[2] = 0.0;
@@ -131,10 +135,37 @@ static int plot_max_points(const render_plot_def *def)
 	return n;
 }
 
+/* A series' band, one translucent trapezoid a segment, clamped to the
+ * plot area; under every line. */
+static void plot_band(render_image *img, const chart *c, const render_series *s)
+{
+	rgba col = series_colour(s);
+	col.a = 56;
+	for (int k = 0; k + 1 < s->count; k++) {
+		const double x0 = s->x[k], x1 = s->x[k + 1];
+		const double v[4] = {s->band_hi[k], s->band_hi[k + 1], s->band_lo[k + 1],
+		                     s->band_lo[k]};
+		bool ok = isfinite(x0) && isfinite(x1) && x1 > x0;
+		for (int q = 0; q < 4; q++)
+			ok = ok && isfinite(v[q]);
+		if (!ok)
+			continue;
+		double q4[8];
+		for (int q = 0; q < 4; q++) {
+			q4[2 * q] = chart_px(c, q == 0 || q == 3 ? x0 : x1);
+			q4[2 * q + 1] = fmin(fmax(chart_py(c, v[q]), c->y0), c->y1);
+		}
+		cv_polygon(img, q4, 4, col);
+	}
+}
+
 /* Lines with a marker at every point when they have few, else none. */
 static void plot_lines(render_image *img, const chart *c, const render_panel *pn, double lw,
                        double *xy)
 {
+	for (int i = 0; i < pn->count; i++)
+		if (pn->series[i].band_lo && pn->series[i].band_hi)
+			plot_band(img, c, &pn->series[i]);
 	for (int i = 0; i < pn->count; i++) {
 		const render_series *s = &pn->series[i];
 		rgba col = series_colour(s);
@@ -155,8 +186,13 @@ static void plot_legend(render_image *img, const text_font *f, const render_plot
 	double a1 = text_ascent(f, 1);
 	if (def->legend_title)
 		text_draw(img, f, 1, lx, ly, 0.0, def->legend_title, text);
-	/* a long legend (twelve wheels) closes up */
+	/* a long legend (twelve wheels) closes up; long labels take the
+	 * smaller size when the larger would run off the image */
 	double pitch = pn->count > 8 ? 1.6 * a1 : 2.0 * a1;
+	int size = 2;
+	for (int i = 0; i < pn->count; i++)
+		if (lx + 3.6 * a1 + text_width(f, 2, pn->series[i].label) > img->width - 4)
+			size = 4;
 	for (int i = 0; i < pn->count; i++) {
 		const render_series *s = &pn->series[i];
 		rgba col = series_colour(s);
@@ -166,7 +202,7 @@ static void plot_legend(render_image *img, const text_font *f, const render_plot
 		if (s->marker >= 0)
 			chart_marker(img, lx + 1.5 * a1, y - 0.4 * a1, 1.7 * lw, s->marker % 4,
 			             col);
-		text_draw(img, f, 2, lx + 3.6 * a1, y, 0.0, s->label, text);
+		text_draw(img, f, size, lx + 3.6 * a1, y, 0.0, s->label, text);
 	}
 }
 
@@ -182,10 +218,12 @@ render_status render_plot_draw(render_image *img, const render_plot_def *def,
 		return RENDER_ERR_RANGE;
 	}
 	double H = def->height, W = def->width;
-	int sizes[4] = {(int)lround(fmax(10.0, H * 0.034)), (int)lround(fmax(9.0, H * 0.026)),
-	                (int)lround(fmax(8.0, H * 0.023)), (int)lround(fmax(8.0, H * 0.022))};
+	/* title, axis titles, legend, ticks and subtitle, a compact legend */
+	int sizes[5] = {(int)lround(fmax(10.0, H * 0.034)), (int)lround(fmax(9.0, H * 0.026)),
+	                (int)lround(fmax(8.0, H * 0.023)), (int)lround(fmax(8.0, H * 0.022)),
+	                (int)lround(fmax(7.0, H * 0.018))};
 	text_font *f;
-	st = text_font_create(&f, RENDER_DEFAULT_FONT, sizes, 4, err, cap);
+	st = text_font_create(&f, RENDER_DEFAULT_FONT, sizes, 5, err, cap);
 	if (st != RENDER_OK)
 		return st;
 	double *xy = malloc(sizeof *xy * 2 * (size_t)plot_max_points(def));

@@ -17,6 +17,7 @@ static const unsigned long text_extra[] = {
     0x00B0, /* degree */
     0x00B2, /* superscript two */
     0x00B7, /* middle dot */
+    0x00B1, /* plus-minus */
     0x2013, /* en dash */
     0x2212, /* minus */
     0x2191, /* up arrow */

@@ -157,6 +157,32 @@ class MonteCarlo(unittest.TestCase):
                 lo, hi = float(got["max_deflection_mm_min"]), float(got["max_deflection_mm_max"])
                 self.assertTrue(min(ws) * 0.99 <= lo <= hi <= max(ws) * 1.01, (lo, hi, ws))
 
+    def test_png_draws_the_mean_with_its_band(self):
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..",
+                                        "render"))
+        try:
+            from render_test import decode  # the PNG decoder
+        except ImportError:
+            self.skipTest("no PNG decoder")
+        with tempfile.TemporaryDirectory() as d:
+            png = os.path.join(d, "mc.png")
+            rc, out, err = rw("sweep", *RANDOM[:-6], "--speeds", "60:100:40", "--distance",
+                              "5", "--random-stiffness", RANDOM[-1], "--realisations", "4",
+                              "--png", png)
+            if rc == 1 and "renderer" in err:
+                self.skipTest("built without the renderer")
+            self.assertEqual(rc, 0, err)
+            with open(png, "rb") as f:
+                w, h, rows, ch = decode(f.read())
+        self.assertEqual((w, h), (1600, 1000))
+        px = {bytes(rows[y][x * ch:x * ch + 3]) for y in range(0, h, 2) for x in range(0, w, 2)}
+        # the line in the first palette colour, and its band: that colour at
+        # alpha 56 over white
+        a = 56 / 255
+        shade = bytes(round(255 * (1 - a) + c * a) for c in (31, 96, 180))
+        self.assertIn(bytes((31, 96, 180)), px)
+        self.assertIn(shade, px)
+
     def test_what_cannot_be_a_monte_carlo_sweep_is_refused(self):
         base = ["--vehicle", "A", "--speeds", "60"]
         rnd = ["--random-stiffness", "50:150:3:1"]
@@ -172,8 +198,6 @@ class MonteCarlo(unittest.TestCase):
               "--shard", "0/2"], "--shard"),
             ([*base, "--method", "fe", *rnd, "--realisations", "4", "--seasons", "summer"],
              "--seasons"),
-            ([*base, "--method", "fe", *rnd, "--realisations", "4", "--png", "p.png"],
-             "--png"),
         ]
         for args, why in cases:
             rc, out, err = rw("sweep", *args)

@@ -74,8 +74,8 @@ static fixture *make(void)
 		f->y[i] = 50.0 + 20.0 * sin(i / 3.0);
 		f->z[i] = 2.0 * i - 10.0;
 	}
-	f->s[0] = (render_series){"sine", POINTS, f->x, f->y, 0, false, -1};
-	f->s[1] = (render_series){"line", POINTS, f->x, f->z, 0, false, 1};
+	f->s[0] = (render_series){"sine", POINTS, f->x, f->y, 0, false, -1, NULL, NULL};
+	f->s[1] = (render_series){"line", POINTS, f->x, f->z, 0, false, 1, NULL, NULL};
 	f->panel[0] = (render_panel){"x, m", "y, kN", &f->s[0], 1, true};
 	f->panel[1] = (render_panel){"x, m", "z, mm", &f->s[1], 1, false};
 	f->def =
@@ -164,6 +164,45 @@ static void points_that_are_not_finite_are_left_out(void **state)
 	destroy(f);
 }
 
+/* A band (mean +/- std) is shaded in the line's colour, translucent, from
+ * its lower to its upper value and nowhere beyond; the axis spans it. */
+static void a_band_is_shaded_between_its_bounds(void **state)
+{
+	(void)state;
+	fixture *f = make();
+	double lo[POINTS], hi[POINTS];
+	for (int i = 0; i < POINTS; i++) {
+		lo[i] = f->y[i] - 8.0;
+		hi[i] = f->y[i] + 8.0;
+	}
+	f->s[0].band_lo = lo;
+	f->s[0].band_hi = hi;
+	f->def.count = 1;
+	render_plot_box box;
+	char err[RENDER_ERROR_CAP] = "";
+	assert_int_equal(render_plot_draw(&f->img, &f->def, &box, err, sizeof err), RENDER_OK);
+	assert_true(box.ymin <= 30.0 - 8.0 && box.ymax >= 70.0 + 8.0);
+	/* the shade: the palette's first colour at alpha 56 over white */
+	const double a = 56.0 / 255.0;
+	uint8_t shade[3];
+	for (int k = 0; k < 3; k++)
+		shade[k] = (uint8_t)lround(255.0 * (1.0 - a) + BLUE[k] * a);
+	int inside = 0, outside = 0;
+	for (int i = 2; i < POINTS - 2; i++) {
+		double x = box_px(&box, f->x[i] + 0.5);
+		double y = 0.5 * (f->y[i] + f->y[i + 1]);
+		/* halfway between the line and the band's edge, both sides */
+		inside += colour_near(&f->img, x, box_py(&box, y + 4.0), 0.0, shade);
+		inside += colour_near(&f->img, x, box_py(&box, y - 4.0), 0.0, shade);
+		/* well beyond the edge */
+		outside += colour_near(&f->img, x, box_py(&box, y + 12.0), 0.0, shade);
+		outside += colour_near(&f->img, x, box_py(&box, y - 12.0), 0.0, shade);
+	}
+	assert_true(inside >= 2 * (POINTS - 4) - 4); /* a grid line may cross a few */
+	assert_int_equal(outside, 0);
+	destroy(f);
+}
+
 /* What cannot be drawn is refused with RENDER_ERR_RANGE and a reason: no
  * panel, more than the maximum, a panel with more lines than the legend
  * (the first panel's) names, a size out of range, an image of another size. */
@@ -201,6 +240,7 @@ int main(void)
 	    cmocka_unit_test(lines_lie_where_their_data_maps),
 	    cmocka_unit_test(panels_lie_apart_and_span_their_data),
 	    cmocka_unit_test(points_that_are_not_finite_are_left_out),
+	    cmocka_unit_test(a_band_is_shaded_between_its_bounds),
 	    cmocka_unit_test(a_figure_that_cannot_be_drawn_is_refused),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
