@@ -7,6 +7,7 @@
 #include "app_config.h"
 #include "cli/diag.h"
 #include "commands/commands.h"
+#include "commands/sweep.h"
 #include "railwave/railwave.h"
 #include "tui/tui.h"
 
@@ -100,6 +101,9 @@ int main(int argc, char **argv)
 	/* a file-size limit (or a full disk) must fail the write with EFBIG, to
 	 * be reported and the partial file removed, not kill the process */
 	signal(SIGXFSZ, SIG_IGN);
+#ifdef RAILWAVE_MPI
+	sweep_parallel_runner = &sweep_mpi_runner;
+#endif
 	diag d;
 	diag_init(&d);
 	int rc = dispatch(argc, argv, &d);

@@ -103,9 +103,16 @@ if have_tui
   )
 endif
 
-railwave_exe = executable('railwave', 'main.c', tui_src,
+# -Dmpi=enabled: sweeps over MPI ranks (commands/sweep_mpi.c), in the
+# program only (the Python module and the library never link MPI).
+mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
+have_mpi = mpi_dep.found()
+mpi_src = have_mpi ? files('commands/sweep_mpi.c') : []
+
+railwave_exe = executable('railwave', 'main.c', tui_src, mpi_src,
   include_directories : app_inc,
-  dependencies : [app_cmd_dep, ncursesw_dep],
+  c_args : have_mpi ? ['-DRAILWAVE_MPI=1'] : [],
+  dependencies : [app_cmd_dep, ncursesw_dep, mpi_dep],
   install : true)
 
 subdir('python')

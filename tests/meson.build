@@ -46,6 +46,13 @@ if python.found()
   test('sweep shards, merge and resume', python,
     args : [files('app/shard_test.py'), railwave_exe],
     timeout : 300)
+  if have_mpi
+    # mpirun from Debian's openmpi-bin; the test skips itself without it
+    test('MPI sweeps', python,
+      args : [files('app/mpi_test.py'), railwave_exe],
+      suite : 'mpi',
+      timeout : 600)
+  endif
   test('Monte Carlo sweeps', python,
     args : [files('app/montecarlo_test.py'), railwave_exe],
     timeout : 600)
@@ -89,6 +96,9 @@ if python.found()
   benchmark('sweep fe', python,
     args : [files('app/bench_sweep.py'), railwave_exe],
     timeout : 600)
+  benchmark('Monte Carlo sweeps', python,
+    args : [files('app/bench_montecarlo.py'), railwave_exe],
+    timeout : 1800)
 endif
 
 # The terminal explorer, driven in tmux (skips when tmux is missing).

@@ -64,6 +64,8 @@ void diag_print(const diag *d, FILE *f)
 {
 	if (d->note[0])
 		fprintf(f, "%s\n", d->note);
-	if (d->code != EXIT_OK)
+	/* a failure with no message: said elsewhere (an MPI rank whose job
+	 * rank 0 speaks for) */
+	if (d->code != EXIT_OK && d->msg[0])
 		fprintf(f, "railwave: %s\n", d->msg);
 }

@@ -1,4 +1,5 @@
 /* railwave sweep: a grid of vehicles x foundations x speeds, on all cores. */
+#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "cli/diag.h"
 #include "commands/commands.h"
 #include "commands/common.h"
@@ -16,6 +17,7 @@
 
 #include <errno.h>
 #include <getopt.h>
+#include <sched.h>
 #include <inttypes.h>
 #include <math.h>
 #include <pthread.h>
@@ -59,6 +61,7 @@ enum {
 	OPT_REALISATIONS,
 	OPT_STATS,
 	OPT_RANDOM,
+	OPT_THREADS,
 };
 
 static const struct option sweep_options[] = {
@@ -77,11 +80,13 @@ static const struct option sweep_options[] = {
     {"realisations", required_argument, NULL, OPT_REALISATIONS},
     {"stats", required_argument, NULL, OPT_STATS},
     {"random-stiffness", required_argument, NULL, OPT_RANDOM},
+    {"threads", required_argument, NULL, OPT_THREADS},
     {NULL, 0, NULL, 0},
 };
 
 static const num_spec NUM_SWEEP_DISTANCE = {"m", 0.0, 1e5, true};
 static const num_spec NUM_REALISATIONS = {"realisations", 1.0, 100000.0, false};
+static const num_spec NUM_THREADS = {"threads", 1.0, 256.0, false};
 
 void sweep_help(FILE *f)
 {
@@ -116,7 +121,10 @@ void sweep_help(FILE *f)
 	      "                         with a line '# railwave sweep shard I/N of ...' that\n"
 	      "                         railwave merge checks\n"
 	      "  --progress             units done, rate and time left on standard error\n"
-	      "                         (shown anyway when it is a terminal)\n",
+	      "                         (shown anyway when it is a terminal)\n"
+	      "  --threads N            worker threads (1 to 256); default: one per core this\n"
+	      "                         process may use (its affinity: taskset, a cpuset);\n"
+	      "                         under mpirun one per rank\n",
 	      f);
 	fputs("  --realisations N       Monte Carlo: N time-domain runs per case (1 to\n"
 	      "                         100000), each over its own realisation of what is\n"
@@ -218,6 +226,16 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 		return arg[0] ? EXIT_OK : diag_usage(d, "--stats '': empty file name");
 	case OPT_RANDOM:
 		return variation_option(&o->var, OPT_VAR_RANDOM, arg, d);
+	case OPT_THREADS: {
+		/* how the work is spread, not what it computes: not fingerprinted */
+		sweep_skip(o, arg, argv);
+		double n;
+		int rc = opt_number("--threads", arg, &NUM_THREADS, &n, d);
+		if (!rc && n != floor(n))
+			rc = diag_usage(d, "--threads %s: expected a whole number, 1 to 256", arg);
+		o->threads = (int)n;
+		return rc;
+	}
 	case OPT_REALISATIONS: {
 		double n;
 		int rc = opt_number("--realisations", arg, &NUM_REALISATIONS, &n, d);
@@ -491,6 +509,7 @@ static int sweep_build(const sweep_opts *o, const scenario *base, sweep_grid *g,
 		return diag_usage(d, "sweep: %ld cases x %ld realisations, more than %ld runs",
 		                  g->case_count, g->realisations, SWEEP_MAX_CASES);
 	g->unit_count = g->case_count * g->realisations;
+	g->threads = o->threads;
 	g->cases = calloc((size_t)g->unit_count, sizeof *g->cases);
 	if (!g->cases)
 		return diag_fail(d, "out of memory for %ld cases", g->unit_count);
@@ -743,39 +762,71 @@ static char *sweep_format_row(const sweep_grid *g, long u)
 	return tb.data;
 }
 
-static void *sweep_worker(void *arg)
+bool sweep_stopping(void) { return sweep_stop != 0; }
+
+long sweep_claim(sweep_grid *g)
 {
-	sweep_grid *g = arg;
 	for (;;) {
 		long u = atomic_fetch_add(&g->next, 1);
 		if (u >= g->unit_count || sweep_stop)
-			return NULL;
-		if (u % g->shards != g->shard || g->row[u])
-			continue; /* another shard's, or done before an interruption */
-		sweep_case *c = &g->cases[u];
-		c->status = sweep_solve_case(g, c);
-		if (sweep_stop)
-			return NULL; /* abandoned part-way */
-		if (c->status == RW_OK && !report_metrics_finite(&c->metrics))
-			c->status = RW_ERR_NONFINITE;
-		if (c->status != RW_OK)
-			continue; /* reported in row order once all have run */
-		c->status = (g->row[u] = sweep_format_row(g, u)) ? RW_OK : RW_ERR_NOMEM;
-		if (g->row[u] && g->journal)
-			journal_add(g->journal, u, g->row[u]);
-		if (g->progress) {
-			pthread_mutex_lock(&g->progress->lock);
-			g->progress->done++;
-			sweep_progress_show(g->progress, false);
-			pthread_mutex_unlock(&g->progress->lock);
-		}
+			return -1;
+		if (u % g->shards == g->shard && !g->row[u])
+			return u; /* this shard's, and not done before an interruption */
 	}
+}
+
+void sweep_compute_unit(sweep_grid *g, long u)
+{
+	sweep_case *c = &g->cases[u];
+	c->status = sweep_solve_case(g, c);
+	if (sweep_stop)
+		return; /* abandoned part-way */
+	if (c->status == RW_OK && !report_metrics_finite(&c->metrics))
+		c->status = RW_ERR_NONFINITE;
+	if (c->status == RW_OK) /* a failure is reported in row order once all have run */
+		c->status = (g->row[u] = sweep_format_row(g, u)) ? RW_OK : RW_ERR_NOMEM;
+}
+
+void sweep_record(sweep_grid *g, long u)
+{
+	if (g->journal)
+		journal_add(g->journal, u, g->row[u]);
+	if (g->progress) {
+		pthread_mutex_lock(&g->progress->lock);
+		g->progress->done++;
+		sweep_progress_show(g->progress, false);
+		pthread_mutex_unlock(&g->progress->lock);
+	}
+}
+
+void *sweep_worker(void *arg)
+{
+	sweep_grid *g = arg;
+	long u;
+	while ((u = sweep_claim(g)) >= 0) {
+		sweep_compute_unit(g, u);
+		if (sweep_stop)
+			return NULL;
+		if (g->row[u])
+			sweep_record(g, u);
+	}
+	return NULL;
+}
+
+/* The cores this process may run on: its affinity (taskset, a batch
+ * system's cpuset), not the machine's count. */
+static long sweep_cores(void)
+{
+	cpu_set_t set;
+	if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
+		return CPU_COUNT(&set);
+	long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+	return cpus < 1 ? 1 : cpus;
 }
 
 static void sweep_run(sweep_grid *g)
 {
-	long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-	long n = cpus < 1 ? 1 : cpus;
+	long n = g->threads > 0 ? g->threads : sweep_cores();
 	if (n > g->unit_count)
 		n = g->unit_count;
 	if (n > 256)
@@ -804,7 +855,7 @@ static int sweep_check(const sweep_grid *g, const irregularity_opts *o, const ir
 	int rc = sweep_check_cases(g, d);
 	for (long k = g->shard; !rc && o->profile && k < g->unit_count; k += g->shards) {
 		const sweep_case *c = &g->cases[k];
-		if (g->restored[k])
+		if (g->restored[k] == 1)
 			continue; /* checked by the run that computed it */
 		double from = -rw_loads_length(&g->vehicles[c->vehicle].loads);
 		rc = irregularity_check_range(o, irr, from, c->x_end, d);
@@ -1338,9 +1389,15 @@ int sweep_prepare(const sweep_opts *o, sweep_result *res, diag *d)
 	return rc;
 }
 
+const sweep_parallel *sweep_parallel_runner;
+
 int sweep_solve(sweep_result *res, diag *d)
 {
-	sweep_run(res->grid);
+	sweep_grid *g = res->grid;
+	if (g->ranks > 1)
+		sweep_parallel_runner->run(g, 0, g->ranks);
+	else
+		sweep_run(g);
 	return sweep_check(res->grid, &res->irr_opts, &res->irr, d);
 }
 
@@ -1412,21 +1469,48 @@ static int sweep_start_journal(const sweep_opts *o, sweep_grid *g, journal *j, d
 	return rc;
 }
 
-int cmd_sweep(int argc, char **argv, diag *d)
+static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 {
 	sweep_opts o;
-	bool help = false;
-	int rc = sweep_parse(argc, argv, &o, &help, d);
-	if (rc)
-		return rc;
-	if (help) {
-		sweep_help(stdout);
-		return EXIT_OK;
-	}
-	/* bad input first, then a missing renderer, then the grid runs */
 	sweep_result res;
 	journal j;
-	rc = sweep_prepare(&o, &res, d);
+	bool help = false;
+	memset(&res, 0, sizeof res);
+	/* bad input first, then a missing renderer, then the grid runs */
+	int rc = sweep_parse(argc, argv, &o, &help, d);
+	if (!rc && help && rank == 0)
+		sweep_help(stdout);
+	else if (!rc && !help)
+		rc = sweep_prepare(&o, &res, d);
+	if (ranks > 1) {
+		/* every rank must run this very sweep (an MPMD launch, or another
+		 * railwave on some node, would mix sweeps), and none may be left
+		 * waiting for one that could not start */
+		char fp[17] = "help", why[DIAG_CAP] = "";
+		if (!rc && !help)
+			sweep_fingerprint(&o, fp);
+		int root_rc = 0;
+		int job = sweep_parallel_runner->agree(fp, rc, rank, why, sizeof why, &root_rc);
+		/* a worker's own failure, unless rank 0 failed too and says it */
+		if (rc && rank > 0 && !root_rc) {
+			fprintf(stderr, "railwave: rank %d: %s\n", rank, d->msg);
+			fflush(stderr);
+		}
+		if (job && !rc)
+			rc = diag_set(d, job, "%s", why);
+		if (res.grid)
+			res.grid->ranks = ranks;
+	}
+	if (rc || help || rank > 0) {
+		/* a worker computes the units rank 0 hands out, and says nothing:
+		 * rank 0 speaks for the job */
+		if (!rc && !help)
+			sweep_parallel_runner->run(res.grid, rank, ranks);
+		sweep_result_free(&res);
+		if (rank > 0)
+			d->msg[0] = '\0';
+		return rc;
+	}
 	if (!rc && o.png && !renderer_open("--png", d))
 		rc = EXIT_RUNTIME;
 	if (!rc)
@@ -1485,5 +1569,19 @@ int cmd_sweep(int argc, char **argv, diag *d)
 		(void)journal_close(g->journal, rc == EXIT_OK);
 	}
 	sweep_result_free(&res);
+	return rc;
+}
+
+/* Under MPI (a program built with -Dmpi=enabled, launched by mpirun) every
+ * rank runs the same sweep: rank 0 hands out the units and writes, the
+ * others compute (commands/sweep_mpi.c). */
+int cmd_sweep(int argc, char **argv, diag *d)
+{
+	const sweep_parallel *par = sweep_parallel_runner;
+	int rank = 0, ranks = 1;
+	if (!par || !par->begin(&rank, &ranks))
+		return sweep_main(argc, argv, 0, 1, d);
+	int rc = sweep_main(argc, argv, rank, ranks, d);
+	par->end();
 	return rc;
 }

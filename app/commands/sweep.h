@@ -31,6 +31,7 @@ typedef struct sweep_opts {
 	const char *out; /* --out FILE: the CSV to a file (with a journal to resume from) */
 	bool resume;     /* --resume: continue the journal of an interrupted --out */
 	bool progress;   /* --progress: report on standard error even when not a terminal */
+	int threads;     /* --threads N; 0: one per core */
 	bool has_realisations;
 	long realisations;    /* --realisations N */
 	uint64_t master_seed; /* --seed: realisation r's seed comes from it and r */
@@ -86,9 +87,13 @@ typedef struct sweep_grid {
 	long unit_count;
 	long shard, shards;
 	char **row;
-	unsigned char *restored; /* row[u] came from the journal: cases[u] holds no numbers */
+	/* row[u] came from the journal (1) or another rank (2): cases[u] holds
+	 * no numbers but the row's */
+	unsigned char *restored;
 	struct journal *journal; /* NULL: none (standard output, a device, a shard's stdout) */
 	struct sweep_progress *progress;
+	int ranks;   /* processes the units are spread over (MPI); 1: this one */
+	int threads; /* --threads; 0: one per core the process may use */
 	atomic_long next;
 } sweep_grid;
 
@@ -119,6 +124,38 @@ void sweep_result_free(sweep_result *res);
 void sweep_csv(textbuf *tb, const sweep_grid *g);
 /* Unit u's row with its line break, from its case's numbers. */
 void sweep_csv_row(textbuf *tb, const sweep_grid *g, long u);
+/* The steps of the workers, for a runner that spreads the units over
+ * processes (commands/sweep_mpi.c): the next unit this process should
+ * compute (-1: none left, or stopping), computing it (its status and row
+ * set), and recording a finished one (journal, progress; not
+ * thread-safe against itself for progress beyond its lock). */
+long sweep_claim(sweep_grid *g);
+void sweep_compute_unit(sweep_grid *g, long u);
+void sweep_record(sweep_grid *g, long u);
+/* A thread of the threaded sweep: claims, computes and records until no
+ * unit is left. */
+void *sweep_worker(void *arg);
+/* True once SIGINT, SIGTERM or SIGHUP asked the sweep to stop. */
+bool sweep_stopping(void);
+
+/* A runner of the units over processes (MPI), when the program has one:
+ * begin (false when not launched as several processes), the units spread
+ * over the ranks (rank 0 keeps the grid), end. */
+typedef struct sweep_parallel {
+	bool (*begin)(int *rank, int *size);
+	void (*run)(sweep_grid *g, int rank, int size);
+	/* After every rank prepared its sweep (status rc): the job's status,
+	 * the same on every rank, and rank 0's own (*root_rc). Rank 0 decides:
+	 * its own failure; else a worker's (which says why itself; why names
+	 * it); else a rank whose fingerprint is not rank 0's (another sweep). */
+	int (*agree)(const char *fingerprint, int rc, int rank, char *why, size_t cap,
+	             int *root_rc);
+	void (*end)(void);
+} sweep_parallel;
+extern const sweep_parallel *sweep_parallel_runner; /* NULL: threads only */
+/* commands/sweep_mpi.c, in a program built with -Dmpi=enabled */
+extern const sweep_parallel sweep_mpi_runner;
+
 /* The seed of realisation r of a Monte Carlo sweep of seed `seed`. */
 uint64_t sweep_realisation_seed(uint64_t seed, long r);
 /* The sweep's fingerprint: 16 hex digits of a hash of railwave's version
