@@ -187,6 +187,18 @@ class Shards(unittest.TestCase):
         self.assertEqual(rc, 0, err)
         self.assertEqual(self.read("i.csv"), self.slow_whole)
 
+    def test_threads_change_nothing_but_the_speed(self):
+        for n in ("1", "2", "7"):
+            rc, out, err = rw("sweep", *QUICK, "--threads", n)
+            self.assertEqual((rc, err), (0, ""), n)
+            self.assertEqual(out, self.whole, n)
+        for bad in ("0", "257", "1.5", "x"):
+            self.refused(*rw("sweep", *QUICK, "--threads", bad)[0::2])
+        # and a journal does not care how many worked on it
+        files = self.shards(2)
+        rc, out, err = rw("sweep", *QUICK, "--shard", "0/2", "--threads", "1")
+        self.assertEqual(out, self.read("s0.csv"))
+
     def test_progress_only_when_asked_off_a_terminal(self):
         rc, _, err = rw("sweep", *QUICK)
         self.assertEqual((rc, err), (0, ""))
