@@ -411,6 +411,50 @@ static void flats_are_checked_and_resolved(void **state)
 	rw_fe_destroy(fe);
 }
 
+/* What the solver exposes of its irregularities reproduces, under every
+ * wheel, the r(x) and eta(s) it applied in its last step (the renderer draws
+ * them along the whole span from the same object), and the distance rolled
+ * is the distance travelled since the wheels started, again from zero when
+ * the coupling restarts. */
+static void exposed_irregularities_are_those_under_the_wheels(void **state)
+{
+	(void)state;
+	rw_track t = uniform_track(24e6, 0.0);
+	rw_vehicle_def d = vehicle_d();
+	rw_coupling_def c = rw_coupling_default_def();
+	rw_fe *fe = coupled(&t, &d, &c, 80.0, 0.0, 0.0);
+	assert_null(rw_fe_irregularity(fe));
+	rw_fe_destroy(fe);
+	c.irregularity.track_class = 4;
+	c.irregularity.seed = 7;
+	c.irregularity.flat_wheel = 2;
+	c.irregularity.flat_length = 0.05;
+	c.irregularity.harmonic_count = 1;
+	c.irregularity.harmonics[0] = (rw_harmonic){3, 1e-4, 0.4};
+	fe = coupled(&t, &d, &c, 80.0, 0.0, 0.0);
+	rw_irregularity *irr = rw_fe_irregularity(fe);
+	assert_non_null(irr);
+	double x0 = rw_fe_position(fe);
+	assert_int_equal(rw_fe_step(fe, 3000), RW_OK);
+	double x = rw_fe_position(fe);
+	assert_close(rw_fe_rolled(fe), x - x0, 1e-12 * fmax(1.0, x));
+	const rw_loads *l = rw_fe_loads(fe);
+	for (int j = 0; j < l->wheel_count; j++) {
+		rw_wheel_state ws;
+		rw_fe_wheel_state(fe, j, &ws);
+		assert_close(rw_irregularity_rail(irr, x + l->wheels[j].offset),
+		             ws.rail_irregularity, 1e-15);
+		assert_close(rw_irregularity_wheel(irr, j, rw_fe_rolled(fe), d.wheel_radius),
+		             ws.wheel_irregularity, 1e-15);
+	}
+	assert_int_equal(rw_fe_set_coupling(fe, &d, &c), RW_OK);
+	assert_close(rw_fe_rolled(fe), 0.0, 0.0);
+	assert_int_equal(rw_fe_set_coupling(fe, NULL, NULL), RW_OK);
+	assert_null(rw_fe_irregularity(fe));
+	assert_close(rw_fe_rolled(fe), 0.0, 0.0);
+	rw_fe_destroy(fe);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -423,6 +467,7 @@ int main(void)
 	    cmocka_unit_test(a_refused_step_changes_nothing),
 	    cmocka_unit_test(wheels_in_one_element_see_each_other),
 	    cmocka_unit_test(flats_are_checked_and_resolved),
+	    cmocka_unit_test(exposed_irregularities_are_those_under_the_wheels),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -145,6 +145,15 @@ RW_API void rw_fe_wheel_state(const rw_fe *fe, int wheel, rw_wheel_state *out);
  * their rates; returns how many (0 under constant loads), writing at most
  * cap of each (either may be NULL). */
 RW_API int rw_fe_vehicle_state(const rw_fe *fe, double *z, double *zdot, int cap);
+/* The irregularities of a coupled solver, for drawing them where the
+ * wheels are not: the solver's own object (NULL under constant loads or
+ * with none), to be read with rw_irregularity_rail and _wheel. Reading it
+ * changes only its cache of the random profile, whose values depend on x
+ * alone: not while another thread steps the solver. */
+RW_API rw_irregularity *rw_fe_irregularity(const rw_fe *fe);
+/* The distance the wheels have rolled since they started (m): the s of
+ * their irregularities eta(s); 0 under constant loads. */
+RW_API double rw_fe_rolled(const rw_fe *fe);
 
 /* The current field without copying: nodes at x0 + i h, i < nodes,
  * dof[2i] = w (m), dof[2i + 1] = w' (1). Valid until the next step. */

@@ -959,3 +959,8 @@ int rw_coupled_state(const struct rw_coupled *cp, double *z, double *zd, int cap
 }
 
 void rw_coupled_set_roll(struct rw_coupled *cp, double x) { cp->roll0 = x; }
+
+rw_irregularity *rw_coupled_irregularity(const struct rw_coupled *cp) { return cp->irr; }
+
+/* The s the wheel irregularities are evaluated at (see irregularities). */
+double rw_coupled_rolled(const struct rw_coupled *cp, double x) { return x - cp->roll0; }

@@ -501,6 +501,13 @@ int rw_fe_vehicle_state(const rw_fe *fe, double *z, double *zdot, int cap)
 	return fe->cp ? rw_coupled_state(fe->cp, z, zdot, cap) : 0;
 }
 
+rw_irregularity *rw_fe_irregularity(const rw_fe *fe)
+{
+	return fe->cp ? rw_coupled_irregularity(fe->cp) : NULL;
+}
+
+double rw_fe_rolled(const rw_fe *fe) { return fe->cp ? rw_coupled_rolled(fe->cp, fe->x) : 0.0; }
+
 void rw_fe_destroy(rw_fe *fe)
 {
 	if (!fe)

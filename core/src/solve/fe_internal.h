@@ -107,5 +107,7 @@ rw_status rw_coupled_step(rw_fe *fe, int steps);
 const rw_vehicle *rw_coupled_vehicle(const struct rw_coupled *cp);
 void rw_coupled_wheel_state(const struct rw_coupled *cp, int wheel, rw_wheel_state *out);
 int rw_coupled_state(const struct rw_coupled *cp, double *z, double *zd, int cap);
+rw_irregularity *rw_coupled_irregularity(const struct rw_coupled *cp);
+double rw_coupled_rolled(const struct rw_coupled *cp, double x);
 
 #endif
