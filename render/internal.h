@@ -30,6 +30,10 @@
 /* Font size indices (text_font sizes). */
 enum { FONT_TITLE, FONT_LABEL, FONT_SMALL, FONT_TICK, FONT_SIZES };
 
+/* Frames of contact force history kept: 3.4 s at 30 fps in slow motion x20,
+ * more than the inset's last second shows at any rate offered. */
+#define FORCE_HISTORY 2048
+
 /* The frame's scales, fixed at the first frame so an animation keeps them. */
 typedef struct frame_scales {
 	bool set;
@@ -51,6 +55,14 @@ struct render_renderer {
 	double xi[RENDER_SAMPLES];
 	double wmm[RENDER_SAMPLES];
 	double wref_mm[RENDER_SAMPLES];
+	/* the coupled vehicle's contact forces of the frames drawn so far (a
+	 * ring of FORCE_HISTORY frames), for the inset's F(t) */
+	int hist_count, hist_next;
+	double hist_t[FORCE_HISTORY];
+	float hist_f[FORCE_HISTORY][RW_MAX_WHEELS]; /* N */
+	double hist_max;                            /* N, the largest force drawn so far */
+	double hx[FORCE_HISTORY], hy[FORCE_HISTORY];
+	double hscratch[2 * FORCE_HISTORY + 64];
 };
 
 /* ---- frame/overlay.c */

@@ -40,6 +40,8 @@ enum {
 	OPT_FORCE,
 	OPT_SUPERSAMPLE,
 	OPT_FONT,
+	OPT_SLOW_MOTION,
+	OPT_VEHICLE_EXAGGERATION,
 };
 
 static const struct option render_own_options[] = {
@@ -55,6 +57,8 @@ static const struct option render_own_options[] = {
     {"force", no_argument, NULL, OPT_FORCE},
     {"supersample", required_argument, NULL, OPT_SUPERSAMPLE},
     {"font", required_argument, NULL, OPT_FONT},
+    {"slow-motion", required_argument, NULL, OPT_SLOW_MOTION},
+    {"vehicle-exaggeration", required_argument, NULL, OPT_VEHICLE_EXAGGERATION},
     {NULL, 0, NULL, 0},
 };
 
@@ -63,6 +67,8 @@ static const num_spec NUM_RFRAMES = {"frames", 1.0, RENDER_MAX_FRAMES, false};
 static const num_spec NUM_FPS = {"frames per second", 1.0, 240.0, false};
 static const num_spec NUM_EXAGGERATION = {"times", 0.0, 1e7, true};
 static const num_spec NUM_SUPERSAMPLE = {"(1 or 2)", 1.0, 2.0, false};
+/* Slower than real time only: an impact lasts milliseconds, a frame 33. */
+static const num_spec NUM_SLOW_MOTION = {"times slower than real time", 1.0, 1e4, false};
 
 typedef struct render_opts {
 	phys_opts phys;
@@ -77,6 +83,9 @@ typedef struct render_opts {
 	double exaggeration; /* 0: automatic */
 	double supersample;
 	render_camera camera;
+	model_opts model;
+	double slow_motion;          /* >= 1 */
+	double vehicle_exaggeration; /* 0: automatic */
 } render_opts;
 
 static void render_help(FILE *f)
@@ -94,9 +103,11 @@ static void render_help(FILE *f)
 	      "                         not empty, unless --force)\n"
 	      "  --apng FILE            also (or only) one animated PNG of all the frames\n"
 	      "  --force                write into a non-empty DIR (old frame_*.png removed)\n"
-	      "  --duration S           simulated seconds; default 2 (frames: S * FPS + 1)\n"
+	      "  --duration S           simulated seconds; default 2 (frames: S * FPS * F + 1\n"
+	      "                         with --slow-motion F)\n"
 	      "  --frames N             number of frames instead of --duration\n"
-	      "  --fps F                frames per simulated second; default 30\n"
+	      "  --fps FPS              frames per second of the animation; default 30 (per\n"
+	      "                         simulated second without --slow-motion)\n"
 	      "  --size WxH             frame size in pixels; default 1920x1080\n"
 	      "  --exaggeration X       vertical scale of the deflection; default automatic\n"
 	      "                         (the first peak spans 5 % of the frame height)\n"
@@ -109,8 +120,24 @@ static void render_help(FILE *f)
 	      "  --start X              leading wheel position at t = 0, m; default 0\n"
 	      "  --modulus-profile, --joints, --random-stiffness  a track whose support\n"
 	      "                         varies, as for railwave run (see railwave run --help)\n"
-	      "  -h, --help             this help\n\n",
+	      "  --slow-motion F        F times slower than real time: a frame every\n"
+	      "                         1/(FPS F) s of simulated time (F >= 1; default 1), so\n"
+	      "                         an impact can be watched; the frames say so\n"
+	      "  --vehicle-exaggeration X  with --model vehicle: the vertical scale of the\n"
+	      "                         irregularities and of the contacts' and springs'\n"
+	      "                         compression; default automatic (the first frame's\n"
+	      "                         rail irregularity spans 2 % of the frame height, a\n"
+	      "                         wheel's 12 cm; none: the rail's exaggeration)\n"
+	      "  -h, --help             this help\n\n"
+	      "With --model vehicle the frames show the coupled vehicle: bodies and bogies\n"
+	      "on springs drawn compressed, wheels rolling with their irregularities, each\n"
+	      "wheel's contact force as an arrow (its length at the static load marked,\n"
+	      "blue below it, red at twice it), a burst where a wheel leaves the rail, the\n"
+	      "rail irregularity on the rail top, and an inset of the contact forces over\n"
+	      "the last second; frames.json gains the forces and the body motions.\n\n",
 	      f);
+	model_help(f);
+	fputc('\n', f);
 	phys_help(f);
 }
 
@@ -144,6 +171,8 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 	(void)argv;
 	if (variation_is_option(c))
 		return variation_option(&o->var, c, arg, d);
+	if (model_is_option(c))
+		return model_option(&o->model, c, arg, d);
 	switch (c) {
 	case OPT_START:
 		return opt_number("--start", arg, &NUM_POSITION, &o->start, d);
@@ -188,6 +217,11 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 	case OPT_FORCE:
 		o->force = true;
 		return EXIT_OK;
+	case OPT_SLOW_MOTION:
+		return opt_number("--slow-motion", arg, &NUM_SLOW_MOTION, &o->slow_motion, d);
+	case OPT_VEHICLE_EXAGGERATION:
+		return opt_number("--vehicle-exaggeration", arg, &NUM_EXAGGERATION,
+		                  &o->vehicle_exaggeration, d);
 	case OPT_SUPERSAMPLE: {
 		int rc = opt_number("--supersample", arg, &NUM_SUPERSAMPLE, &o->supersample, d);
 		if (!rc && o->supersample != floor(o->supersample))
@@ -317,17 +351,59 @@ static void progress_show(progress *p, int done)
 	}
 }
 
-/* What the sidecar keeps of each frame. */
+/* What the sidecar keeps of each frame; a coupled vehicle's forces and
+ * motions in a block of their own (vehicle_values a frame). */
 typedef struct frame_row {
 	double t, x, speed;
 	rw_metrics m;
 	render_frame_info info;
+	double *veh; /* forces (N), then body z, pitch, bogie z, pitch (m, rad) */
 } frame_row;
 
-static void render_sidecar(textbuf *tb, const render_opts *o, const scenario *s, int frames,
-                           const frame_row *rows, const char *gl_info)
+/* How many numbers a frame keeps of the coupled vehicle the first
+ * snapshot shows (0 under constant loads). */
+static int vehicle_values(const render_vehicle *v)
 {
-	textbuf_printf(tb, "{\n  \"model\": \"%s\",\n  \"renderer\": ", REPORT_MODEL);
+	return v->coupled ? v->wheels + 2 * v->sections + 2 * v->sections * v->bogies : 0;
+}
+
+static void vehicle_row(const render_vehicle *v, double *out)
+{
+	int n = 0, nb = v->sections * v->bogies;
+	for (int j = 0; j < v->wheels; j++)
+		out[n++] = v->wheel[j].force;
+	for (int i = 0; i < v->sections; i++)
+		out[n++] = v->body_z[i];
+	for (int i = 0; i < v->sections; i++)
+		out[n++] = v->body_pitch[i];
+	for (int i = 0; i < nb; i++)
+		out[n++] = v->bogie_z[i];
+	for (int i = 0; i < nb; i++)
+		out[n++] = v->bogie_pitch[i];
+}
+
+/* "key": [a, b, ...] of count values times scale. */
+static void json_list(textbuf *tb, const char *key, const double *v, int count, double scale)
+{
+	textbuf_printf(tb, ", \"%s\": [", key);
+	for (int i = 0; i < count; i++)
+		textbuf_printf(tb, "%s%.9g", i ? ", " : "", v[i] * scale);
+	textbuf_printf(tb, "]");
+}
+
+static void render_sidecar(textbuf *tb, const render_opts *o, const scenario *s, int frames,
+                           const frame_row *rows, const render_vehicle *veh, const char *gl_info)
+{
+	char model[REPORT_MODEL_TEXT_CAP];
+	textbuf_printf(tb, "{\n  \"model\": ");
+	textbuf_json_string(tb, report_model_text(s, model, sizeof model));
+	if (veh->coupled) {
+		char irr[256];
+		report_irregularity_text(s, irr, sizeof irr);
+		textbuf_printf(tb, ",\n  \"irregularities\": ");
+		textbuf_json_string(tb, irr);
+	}
+	textbuf_printf(tb, ",\n  \"renderer\": ");
 	textbuf_json_string(tb, gl_info);
 	textbuf_printf(
 	    tb,
@@ -339,10 +415,24 @@ static void render_sidecar(textbuf *tb, const render_opts *o, const scenario *s,
 	textbuf_json_string(tb, s->season);
 	textbuf_printf(tb,
 	               ",\n  \"exaggeration\": %.9g,\n  \"px_per_m\": %.9g,\n"
-	               "  \"rail_rest_y_px\": %.9g,\n  \"frame_list\": [\n",
+	               "  \"rail_rest_y_px\": %.9g,\n  \"slow_motion\": %.9g,\n"
+	               "  \"frame_interval_s\": %.9g,\n",
 	               frames ? rows[0].info.exaggeration : 0.0,
 	               frames ? rows[0].info.px_per_m : 0.0,
-	               frames ? rows[0].info.rail_rest_y : 0.0);
+	               frames ? rows[0].info.rail_rest_y : 0.0, o->slow_motion,
+	               1.0 / (o->fps * o->slow_motion));
+	int nv = vehicle_values(veh), nw = veh->wheels, ns = veh->sections;
+	int nb = veh->sections * veh->bogies;
+	if (nv > 0) {
+		double st[RW_MAX_WHEELS];
+		for (int j = 0; j < nw; j++)
+			st[j] = veh->wheel[j].static_load;
+		textbuf_printf(tb, "  \"vehicle_exaggeration\": %.9g",
+		               rows[0].info.vehicle_exaggeration);
+		json_list(tb, "static_load_kN", st, nw, 1e-3);
+		textbuf_printf(tb, ",\n");
+	}
+	textbuf_printf(tb, "  \"frame_list\": [\n");
 	for (int i = 0; i < frames; i++) {
 		const frame_row *r = &rows[i];
 		textbuf_printf(
@@ -352,12 +442,25 @@ static void render_sidecar(textbuf *tb, const render_opts *o, const scenario *s,
 		    "\"max_deflection_xi_m\": %.9g, \"lag_m\": %.9g, \"lag_wheel\": %d, "
 		    "\"max_uplift_mm\": %.9g, \"max_uplift_xi_m\": %.9g, "
 		    "\"deepest_px\": [%.4f, %.4f], \"lag_marker_x_px\": %.4f, "
-		    "\"uplift_marker_x_px\": %.4f, \"lead_x_px\": %.4f}%s\n",
+		    "\"uplift_marker_x_px\": %.4f, \"lead_x_px\": %.4f, \"body_px\": [",
 		    i, i, r->t, r->x, rw_ms_to_kmh(r->speed), rw_m_to_mm(r->m.max_deflection),
 		    r->m.max_deflection_xi, r->m.lag, r->m.lag_wheel, rw_m_to_mm(r->m.max_uplift),
 		    r->m.max_uplift_xi, r->info.deepest_px[0], r->info.deepest_px[1],
-		    r->info.lag_marker_x, r->info.uplift_marker_x, r->info.lead_x,
-		    i + 1 < frames ? "," : "");
+		    r->info.lag_marker_x, r->info.uplift_marker_x, r->info.lead_x);
+		for (int b = 0; b < r->info.bodies; b++)
+			textbuf_printf(tb, "%s[%.4f, %.4f]", b ? ", " : "", r->info.body_px[b][0],
+			               r->info.body_px[b][1]);
+		textbuf_printf(tb, "]");
+		if (nv > 0 && r->veh) {
+			const double *v = r->veh;
+			json_list(tb, "contact_force_kN", v, nw, 1e-3);
+			textbuf_printf(tb, ", \"wheels_off_rail\": %d", r->info.lifted);
+			json_list(tb, "body_z_mm", v + nw, ns, 1e3);
+			json_list(tb, "body_pitch_mrad", v + nw + ns, ns, 1e3);
+			json_list(tb, "bogie_z_mm", v + nw + 2 * ns, nb, 1e3);
+			json_list(tb, "bogie_pitch_mrad", v + nw + 2 * ns + nb, nb, 1e3);
+		}
+		textbuf_printf(tb, "}%s\n", i + 1 < frames ? "," : "");
 	}
 	textbuf_printf(tb, "  ]\n}\n");
 }
@@ -373,6 +476,9 @@ typedef struct render_job {
 	render_encoder *enc;
 	render_snapshot *snap;
 	frame_row *rows;
+	double *veh;              /* the rows' vehicle values, vehicle_values a frame */
+	int nv;                   /* vehicle_values of the first snapshot */
+	render_vehicle *vehicle0; /* the first frame's vehicle, for the sidecar */
 } render_job;
 
 /* The frame loop: step the solver to each frame's time, snapshot, draw
@@ -388,7 +494,7 @@ static int render_loop(render_job *j, const rw_beam *beam, progress *shown, diag
 			return diag_fail(
 			    d, "interrupted after %d frames; the frames written are whole",
 			    j->rm->encoder_done(j->enc));
-		long target = lround((double)i / j->o->fps / dt);
+		long target = lround((double)i / (j->o->fps * j->o->slow_motion) / dt);
 		if (target > done) {
 			rw_status st = scenario_fe_step(j->fe, target - done);
 			if (st != RW_OK)
@@ -402,6 +508,8 @@ static int render_loop(render_job *j, const rw_beam *beam, progress *shown, diag
 		if (!img)
 			break; /* the encoder failed: finish reports it */
 		frame_row *row = &j->rows[i];
+		if (i == 0 && j->vehicle0)
+			*j->vehicle0 = j->snap->vehicle;
 		render_status rs = j->rm->renderer_draw(j->r, j->snap, img, &row->info);
 		if (rs != RENDER_OK) {
 			j->rm->encoder_release(j->enc, img);
@@ -412,6 +520,10 @@ static int render_loop(render_job *j, const rw_beam *beam, progress *shown, diag
 		row->x = j->snap->position;
 		row->speed = j->snap->speed;
 		row->m = j->snap->metrics;
+		if (j->nv > 0 && vehicle_values(&j->snap->vehicle) == j->nv) {
+			row->veh = j->veh + (size_t)i * (size_t)j->nv;
+			vehicle_row(&j->snap->vehicle, row->veh);
+		}
 		progress_show(&p, j->rm->encoder_done(j->enc));
 	}
 	*shown = p;
@@ -426,6 +538,8 @@ static render_def render_make_def(const render_opts *o, const scenario *s, doubl
 	d.fps = o->fps;
 	d.camera = o->camera;
 	d.exaggeration = o->exaggeration;
+	d.vehicle_exaggeration = o->vehicle_exaggeration;
+	d.slow_motion = o->slow_motion;
 	d.supersample = (int)o->supersample;
 	d.font_path = o->font;
 	d.sections = s->vehicle.has_formula ? s->vehicle.formula.sections : 0;
@@ -435,24 +549,40 @@ static render_def render_make_def(const render_opts *o, const scenario *s, doubl
 	snprintf(d.vehicle_label, sizeof d.vehicle_label, "%s", s->vehicle.loads.name);
 	snprintf(d.season_label, sizeof d.season_label, "%s", s->season);
 	snprintf(d.track_label, sizeof d.track_label, "%s", s->track_name);
+	/* the model in the report's words; its first letter up, it opens the line */
+	char text[REPORT_MODEL_TEXT_CAP], irr[256] = "";
+	const char *model = report_model_text(s, text, sizeof text);
+	if (s->model == MODEL_VEHICLE)
+		report_irregularity_text(s, irr, sizeof irr);
+	snprintf(d.model_label, sizeof d.model_label, "%c%s%s%s",
+	         model[0] >= 'a' && model[0] <= 'z' ? model[0] - 'a' + 'A' : model[0], model + 1,
+	         irr[0] ? "; " : "", irr);
 	return d;
 }
 
-static int render_execute(const render_opts *o, const scenario *s, int frames, double duration,
-                          diag *d)
+static int render_execute(const render_opts *o, const scenario *s, const irregularity_def *irr,
+                          int frames, double duration, diag *d)
 {
 	rw_track track;
 	int rc = scenario_track_init(s, &track, d);
 	if (!rc)
 		rc = check_undamped_run(s, &track, o->start, duration * s->speed, d);
+	/* a measured profile must cover every wheel of the run, as for run */
+	if (!rc)
+		rc = irregularity_check_range(&o->model.irr, irr,
+		                              o->start - rw_loads_length(&s->vehicle.loads),
+		                              o->start + duration * s->speed, d);
 	if (!rc && o->out)
 		rc = render_check_dir(o->out, o->force, d);
 	if (rc)
 		return rc;
-	render_job j = {NULL, o, s, frames, NULL, NULL, NULL, NULL, NULL};
+	render_job j;
+	memset(&j, 0, sizeof j);
+	j.o = o;
+	j.s = s;
+	j.frames = frames;
 	rw_beam beam = rw_track_beam_at(&track, o->start);
-	rw_fe_def fd = scenario_fe_def(s, o->start);
-	rw_status st = rw_fe_create(&j.fe, &track, &s->vehicle.loads, &fd);
+	rw_status st = scenario_fe_create(s, &track, o->start, &j.fe);
 	if (st != RW_OK)
 		return scenario_solver_error(s, &beam, st, d);
 	char length[64];
@@ -483,11 +613,22 @@ static int render_execute(const render_opts *o, const scenario *s, int frames, d
 	rs = j.rm->encoder_create(&j.enc, &ed, err, sizeof err);
 	j.snap = malloc(sizeof *j.snap);
 	j.rows = calloc((size_t)frames, sizeof *j.rows);
+	j.vehicle0 = calloc(1, sizeof *j.vehicle0);
+	const rw_vehicle *veh = rw_fe_vehicle(j.fe);
+	if (veh) {
+		const rw_formula *fm = &rw_vehicle_get_def(veh)->formula;
+		render_vehicle shape = {.coupled = true,
+		                        .sections = fm->sections,
+		                        .bogies = fm->bogies,
+		                        .wheels = rw_fe_loads(j.fe)->wheel_count};
+		j.nv = vehicle_values(&shape);
+		j.veh = calloc((size_t)frames * (size_t)j.nv, sizeof *j.veh);
+	}
 	if (rs != RENDER_OK) {
 		rc = diag_fail(d, "render: %s", err[0] ? err : j.rm->status_message(rs));
 		goto done;
 	}
-	if (!j.snap || !j.rows) {
+	if (!j.snap || !j.rows || !j.vehicle0 || (j.nv > 0 && !j.veh)) {
 		rc = diag_fail(d, "out of memory");
 		goto done;
 	}
@@ -502,7 +643,7 @@ static int render_execute(const render_opts *o, const scenario *s, int frames, d
 	if (!rc && o->out) {
 		textbuf tb;
 		textbuf_init(&tb);
-		render_sidecar(&tb, o, s, frames, j.rows, j.rm->renderer_gl_info(j.r));
+		render_sidecar(&tb, o, s, frames, j.rows, j.vehicle0, j.rm->renderer_gl_info(j.r));
 		char path[4200];
 		snprintf(path, sizeof path, "%s/frames.json", o->out);
 		rc = output_file(&tb, path, "--out", d);
@@ -514,6 +655,8 @@ done:
 	rw_fe_destroy(j.fe);
 	free(j.snap);
 	free(j.rows);
+	free(j.veh);
+	free(j.vehicle0);
 	return rc;
 }
 
@@ -526,9 +669,11 @@ int cmd_render(int argc, char **argv, diag *d)
 	o.height = 1080;
 	o.supersample = 2.0;
 	o.camera = RENDER_CAMERA_SIDE;
-	struct option table[32];
-	options_join(table, sizeof table / sizeof table[0], variation_option_table(),
-	             render_own_options);
+	o.slow_motion = 1.0;
+	model_opts_init(&o.model);
+	struct option own[32], table[64];
+	options_join(own, sizeof own / sizeof own[0], variation_option_table(), render_own_options);
+	options_join(table, sizeof table / sizeof table[0], own, model_option_table());
 	bool help = false;
 	int rc = options_parse("render", argc, argv, &o.phys, table, render_option, &o, &help, d);
 	if (rc)
@@ -543,24 +688,33 @@ int cmd_render(int argc, char **argv, diag *d)
 	if (!o.out && !o.apng)
 		return diag_usage(d, "render: give --out DIR and/or --apng FILE (see railwave "
 		                     "render --help)");
+	/* frames per simulated second */
+	double rate = o.fps * o.slow_motion;
 	double frames_d =
 	    o.has_frames
 	        ? o.frames
-	        : floor((o.has_duration ? o.duration : RENDER_DEFAULT_DURATION_S) * o.fps + 1e-9) +
+	        : floor((o.has_duration ? o.duration : RENDER_DEFAULT_DURATION_S) * rate + 1e-9) +
 	              1.0;
 	if (frames_d > RENDER_MAX_FRAMES)
 		return diag_usage(d,
 		                  "render: %.0f frames, more than %d (shorten --duration or "
 		                  "lower --fps)",
 		                  frames_d, RENDER_MAX_FRAMES);
+	if (o.vehicle_exaggeration > 0.0 && o.model.model != MODEL_VEHICLE)
+		return diag_usage(d, "--vehicle-exaggeration %g: needs --model vehicle",
+		                  o.vehicle_exaggeration);
 	int frames = (int)frames_d;
-	double duration = (frames - 1) / o.fps;
+	double duration = (frames - 1) / rate;
 	scenario *s = malloc(sizeof *s);
 	if (!s)
 		return diag_fail(d, "out of memory");
+	irregularity_def irr;
+	memset(&irr, 0, sizeof irr);
 	rc = scenario_resolve(&o.phys, s, d);
 	if (!rc)
 		rc = scenario_apply_variation(s, &o.var, d);
+	if (!rc)
+		rc = scenario_apply_model(s, &o.phys, &o.model, &irr, d);
 	if (!rc) {
 		/* SIGXFSZ is ignored in main: a file-size limit fails the write */
 		struct sigaction sa;
@@ -569,8 +723,9 @@ int cmd_render(int argc, char **argv, diag *d)
 		sigemptyset(&sa.sa_mask);
 		sigaction(SIGINT, &sa, NULL);
 		sigaction(SIGTERM, &sa, NULL);
-		rc = render_execute(&o, s, frames, duration, d);
+		rc = render_execute(&o, s, &irr, frames, duration, d);
 	}
+	irregularity_def_free(&irr);
 	free(s);
 	return rc;
 }

@@ -128,6 +128,31 @@ void render_apng_destroy(render_apng *apng);
 
 #define RENDER_SAMPLES 1024 /* deflection samples along the visible track */
 
+/* Samples of a wheel's irregularity around its circumference. */
+#define RENDER_TYRE_SAMPLES 180
+#define RENDER_MAX_SECTIONS 8 /* car bodies of a coupled vehicle */
+
+/* The coupled vehicle's state (rw_fe_create_coupled), copied with the
+ * field; coupled false under constant loads, and nothing else is set. The
+ * vehicle is rw_vehicle's: wheel j on bogie j / axles, bogie g under body
+ * g / bogies; z downward from the unloaded springs, pitch nose-down. */
+typedef struct render_vehicle {
+	bool coupled;
+	int sections, bogies, axles; /* bodies; bogies per body; axles per bogie */
+	int wheels;
+	double wheel_radius; /* m */
+	double rolled;       /* m, since the wheels started: the s of eta(s) */
+	double body_z[RENDER_MAX_SECTIONS], body_pitch[RENDER_MAX_SECTIONS]; /* m, rad */
+	double bogie_z[RW_MAX_WHEELS], bogie_pitch[RW_MAX_WHEELS];           /* m, rad */
+	rw_wheel_state wheel[RW_MAX_WHEELS]; /* force, compression, static load... */
+	bool has_rail_irregularity;          /* r below is not all zero */
+	bool has_wheel_irregularity;         /* tyre below is not all zero */
+	double r[RENDER_SAMPLES];            /* m, r(x) at the field's samples */
+	/* m, eta of wheel j at the point that meets the rail after rolling on
+	 * k / RENDER_TYRE_SAMPLES of a turn (k = 0: the contact now) */
+	float tyre[RW_MAX_WHEELS][RENDER_TYRE_SAMPLES];
+} render_vehicle;
+
 /* Everything one frame shows, copied from the solver. */
 typedef struct render_snapshot {
 	double time;                  /* s, simulated */
@@ -142,13 +167,16 @@ typedef struct render_snapshot {
 	rw_beam beam;                 /* the track under the leading wheel */
 	double sleeper_spacing;       /* m, of the track */
 	rw_loads loads;               /* wheels and loads at that moment */
+	/* the coupled vehicle, when the solver has one */
+	render_vehicle vehicle;
 } render_snapshot;
 
 /* The span a renderer for this vehicle samples, relative to the leading
  * wheel (m): from the last wheel 7 m behind to 9 m ahead. */
 void render_snapshot_span(const rw_loads *vehicle, double *from, double *to);
-/* Copies the solver's state (allocates nothing; about a millisecond).
- * RENDER_ERR_SOLVER when the field is not finite. */
+/* Copies the solver's state (allocates nothing; about a millisecond),
+ * the coupled vehicle's with it when the solver has one. RENDER_ERR_SOLVER
+ * when the field is not finite. */
 render_status render_snapshot_take(render_snapshot *snap, const rw_fe *fe);
 
 /* -------------------------------------------------------------- renderer */
@@ -195,6 +223,18 @@ typedef struct render_def {
 	char vehicle_label[64]; /* title: the vehicle's name */
 	char season_label[32];  /* title: "summer", "winter", "custom" */
 	char track_label[64];   /* title: the track's name */
+	/* coupled vehicle: the vertical scale of the bodies' and bogies' own
+	 * motion; 0: the exaggeration, at which the rail, its irregularity,
+	 * the wheels and their contacts are drawn (automatic, it is also no
+	 * larger than keeps the first frame's rail irregularity within 2 % of
+	 * the frame height and a wheel's within 12 cm) */
+	double vehicle_exaggeration;
+	/* simulated time per frame is 1 / (fps slow_motion); 0 or 1: real
+	 * time (the title says "slow motion xF" otherwise) */
+	double slow_motion;
+	/* subtitle: the model that produced the frames; "": the snapshot's
+	 * (constant loads or a coupled vehicle) in general words */
+	char model_label[200];
 } render_def;
 
 static inline render_def render_default_def(void)
@@ -222,6 +262,14 @@ typedef struct render_frame_info {
 	double lag_marker_x;    /* px, where the deepest-point marker stands */
 	double uplift_marker_x; /* px, where the uplift marker stands */
 	double lead_x;          /* px, the leading wheel's contact point */
+	/* the factor printed for the bodies' and bogies' motion (the
+	 * exaggeration when there is none of their own) */
+	double vehicle_exaggeration;
+	/* px, the centre of each car body's near side, as drawn */
+	double body_px[RENDER_MAX_SECTIONS][2];
+	int bodies;
+	/* coupled: wheels drawn off the rail (no force or an open contact) */
+	int lifted;
 } render_frame_info;
 
 typedef struct render_renderer render_renderer;

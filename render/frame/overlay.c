@@ -25,6 +25,9 @@ static const rgba EXACT_ORANGE = {226, 118, 18, 255};
 static const rgba BADGE = {255, 196, 40, 255};
 static const rgba DEEP_RED = {200, 30, 45, 255};
 static const rgba UP_BLUE = {30, 110, 220, 255};
+static const rgba VBADGE = {255, 226, 150, 255};
+static const rgba FLASH = {255, 214, 0, 255};
+static const rgba LEAD_RED = {196, 32, 40, 255};
 
 /* "2.40" for a millimetre value: 3 significant digits, at most 3 decimals. */
 static void fmt_mm(double mm, char *buf, size_t cap)
@@ -76,31 +79,63 @@ static void draw_title(render_renderer *r, const render_snapshot *snap, render_i
 	double ta = text_ascent(f, FONT_TITLE), sa = text_ascent(f, FONT_SMALL);
 	double pad = 0.6 * ta, h = title_height(r);
 	cv_rect(img, 0, 0, img->width, h, BAND);
+	const render_vehicle *v = &snap->vehicle;
+	/* a coupled vehicle's loads move: its axle load is the static one */
 	double axle = snap->loads.wheel_count ? 2.0 * snap->loads.wheels[0].load : 0.0;
-	char line[512];
+	if (v->coupled && v->wheels > 0)
+		axle = 2.0 * v->wheel[0].static_load;
+	char line[512], slow[64] = "";
+	if (r->def.slow_motion > 1.0)
+		snprintf(slow, sizeof slow, "  " MIDDOT "  slow motion " TIMES "%g",
+		         r->def.slow_motion);
 	snprintf(line, sizeof line,
 	         "Locomotive %s  " MIDDOT "  %.0f km/h  " MIDDOT "  %s, U = %.0f MPa  " MIDDOT
-	         "  axle load %.0f kN  " MIDDOT "  t = %.3f s",
+	         "  axle load %.0f kN  " MIDDOT "  t = %.3f s%s",
 	         r->def.vehicle_label[0] ? r->def.vehicle_label : snap->loads.name,
 	         rw_ms_to_kmh(snap->speed), r->def.season_label[0] ? r->def.season_label : "custom",
-	         rw_pa_to_mpa(snap->beam.modulus), rw_n_to_kn(axle), snap->time);
+	         rw_pa_to_mpa(snap->beam.modulus), rw_n_to_kn(axle), snap->time, slow);
 	text_draw(img, f, FONT_TITLE, pad, pad + ta, 0.0, line, WHITE);
-	snprintf(line, sizeof line,
-	         "Rail on a viscoelastic Winkler foundation, moving-window finite elements " MIDDOT
-	         " c = %.0f kN" MIDDOT "s/m" SQ " " MIDDOT " v/v_cr = %.3f " MIDDOT " track %s",
-	         rw_n_to_kn(snap->beam.damping), snap->metrics.speed_ratio,
-	         r->def.track_label[0] ? r->def.track_label : "uniform");
-	text_draw(img, f, FONT_SMALL, pad, pad + ta + 0.75 * ta + sa, 0.0, line,
-	          rgba_make(205, 212, 222, 255));
+	/* the model that produced the frames: the caller's words, else what
+	 * the snapshot shows of it */
+	const char *model = r->def.model_label[0] ? r->def.model_label
+	                    : v->coupled ? "Coupled vehicle (masses and springs) on a rail on a "
+	                                   "viscoelastic Winkler foundation"
+	                                 : "Rail on a viscoelastic Winkler foundation";
 	/* the exaggeration, on every frame, where the eye meets it */
 	char badge[96];
 	snprintf(badge, sizeof badge, "vertical deflection " TIMES "%g",
 	         r->scales.scene.exaggeration);
 	double bw = text_width(f, FONT_LABEL, badge), la = text_ascent(f, FONT_LABEL);
 	double bx1 = img->width - pad, bx0 = bx1 - bw - 1.2 * la;
+	/* the subtitle left of the badge: the method's words go first when a
+	 * long model's sentence needs the room */
+	int sub = FONT_SMALL;
+	for (int pass = 0; pass < 3; pass++) {
+		snprintf(line, sizeof line,
+		         "%s%s " MIDDOT " c = %.0f kN" MIDDOT "s/m" SQ " " MIDDOT
+		         " v/v_cr = %.3f " MIDDOT " track %s",
+		         model, pass ? "" : ", moving-window finite elements",
+		         rw_n_to_kn(snap->beam.damping), snap->metrics.speed_ratio,
+		         r->def.track_label[0] ? r->def.track_label : "uniform");
+		sub = pass == 2 ? FONT_TICK : FONT_SMALL;
+		if (text_width(f, sub, line) < bx0 - 2.0 * pad)
+			break;
+	}
+	text_draw(img, f, sub, pad, pad + ta + 0.75 * ta + sa, 0.0, line,
+	          rgba_make(205, 212, 222, 255));
 	double by0 = 0.5 * h - 0.95 * la, by1 = 0.5 * h + 0.95 * la;
 	cv_rect(img, bx0, by0, bx1, by1, BADGE);
 	text_draw(img, f, FONT_LABEL, 0.5 * (bx0 + bx1), 0.5 * h + 0.5 * la, 0.5, badge, INK);
+	/* the vehicle's own, under it, when it differs */
+	double ve = scene_vehicle_exaggeration(&r->scales.scene);
+	if (v->coupled && ve != r->scales.scene.exaggeration) {
+		snprintf(badge, sizeof badge, "bodies' and bogies' motion " TIMES "%g", ve);
+		bw = text_width(f, FONT_LABEL, badge);
+		bx0 = bx1 - bw - 1.2 * la;
+		double y0 = h + 0.35 * la, y1 = y0 + 1.9 * la;
+		cv_rect(img, bx0, y0, bx1, y1, VBADGE);
+		text_draw(img, f, FONT_LABEL, 0.5 * (bx0 + bx1), y0 + 1.45 * la, 0.5, badge, INK);
+	}
 	*band_h = h;
 }
 
@@ -172,6 +207,100 @@ static void draw_markers(render_renderer *r, const render_snapshot *snap, render
 	info->lead_x = lead[0];
 }
 
+/* A contact force's colour against its wheel's static load: blue when
+ * unloaded, grey at the static load, red at twice it and beyond. */
+static rgba force_colour(double ratio)
+{
+	static const double lo[3] = {40, 90, 200}, mid[3] = {150, 154, 160}, hi[3] = {210, 30, 30};
+	double t = fmin(fmax(ratio, 0.0), 2.0);
+	const double *a = t < 1.0 ? lo : mid, *b = t < 1.0 ? mid : hi;
+	double u = t < 1.0 ? t : t - 1.0;
+	return rgba_make((int)lround(a[0] + u * (b[0] - a[0])),
+	                 (int)lround(a[1] + u * (b[1] - a[1])),
+	                 (int)lround(a[2] + u * (b[2] - a[2])), 255);
+}
+
+/* A wheel is off the rail when it carries nothing or its contact opens. */
+static bool wheel_lifted(const rw_wheel_state *w)
+{
+	return w->force <= 0.0 || w->compression < 0.0;
+}
+
+/* The coupled vehicle's marks in the scene: under each wheel its contact
+ * force, an arrow into the rail as long as the force (the static load's
+ * length marked) and coloured against the static load; a flash where a
+ * wheel has left the rail. Also where the bodies were drawn. */
+static void draw_vehicle_marks(render_renderer *r, const render_snapshot *snap, render_image *img,
+                               render_frame_info *info, double top_y, double bottom_y)
+{
+	scene_pose pose;
+	scene_vehicle_pose(&r->def, &r->scales.scene, snap, &pose);
+	info->bodies = pose.bodies < RENDER_MAX_SECTIONS ? pose.bodies : RENDER_MAX_SECTIONS;
+	for (int s = 0; s < info->bodies; s++) {
+		double x = 0.5 * (pose.body_front_x[s] + pose.body_back_x[s]);
+		double y =
+		    0.5 * (pose.body_front_y[s] + pose.body_back_y[s]) + 0.5 * pose.body_height;
+		scene_project(&r->cam, x, y, 1.58, info->body_px[s]);
+	}
+	const render_vehicle *v = &snap->vehicle;
+	if (!v->coupled)
+		return;
+	const text_font *f = r->font;
+	double H = img->height, la = text_ascent(f, FONT_LABEL);
+	double unit = 0.05 * H; /* px of arrow for the static load */
+	for (int j = 0; j < v->wheels; j++) {
+		const rw_wheel_state *w = &v->wheel[j];
+		double x = snap->loads.wheels[j].offset, p[2], foot[2];
+		scene_project(&r->cam, x, scene_rail_top(&r->scales.scene, snap, x), SCENE_RAIL_Z,
+		              p);
+		scene_project(&r->cam, x, scene_rail_top(&r->scales.scene, snap, x) - SCENE_RAIL_H,
+		              SCENE_RAIL_Z, foot);
+		if (p[0] < 0.0 || p[0] >= img->width || p[1] < top_y || p[1] > bottom_y)
+			continue;
+		double ratio = w->static_load > 0.0 ? w->force / w->static_load : 0.0;
+		bool lifted = wheel_lifted(w);
+		info->lifted += lifted;
+		double y0 = foot[1] + 0.5 * la, len = unit * fmin(fmax(ratio, 0.0), 3.0);
+		double hw = fmax(2.0, 0.006 * H), head = fmin(len, 2.2 * hw);
+		rgba c = force_colour(ratio);
+		if (len > 0.5 && y0 + len < bottom_y) {
+			cv_rect(img, p[0] - 0.5 * hw, y0, p[0] + 0.5 * hw, y0 + len - head, c);
+			double tri[6] = {p[0] - 1.1 * hw,
+			                 y0 + len - head,
+			                 p[0] + 1.1 * hw,
+			                 y0 + len - head,
+			                 p[0],
+			                 y0 + len};
+			cv_polygon(img, tri, 3, c);
+			/* the static load's length, a tick across the arrow */
+			cv_rect(img, p[0] - 1.6 * hw, y0 + unit - 0.6, p[0] + 1.6 * hw,
+			        y0 + unit + 0.6, INK);
+		}
+		if (lifted) {
+			/* a burst at the contact, on every frame the wheel is off */
+			double rad = 0.022 * H;
+			double star[16];
+			for (int k = 0; k < 8; k++) {
+				double a = M_PI * k / 4.0;
+				star[2 * k] = p[0] + rad * cos(a);
+				star[2 * k + 1] = p[1] + rad * sin(a);
+			}
+			cv_polygon(img, star, 8, FLASH);
+			for (int k = 0; k < 8; k++) {
+				double a = M_PI * (k + 0.5) / 4.0;
+				cv_line(img, p[0] + 1.1 * rad * cos(a), p[1] + 1.1 * rad * sin(a),
+				        p[0] + 1.9 * rad * cos(a), p[1] + 1.9 * rad * sin(a),
+				        fmax(1.5, 0.003 * H), DEEP_RED);
+			}
+			char line[64];
+			snprintf(line, sizeof line, "wheel %d off the rail", j + 1);
+			if (p[1] - 2.0 * rad - 2.5 * la > top_y)
+				label_box(img, f, FONT_LABEL, p[0], p[1] - 2.0 * rad - 2.4 * la,
+				          line, DEEP_RED);
+		}
+	}
+}
+
 /* The horizontal colour bar and the metrics under it, bottom right. */
 static void draw_colorbar(render_renderer *r, const render_snapshot *snap, render_image *img,
                           double x0, double y0, double x1, double y1)
@@ -223,6 +352,22 @@ static void draw_colorbar(render_renderer *r, const render_snapshot *snap, rende
 	text_draw(img, f, FONT_SMALL, x0 + pad, y + 2.0 * step_y, 0.0, line, INK);
 	snprintf(line, sizeof line, "max moment  %.1f kN" MIDDOT "m,  rail seat load %.1f kN",
 	         rw_n_to_kn(m->max_moment), rw_n_to_kn(m->max_seat_load));
+	const render_vehicle *v = &snap->vehicle;
+	if (v->coupled && v->wheels > 0) {
+		/* the contact forces replace the moment: what the frame's arrows show */
+		int jh = 0, jl = 0;
+		for (int j = 1; j < v->wheels; j++) {
+			jh = v->wheel[j].force > v->wheel[jh].force ? j : jh;
+			jl = v->wheel[j].force < v->wheel[jl].force ? j : jl;
+		}
+		double st = v->wheel[jh].static_load;
+		snprintf(line, sizeof line,
+		         "contact force  %.0f kN (wheel %d, %.2f" TIMES
+		         " static) .. %.0f kN (wheel %d)",
+		         rw_n_to_kn(v->wheel[jh].force), jh + 1,
+		         st > 0.0 ? v->wheel[jh].force / st : 0.0, rw_n_to_kn(v->wheel[jl].force),
+		         jl + 1);
+	}
 	if (y + 3.0 * step_y < y1 - 0.3 * la)
 		text_draw(img, f, FONT_SMALL, x0 + pad, y + 3.0 * step_y, 0.0, line, INK);
 }
@@ -251,7 +396,7 @@ static void draw_inset(render_renderer *r, const render_snapshot *snap, render_i
 	c.y0 = y0 + 2.4 * la;
 	c.y1 = y1 - 2.2 * ta - 2.4 * la;
 	double step, lo, hi;
-	ticks_range(snap->from, snap->to, 9, &lo, &hi, &step);
+	ticks_range(snap->from, snap->to, snap->vehicle.coupled ? 6 : 9, &lo, &hi, &step);
 	c.xmin = snap->from;
 	c.xmax = snap->to;
 	c.xstep = step;
@@ -261,7 +406,7 @@ static void draw_inset(render_renderer *r, const render_snapshot *snap, render_i
 	c.y_down = true;
 	chart_axes(img, &c, XI ", m  (from the leading wheel, + ahead)", "w, mm  (+ down)");
 	text_draw(img, f, FONT_LABEL, x0 + 0.8 * la, y0 + 1.5 * la, 0.0,
-	          "w(" XI ") under the vehicle", INK);
+	          snap->vehicle.coupled ? "w(" XI ")" : "w(" XI ") under the vehicle", INK);
 	int n = snap->count;
 	double dx = (snap->to - snap->from) / (n - 1);
 	for (int i = 0; i < n; i++) {
@@ -286,17 +431,107 @@ static void draw_inset(render_renderer *r, const render_snapshot *snap, render_i
 	if (m->max_uplift > 0.0)
 		chart_marker(img, chart_px(&c, m->max_uplift_xi),
 		             chart_py(&c, -rw_m_to_mm(m->max_uplift)), 0.38 * la, 0, UP_BLUE);
-	/* the legend, on the title row */
-	const char *ref = snap->has_ref ? "exact steady state, local beam" : "no steady state here";
+	/* the legend, on the title row (shorter when the inset shares its room) */
+	bool narrow = snap->vehicle.coupled;
+	const char *ref = !snap->has_ref ? "no steady state here"
+	                  : narrow       ? "exact steady, static loads"
+	                                 : "exact steady state, local beam";
 	double lx = c.x1 - text_width(f, FONT_SMALL, ref) - 3.0 * la;
 	double ly = y0 + 1.5 * la;
 	double seg[4] = {lx, ly - 0.35 * la, lx + 2.2 * la, ly - 0.35 * la};
 	cv_polyline(img, seg, 2, 2.6 * lw, 4.0 * lw, EXACT_ORANGE);
 	text_draw(img, f, FONT_SMALL, lx + 2.6 * la, ly, 0.0, ref, INK);
-	const char *fe = "finite elements, this run";
-	lx -= text_width(f, FONT_SMALL, fe) + 5.5 * la;
+	const char *fe = narrow ? "this run" : "finite elements, this run";
+	lx -= text_width(f, FONT_SMALL, fe) + (narrow ? 4.0 : 5.5) * la;
 	cv_line(img, lx, ly - 0.35 * la, lx + 2.2 * la, ly - 0.35 * la, lw, FE_BLUE);
 	text_draw(img, f, FONT_SMALL, lx + 2.6 * la, ly, 0.0, fe, INK);
+}
+
+/* Seconds of simulated time the force history shows. */
+#define FORCE_WINDOW_S 1.0
+
+/* The coupled vehicle's contact forces over the last second drawn: every
+ * wheel thin, the leading wheel bold, the static load dashed. */
+static void draw_force_inset(render_renderer *r, const render_snapshot *snap, render_image *img,
+                             double x0, double y0, double x1, double y1)
+{
+	const text_font *f = r->font;
+	const render_vehicle *v = &snap->vehicle;
+	double la = text_ascent(f, FONT_LABEL), ta = text_ascent(f, FONT_TICK);
+	double H = img->height;
+	cv_rect(img, x0, y0, x1, y1, PAPER);
+	cv_frame(img, x0, y0, x1, y1, 1.0, rgba_make(150, 156, 166, 255));
+	chart c;
+	memset(&c, 0, sizeof c);
+	c.font = f;
+	c.tick_size = FONT_TICK;
+	c.label_size = FONT_SMALL;
+	c.lw = fmax(1.0, 0.0011 * H);
+	c.axis = INK_SOFT;
+	c.grid = rgba_make(220, 224, 230, 255);
+	c.text = INK;
+	c.x0 = x0 + 4.2 * la + 3.0 * ta;
+	c.x1 = x1 - 1.0 * la;
+	c.y0 = y0 + 2.4 * la;
+	c.y1 = y1 - 2.2 * ta - 2.4 * la;
+	/* the last second, or all of it while the run is younger */
+	double now = snap->time, lo, hi, step, oldest = now;
+	if (r->hist_count > 0)
+		oldest = r->hist_t[(r->hist_next - r->hist_count + FORCE_HISTORY) % FORCE_HISTORY];
+	double window = fmin(FORCE_WINDOW_S, fmax(now - oldest, 1e-3));
+	c.xmin = now - window;
+	c.xmax = now;
+	ticks_range(c.xmin, c.xmax, 4, &lo, &hi, &step);
+	c.xstep = step;
+	double st = v->wheels > 0 ? v->wheel[0].static_load : 1.0;
+	ticks_range(0.0, rw_n_to_kn(fmax(2.5 * st, 1.05 * r->hist_max)), 4, &lo, &hi, &step);
+	c.ymin = 0.0;
+	c.ymax = hi;
+	c.ystep = step;
+	chart_axes(img, &c, "t, s", "F, kN");
+	text_draw(img, f, FONT_LABEL, x0 + 0.8 * la, y0 + 1.5 * la, 0.0, "contact force F(t)", INK);
+	double lw = fmax(1.2, 0.0016 * H);
+	/* the static load of the leading wheel */
+	double sy = chart_py(&c, rw_n_to_kn(st));
+	double seg[4] = {c.x0, sy, c.x1, sy};
+	cv_polyline(img, seg, 2, lw, 3.0 * lw, INK_SOFT);
+	/* the frames of the window, oldest first */
+	int n = 0, count = r->hist_count;
+	for (int i = 0; i < count; i++) {
+		int k = (r->hist_next - count + i + FORCE_HISTORY) % FORCE_HISTORY;
+		if (r->hist_t[k] >= c.xmin - 1e-9)
+			r->hx[n++] = r->hist_t[k];
+	}
+	int first = (r->hist_next - n + FORCE_HISTORY) % FORCE_HISTORY;
+	int shown_wheels = v->wheels < 24 ? v->wheels : 24;
+	for (int j = shown_wheels - 1; j >= 0; j--) {
+		for (int i = 0; i < n; i++)
+			r->hy[i] = rw_n_to_kn((double)r->hist_f[(first + i) % FORCE_HISTORY][j]);
+		if (j == 0)
+			chart_curve(img, &c, r->hx, r->hy, n, 1.6 * lw, 0.0, LEAD_RED, r->hscratch);
+		else
+			chart_curve(img, &c, r->hx, r->hy, n, 0.7 * lw, 0.0,
+			            rgba_make(120, 128, 140, 170), r->hscratch);
+	}
+	/* the legend, in the plot's top left corner (the forces stay low there
+	 * but for impacts, which it does not hide for long) */
+	static const char *const names[3] = {"wheel 1", "other wheels", "static load"};
+	double sa = text_ascent(f, FONT_SMALL), row = 1.6 * sa, wmax = 0.0;
+	for (int i = 0; i < 3; i++)
+		wmax = fmax(wmax, text_width(f, FONT_SMALL, names[i]));
+	double bx = c.x0 + 0.6 * sa, by = c.y0 + 0.5 * sa;
+	cv_rect(img, bx, by, bx + wmax + 4.2 * sa, by + 3.0 * row + 0.4 * sa, PAPER);
+	for (int i = 0; i < 3; i++) {
+		double ly = by + (i + 1) * row, lx = bx + 0.5 * sa;
+		double sg[4] = {lx, ly - 0.35 * sa, lx + 2.6 * sa, ly - 0.35 * sa};
+		if (i == 0)
+			cv_polyline(img, sg, 2, 1.6 * lw, 0.0, LEAD_RED);
+		else if (i == 1)
+			cv_polyline(img, sg, 2, 0.7 * lw, 0.0, rgba_make(120, 128, 140, 255));
+		else
+			cv_polyline(img, sg, 2, lw, 3.0 * lw, INK_SOFT);
+		text_draw(img, f, FONT_SMALL, lx + 3.2 * sa, ly, 0.0, names[i], INK);
+	}
 }
 
 void overlay_draw(render_renderer *r, const render_snapshot *snap, render_image *img,
@@ -314,8 +549,15 @@ void overlay_draw(render_renderer *r, const render_snapshot *snap, render_image 
 	double m = 0.012 * H;
 	double py0 = 0.715 * H, py1 = H - m;
 	double band = title_height(r);
+	info->vehicle_exaggeration = scene_vehicle_exaggeration(&r->scales.scene);
 	draw_markers(r, snap, img, info, band, py0);
+	draw_vehicle_marks(r, snap, img, info, band, py0);
 	draw_title(r, snap, img, &band); /* over any label that reached it */
-	draw_inset(r, snap, img, m, py0, 0.60 * W, py1);
+	if (snap->vehicle.coupled) {
+		draw_inset(r, snap, img, m, py0, 0.355 * W, py1);
+		draw_force_inset(r, snap, img, 0.355 * W + m, py0, 0.60 * W, py1);
+	} else {
+		draw_inset(r, snap, img, m, py0, 0.60 * W, py1);
+	}
 	draw_colorbar(r, snap, img, 0.60 * W + m, py0, W - m, py1);
 }

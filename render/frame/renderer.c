@@ -87,6 +87,66 @@ void render_renderer_destroy(render_renderer *r)
 
 const char *render_renderer_gl_info(const render_renderer *r) { return r->gl_info; }
 
+/* A rail irregularity's peak spans at most this fraction of the frame
+ * height, a wheel's at most this much of the radius, when the exaggeration
+ * is automatic: the one scale of the scene must keep them in the picture. */
+#define AUTO_RAIL_FRACTION 0.02
+#define AUTO_TYRE_M        0.12
+
+/* The coupled vehicle, from the first frame: the reference its motion is
+ * drawn from; an automatic exaggeration no larger than its irregularities
+ * allow (they are its only scale known then: the motion they cause is
+ * still to come); the bodies' and bogies' own, the scene's unless given. */
+static void vehicle_scales(render_renderer *r, const render_snapshot *snap, double frame_m)
+{
+	scene_scales *sc = &r->scales.scene;
+	const render_vehicle *v = &snap->vehicle;
+	sc->vehicle_exaggeration = 0.0;
+	if (!v->coupled)
+		return;
+	scene_vehicle_reference(sc, snap);
+	if (!(r->def.exaggeration > 0.0)) {
+		double rail = 0.0, tyre = 0.0, e = INFINITY;
+		for (int i = 0; v->has_rail_irregularity && i < snap->count; i++)
+			rail = fmax(rail, fabs(v->r[i]));
+		for (int j = 0; v->has_wheel_irregularity && j < v->wheels; j++)
+			for (int k = 0; k < RENDER_TYRE_SAMPLES; k++)
+				tyre = fmax(tyre, fabs((double)v->tyre[j][k]));
+		if (rail > 0.0)
+			e = fmin(e, AUTO_RAIL_FRACTION * frame_m / rail);
+		if (tyre > 0.0)
+			e = fmin(e, AUTO_TYRE_M / tyre);
+		if (e < sc->exaggeration)
+			sc->exaggeration = fmax(1.0, ticks_floor125(e));
+	}
+	if (r->def.vehicle_exaggeration > 0.0)
+		sc->vehicle_exaggeration = r->def.vehicle_exaggeration;
+}
+
+/* The contact forces of this frame join the history (a run that jumps
+ * back in time starts it afresh). */
+static void renderer_history(render_renderer *r, const render_snapshot *snap)
+{
+	const render_vehicle *v = &snap->vehicle;
+	if (!v->coupled)
+		return;
+	int last = (r->hist_next + FORCE_HISTORY - 1) % FORCE_HISTORY;
+	if (r->hist_count > 0 && !(snap->time > r->hist_t[last])) {
+		if (snap->time == r->hist_t[last])
+			return; /* the same frame drawn again */
+		r->hist_count = 0;
+		r->hist_next = 0;
+	}
+	r->hist_t[r->hist_next] = snap->time;
+	for (int j = 0; j < v->wheels; j++) {
+		r->hist_f[r->hist_next][j] = (float)v->wheel[j].force;
+		r->hist_max = fmax(r->hist_max, v->wheel[j].force);
+	}
+	r->hist_next = (r->hist_next + 1) % FORCE_HISTORY;
+	if (r->hist_count < FORCE_HISTORY)
+		r->hist_count++;
+}
+
 /* The exaggeration and the colour and chart ranges, from the first frame. */
 static void renderer_scales(render_renderer *r, const render_snapshot *snap)
 {
@@ -112,6 +172,7 @@ static void renderer_scales(render_renderer *r, const render_snapshot *snap)
 	s->scene.w_hi = rw_mm_to_m(hi);
 	ticks_range(rw_m_to_mm(-fmax(0.15 * peak, 1.1 * up)), rw_m_to_mm(1.08 * peak), 4,
 	            &s->chart_lo, &s->chart_hi, &s->chart_step);
+	vehicle_scales(r, snap, frame_m);
 	s->set = true;
 }
 
@@ -126,6 +187,7 @@ render_status render_renderer_draw(render_renderer *r, const render_snapshot *sn
 		return RENDER_ERR_GL;
 	if (!r->scales.set)
 		renderer_scales(r, snap);
+	renderer_history(r, snap);
 	scene_camera_make(&r->cam, &r->def, snap);
 	scene_build(&r->mesh, &r->def, &r->scales.scene, snap);
 	backend_draw(r->be, &r->mesh, &r->cam, &r->look);

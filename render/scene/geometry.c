@@ -24,7 +24,8 @@ static void scene_span(const render_def *def, const render_snapshot *snap, doubl
 /* Sized for the worst case of every builder, so the buffer is made once:
  * both rails and the ballast on every sample; sleepers at the densest
  * spacing drawn (5 cm) over the far track on both sides plus 200 m for the
- * samples and the trackside camera's distance from them; the most wheels. */
+ * samples and the trackside camera's distance from them; the most wheels,
+ * coupled or not. */
 size_t scene_vertex_capacity(const render_def *def)
 {
 	(void)def;
@@ -35,7 +36,12 @@ size_t scene_vertex_capacity(const render_def *def)
 	size_t wheels =
 	    (size_t)RW_MAX_WHEELS * 2 * SCENE_WHEEL_SEGS * 4 * 6 + RW_MAX_WHEELS * 2 * 30;
 	size_t vehicle = (size_t)RW_MAX_WHEELS * (3 * 30 + 40 * 6 + 200);
-	return rails + ballast + sleepers + wheels + vehicle + 1024;
+	/* a coupled vehicle's profiled tyres (two quads a sample, both wheels
+	 * of an axle) and its springs (six a wheel at most: two primary, and
+	 * a bogie's four secondary; eight boxes each) */
+	size_t coupled =
+	    (size_t)RW_MAX_WHEELS * (2 * (RENDER_TYRE_SAMPLES + 2) * 2 * 6 + 6 * 8 * 30);
+	return rails + ballast + sleepers + wheels + vehicle + coupled + 1024;
 }
 
 /* Track first, then the vehicle with its bodies last: the views from above

@@ -47,7 +47,31 @@ typedef struct scene_vertex {
 typedef struct scene_scales {
 	double exaggeration; /* displayed w = exaggeration * w */
 	double w_lo, w_hi;   /* m, the ends of the colour map */
+	/* coupled vehicle: the irregularities, the wheels and every contact
+	 * are drawn at exaggeration like w; the bodies' and bogies' own motion
+	 * since the reference at vehicle_exaggeration (0: exaggeration), their
+	 * springs between them */
+	double vehicle_exaggeration;
+	bool has_ref; /* the reference below is set (scene_vehicle_reference) */
+	double ref_contact[RW_MAX_WHEELS];     /* m, each wheel's contact compression */
+	double ref_wheel_z[RW_MAX_WHEELS];     /* m, each wheelset's displacement */
+	double ref_bogie_z[RW_MAX_WHEELS];     /* m, each bogie's bounce */
+	double ref_bogie_pitch[RW_MAX_WHEELS]; /* rad */
+	double ref_secondary[RW_MAX_WHEELS];   /* m, each bogie's secondary spring's */
 } scene_scales;
+
+/* Where the vehicle is drawn (world m, relative to the leading wheel). */
+typedef struct scene_pose {
+	int wheels, bogies, bodies;
+	double wheel_x[RW_MAX_WHEELS], wheel_y[RW_MAX_WHEELS];          /* centres */
+	int bogie_first[RW_MAX_WHEELS], bogie_last[RW_MAX_WHEELS];      /* its wheels */
+	double bogie_front[RW_MAX_WHEELS], bogie_back[RW_MAX_WHEELS];   /* frame line at
+	                                                                   its end wheels */
+	double body_front_x[RW_MAX_WHEELS], body_back_x[RW_MAX_WHEELS]; /* ends */
+	double body_front_y[RW_MAX_WHEELS], body_back_y[RW_MAX_WHEELS]; /* base line */
+	int body_first[RW_MAX_WHEELS], body_last[RW_MAX_WHEELS];        /* its bogies */
+	double body_height;                                             /* m, base to roof */
+} scene_pose;
 
 /* One frame's camera. */
 typedef struct scene_camera {
@@ -95,6 +119,18 @@ void scene_colormap(double t, double rgb[3]);
 double scene_w_at(const render_snapshot *snap, double xi);
 /* The displayed height of the rails' head top at xi (m, world). */
 double scene_rail_top(const scene_scales *scales, const render_snapshot *snap, double xi);
+
+/* ---- vehicle.c */
+/* The exaggeration the bodies' and bogies' motion is drawn at. */
+double scene_vehicle_exaggeration(const scene_scales *scales);
+/* The coupled vehicle's state in snap becomes the reference its motion is
+ * drawn from (the first frame: static equilibrium at a run's start). */
+void scene_vehicle_reference(scene_scales *scales, const render_snapshot *snap);
+/* The vehicle's pose as the builder draws it. */
+void scene_vehicle_pose(const render_def *def, const scene_scales *scales,
+                        const render_snapshot *snap, scene_pose *pose);
+/* The displayed rail irregularity at xi (0 under constant loads). */
+double scene_r_at(const render_snapshot *snap, double xi);
 
 /* ---- geometry.c */
 /* The most vertices any scene needs (the vertex buffer is made once). */

@@ -39,15 +39,38 @@ double scene_w_at(const render_snapshot *snap, double xi)
 
 /* Everything on the track moves with it by this much: w is positive
  * downward, the world's y upward. */
-double scene_track_disp(const builder *b, double xi)
+static double track_disp(const scene_scales *scales, const render_snapshot *snap, double xi)
 {
-	return -b->scales->exaggeration * scene_w_at(b->snap, xi);
+	double d = -scales->exaggeration * scene_w_at(snap, xi);
+	if (snap->vehicle.coupled && snap->vehicle.has_rail_irregularity)
+		d += scales->exaggeration * scene_r_at(snap, xi);
+	return d;
+}
+
+double scene_track_disp(const builder *b, double xi) { return track_disp(b->scales, b->snap, xi); }
+
+/* r(x) like w between the samples; the whole track stands on it, as the
+ * rail's top level it is. */
+double scene_r_at(const render_snapshot *snap, double xi)
+{
+	const render_vehicle *v = &snap->vehicle;
+	if (!v->coupled || !v->has_rail_irregularity)
+		return 0.0;
+	double dx = (snap->to - snap->from) / (snap->count - 1);
+	double u = (xi - snap->from) / dx;
+	if (u < 0.0 || u > snap->count - 1)
+		return 0.0;
+	int i = (int)u;
+	if (i >= snap->count - 1)
+		return v->r[snap->count - 1];
+	double t = u - i;
+	return (1.0 - t) * v->r[i] + t * v->r[i + 1];
 }
 
 /* Where the overlay's markers meet the rail. */
 double scene_rail_top(const scene_scales *scales, const render_snapshot *snap, double xi)
 {
-	return SCENE_RAIL_H - scales->exaggeration * scene_w_at(snap, xi);
+	return SCENE_RAIL_H + track_disp(scales, snap, xi);
 }
 
 /* The rails' colour, on the scale the colour bar shows. */
@@ -167,7 +190,7 @@ static void build_rail(builder *b, double zc, double a, double e)
 		if ((k == 0 && a >= snap->from) || (k + 1 == n - 1 && e <= snap->to) || x1 <= x0)
 			continue;
 		double w0 = scene_w_at(snap, x0), w1 = scene_w_at(snap, x1);
-		double d0 = -b->scales->exaggeration * w0, d1 = -b->scales->exaggeration * w1;
+		double d0 = scene_track_disp(b, x0), d1 = scene_track_disp(b, x1);
 		col3 c0 = wcolour(b, w0), c1 = wcolour(b, w1);
 		for (int s = -1; s <= 1; s += 2) {
 			for (size_t f = 0; f < sizeof prof / sizeof prof[0]; f++) {

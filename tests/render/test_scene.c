@@ -80,7 +80,7 @@ static void fill_snapshot(render_snapshot *s, const rw_loads *v, double position
 	}
 }
 
-static const scene_scales SCALES = {100.0, -0.5e-3, 4e-3};
+static const scene_scales SCALES = {.exaggeration = 100.0, .w_lo = -0.5e-3, .w_hi = 4e-3};
 
 /* ---------------------------------------------------------------- matrices */
 
