@@ -318,6 +318,151 @@ static void status_messages_are_the_documented_ones(void **state)
 	assert_string_equal(render_status_message((render_status)-1), "unknown status");
 }
 
+/* Locomotive D's masses and springs (assets/vehicles/D.ini) at 100 km/h on
+ * the default track, coupled, a few steps after the start; a flat on the
+ * leading wheel when flat_mm > 0. */
+static rw_fe *make_coupled_run(double flat_mm)
+{
+	rw_track_def td = rw_track_default_def();
+	rw_track track;
+	assert_int_equal(rw_track_init(&track, &td), RW_OK);
+	rw_vehicle_def v;
+	memset(&v, 0, sizeof v);
+	snprintf(v.name, sizeof v.name, "D");
+	v.formula = (rw_formula){2, 2, 2, 3.0, 7.5, 16.42, 0.0};
+	v.body_mass = 53.6e3;
+	v.body_pitch_inertia = 1204e3;
+	v.bogie_mass = 9065.0;
+	v.bogie_pitch_inertia = 17.4e3;
+	v.wheelset_mass = 5520.0;
+	v.wheel_radius = 0.625;
+	v.primary_stiffness = 2.275e6;
+	v.primary_damping = 60e3;
+	v.secondary_stiffness = 5.68e6;
+	v.secondary_damping = 90e3;
+	rw_coupling_def c = rw_coupling_default_def();
+	if (flat_mm > 0.0) {
+		c.irregularity.flat_wheel = 0;
+		c.irregularity.flat_length = flat_mm * 1e-3;
+	}
+	rw_fe_def fd = rw_fe_default_def();
+	fd.speed = 100.0 / 3.6;
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create_coupled(&fe, &track, &v, &c, &fd), RW_OK);
+	assert_int_equal(rw_fe_step(fe, 40), RW_OK);
+	return fe;
+}
+
+/* A coupled vehicle is drawn by its own motion: a body that bounces by dz
+ * (its secondary springs compressed by dz, nothing else moved) is drawn
+ * lower by the vehicle's exaggeration times dz in the side view's scale,
+ * the other body stays; the snapshot carries the vehicle by itself. */
+static void coupled_body_is_drawn_lower_by_its_exaggerated_bounce(void **state)
+{
+	(void)state;
+	rw_fe *fe = make_coupled_run(0.0);
+	static render_snapshot snap, moved;
+	assert_int_equal(render_snapshot_take(&snap, fe), RENDER_OK);
+	assert_true(snap.vehicle.coupled);
+	assert_int_equal(snap.vehicle.sections, 2);
+	assert_int_equal(snap.vehicle.wheels, 8);
+	render_def def = side_def();
+	def.vehicle_exaggeration = 200.0;
+	char err[RENDER_ERROR_CAP];
+	render_renderer *r;
+	assert_int_equal(render_renderer_create(&r, &def, err, sizeof err), RENDER_OK);
+	render_image img;
+	assert_int_equal(render_image_alloc(&img, WIDTH, HEIGHT), RENDER_OK);
+	render_frame_info a, b;
+	assert_int_equal(render_renderer_draw(r, &snap, &img, &a), RENDER_OK);
+	assert_int_equal(a.bodies, 2);
+	assert_close(a.vehicle_exaggeration, 200.0, 0.0);
+	const double dz = 1e-3;
+	moved = snap;
+	moved.time += 1e-3;
+	moved.vehicle.body_z[0] += dz;
+	assert_int_equal(render_renderer_draw(r, &moved, &img, &b), RENDER_OK);
+	double ppm = WIDTH / (snap.to - snap.from);
+	assert_close(b.body_px[0][1] - a.body_px[0][1], 200.0 * dz * ppm, PX_TOL);
+	assert_close(b.body_px[0][0], a.body_px[0][0], PX_TOL);
+	assert_close(b.body_px[1][1], a.body_px[1][1], PX_TOL);
+	/* the drop is worth testing: pixels, not rounding */
+	assert_true(200.0 * dz * ppm > 2.0);
+	render_image_free(&img);
+	render_renderer_destroy(r);
+	rw_fe_destroy(fe);
+}
+
+/* The flash's yellow in the column of the leading wheel's contact, near
+ * the rail. */
+static int flash_pixels(const render_image *img, const render_frame_info *info)
+{
+	int n = 0, x = (int)lround(info->lead_x);
+	for (int y = (int)info->rail_rest_y - 30; y < (int)info->rail_rest_y + 30; y++) {
+		const uint8_t *p = img->px + (size_t)y * img->stride + 3 * (size_t)x;
+		n += p[0] > 235 && p[1] > 195 && p[1] < 230 && p[2] < 40;
+	}
+	return n;
+}
+
+/* A wheel with no force and an open contact is off the rail: counted, and
+ * a burst drawn at its contact; the same wheel in contact has none. */
+static void lifted_wheel_flashes_and_is_counted(void **state)
+{
+	(void)state;
+	rw_fe *fe = make_coupled_run(0.0);
+	static render_snapshot snap;
+	assert_int_equal(render_snapshot_take(&snap, fe), RENDER_OK);
+	render_def def = side_def();
+	char err[RENDER_ERROR_CAP];
+	render_renderer *r;
+	assert_int_equal(render_renderer_create(&r, &def, err, sizeof err), RENDER_OK);
+	render_image img;
+	assert_int_equal(render_image_alloc(&img, WIDTH, HEIGHT), RENDER_OK);
+	render_frame_info info;
+	assert_int_equal(render_renderer_draw(r, &snap, &img, &info), RENDER_OK);
+	assert_int_equal(info.lifted, 0);
+	assert_int_equal(flash_pixels(&img, &info), 0);
+	snap.time += 1e-3;
+	snap.vehicle.wheel[0].force = 0.0;
+	snap.vehicle.wheel[0].compression = -2e-5;
+	assert_int_equal(render_renderer_draw(r, &snap, &img, &info), RENDER_OK);
+	assert_int_equal(info.lifted, 1);
+	assert_true(flash_pixels(&img, &info) >= 4);
+	render_image_free(&img);
+	render_renderer_destroy(r);
+	rw_fe_destroy(fe);
+}
+
+/* Under constant loads the snapshot has no vehicle and the frame counts
+ * no wheel off the rail; with a flat, the snapshot's tyre of that wheel
+ * dips by the flat's depth l^2 / (16 R) somewhere and the others are
+ * round. */
+static void snapshot_carries_the_flat_of_its_wheel(void **state)
+{
+	(void)state;
+	static render_snapshot snap;
+	rw_fe *fe = make_run();
+	assert_int_equal(render_snapshot_take(&snap, fe), RENDER_OK);
+	assert_false(snap.vehicle.coupled);
+	rw_fe_destroy(fe);
+	fe = make_coupled_run(60.0);
+	assert_int_equal(render_snapshot_take(&snap, fe), RENDER_OK);
+	assert_true(snap.vehicle.has_wheel_irregularity);
+	assert_false(snap.vehicle.has_rail_irregularity);
+	double lo = 0.0;
+	for (int k = 0; k < RENDER_TYRE_SAMPLES; k++)
+		lo = fmin(lo, (double)snap.vehicle.tyre[0][k]);
+	double depth = 0.06 * 0.06 / (16.0 * 0.625);
+	/* the samples are 2 pi R / N = 22 mm apart on a (1 - cos) of 60 mm: the
+	 * deepest sample is within (pi 11 / 60)^2 / 2 of the bottom's depth */
+	assert_true(-lo <= depth * (1.0 + 1e-6) && -lo > 0.8 * depth);
+	for (int j = 1; j < snap.vehicle.wheels; j++)
+		for (int k = 0; k < RENDER_TYRE_SAMPLES; k++)
+			assert_true(snap.vehicle.tyre[j][k] == 0.0f);
+	rw_fe_destroy(fe);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -327,6 +472,9 @@ int main(void)
 	    cmocka_unit_test(same_snapshot_gives_the_same_pixels_and_png_bytes),
 	    cmocka_unit_test(null_renderer_and_encoder_write_every_frame),
 	    cmocka_unit_test(status_messages_are_the_documented_ones),
+	    cmocka_unit_test(coupled_body_is_drawn_lower_by_its_exaggerated_bounce),
+	    cmocka_unit_test(lifted_wheel_flashes_and_is_counted),
+	    cmocka_unit_test(snapshot_carries_the_flat_of_its_wheel),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
