@@ -442,6 +442,121 @@ class RenderTest(unittest.TestCase):
             self.assertEqual(rc, 0, err)
             self.assertIn("frame_00001.png", os.listdir(out))
 
+    # ---------------------------------------------------- the coupled vehicle
+
+    def frames_json(self, out):
+        with open(os.path.join(out, "frames.json")) as f:
+            return json.load(f)
+
+    @staticmethod
+    def body_top(img, x):
+        """The first row from the top of the car body's green in column x
+        (the sky above it is blue, the contact wire dark, the roof edge-on)."""
+        for y in range(img[1]):
+            r, g, b = pixel(img, x, y)
+            if g > r + 12 and g > b + 4 and g < 170:
+                return y
+        return None
+
+    def test_a_flat_moves_the_bodies_and_constant_loads_do_not(self):
+        """With a wheel flat the bodies' pixels move between frames (their
+        motion magnified: a flat shakes a body by micrometres); under
+        constant loads on smooth track every frame has them where the first
+        has them."""
+        still, _, _ = self.render("still", "--vehicle", "D", "--frames", "5", "--fps", "10",
+                                  "--size", "640x360")
+        flat, _, _ = self.render("flat", "--model", "vehicle", "--vehicle", "D",
+                                 "--wheel-flat", "1:100", "--duration", "1", "--fps", "10",
+                                 "--vehicle-exaggeration", "50000", "--size", "640x360")
+        for out, moves in ((still, False), (flat, True)):
+            meta = self.frames_json(out)
+            rows = meta["frame_list"]
+            x = int(round(rows[0]["body_px"][0][0]))
+            tops = []
+            for row in rows:
+                img = decode(read(os.path.join(out, row["file"])))
+                tops.append(self.body_top(img, x))
+            self.assertNotIn(None, tops, out)
+            spread = max(tops) - min(tops)
+            ys = [row["body_px"][0][1] for row in rows]
+            if moves:
+                self.assertGreaterEqual(spread, 3, tops)
+                self.assertGreater(max(ys) - min(ys), 3.0, ys)
+                self.assertIn("flat on wheel 1", meta["irregularities"])
+                self.assertIn("coupled vehicle", meta["model"])
+            else:
+                # the wheels rest on the rail, whose start from its static
+                # line to the moving one is a hundredth of a pixel here
+                self.assertEqual(spread, 0, tops)
+                self.assertLess(max(ys) - min(ys), 0.05, ys)
+                self.assertNotIn("contact_force_kN", rows[0])
+
+    def test_settled_contact_forces_are_the_static_loads_of_the_masses(self):
+        """On smooth track, once the start's transient has died away, the
+        contact forces of frames.json carry D's weight as its statics give it
+        from the masses in its file: a body on four axles, a bogie frame on
+        two, each wheelset on its own, half of each on this rail (D is
+        statically determinate, so the rail's compliance does not share the
+        load differently). Tolerance 1e-5 of the load: the mean over the last
+        4 s of 8 of a run started at rest, whose least damped modes (the
+        bodies' pitch and bounce, 1.2-1.5 Hz at 8-10 % of critical, railwave
+        modes) have by then decayed below 1 N of their start's tens."""
+        ini = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets",
+                           "vehicles", "D.ini")
+        masses, section = {}, None
+        with open(ini) as f:
+            for line in f:
+                line = line.split(";", 1)[0].strip()
+                if line.startswith("["):
+                    section = line.strip("[]")
+                elif "=" in line and section in ("body", "bogie", "wheelset"):
+                    k, v = (t.strip() for t in line.split("=", 1))
+                    if k == "mass_t":
+                        masses[section] = float(v) * 1e3
+        g = 9.80665
+        static_kn = g * (masses["body"] / 4 + masses["bogie"] / 2 + masses["wheelset"]) / 2e3
+        out, _, _ = self.render("settled", "--model", "vehicle", "--vehicle", "D",
+                                "--duration", "8", "--fps", "2", "--size", "160x90",
+                                "--supersample", "1")
+        meta = self.frames_json(out)
+        rows = [r for r in meta["frame_list"] if r["t_s"] >= 4.0 - 1e-9]
+        self.assertEqual(len(rows), 9)
+        self.assertEqual(len(meta["static_load_kN"]), 8)
+        for j in range(8):
+            mean = sum(r["contact_force_kN"][j] for r in rows) / len(rows)
+            self.assertAlmostEqual(mean, static_kn, delta=1e-5 * static_kn, msg=(j, mean))
+            self.assertAlmostEqual(meta["static_load_kN"][j], static_kn,
+                                   delta=1e-5 * static_kn)
+        # and the body motions are there, downward from the unloaded springs
+        self.assertEqual(len(rows[0]["body_z_mm"]), 2)
+        self.assertEqual(len(rows[0]["bogie_pitch_mrad"]), 4)
+        self.assertTrue(all(100.0 < z < 150.0 for z in rows[-1]["body_z_mm"]))
+
+    def test_slow_motion_spaces_the_frames_by_one_over_fps_times_factor(self):
+        out, _, _ = self.render("slow", "--model", "vehicle", "--vehicle", "D",
+                                "--wheel-flat", "1:60", "--slow-motion", "25",
+                                "--frames", "4", "--fps", "20", "--supersample", "1")
+        meta = self.frames_json(out)
+        self.assertEqual(meta["slow_motion"], 25)
+        self.assertAlmostEqual(meta["frame_interval_s"], 1.0 / 500.0, delta=1e-12)
+        for i, row in enumerate(meta["frame_list"]):
+            # to the solver's step, which the frames' times are rounded to
+            self.assertAlmostEqual(row["t_s"], i / 500.0, delta=1e-4)
+
+    def test_coupled_options_are_refused_in_one_line(self):
+        for args in (["--slow-motion", "0.5"],
+                     ["--slow-motion", "0"],
+                     ["--wheel-flat", "1:60"],
+                     ["--track-class", "FRA4"],
+                     ["--contact", "linear"],
+                     ["--vehicle-exaggeration", "100"],
+                     ["--model", "vehicle", "--vehicle", "single"],
+                     ["--model", "vehicle", "--vehicle", "D", "--wheel-flat", "9:60"]):
+            out = self.path("refused")
+            rc, _, err = rw("render", "--out", out, "--frames", "2", *args)
+            self.one_line_error(rc, err, 2)
+            self.assertFalse(os.path.exists(out), args)
+
 
 BROWSER_PAGE = """<html><body><pre id="out">pending</pre><script>
 (async () => {
