@@ -277,26 +277,24 @@ static void draw_vehicle_marks(render_renderer *r, const render_snapshot *snap, 
 			        y0 + unit + 0.6, INK);
 		}
 		if (lifted) {
-			/* a burst at the contact, on every frame the wheel is off */
-			double rad = 0.022 * H;
-			double star[16];
-			for (int k = 0; k < 8; k++) {
-				double a = M_PI * k / 4.0;
-				star[2 * k] = p[0] + rad * cos(a);
-				star[2 * k + 1] = p[1] + rad * sin(a);
+			/* a burst at the contact, on every frame the wheel is off: rays
+			 * round the gap, the wheel and its flat left to be seen */
+			double rad = 0.011 * H, lw = fmax(1.5, 0.0035 * H);
+			cv_disc(img, p[0], p[1], 0.45 * rad, FLASH);
+			for (int k = 0; k < 10; k++) {
+				double a = M_PI * (k + 0.5) / 5.0, c0 = cos(a), s0 = sin(a);
+				double r0 = 1.2 * rad, r1 = (k % 2 ? 2.4 : 3.2) * rad;
+				cv_line(img, p[0] + r0 * c0, p[1] + r0 * s0, p[0] + r1 * c0,
+				        p[1] + r1 * s0, 2.2 * lw, DEEP_RED);
+				cv_line(img, p[0] + r0 * c0, p[1] + r0 * s0, p[0] + r1 * c0,
+				        p[1] + r1 * s0, lw, FLASH);
 			}
-			cv_polygon(img, star, 8, FLASH);
-			for (int k = 0; k < 8; k++) {
-				double a = M_PI * (k + 0.5) / 4.0;
-				cv_line(img, p[0] + 1.1 * rad * cos(a), p[1] + 1.1 * rad * sin(a),
-				        p[0] + 1.9 * rad * cos(a), p[1] + 1.9 * rad * sin(a),
-				        fmax(1.5, 0.003 * H), DEEP_RED);
-			}
+			/* its label under the rail, where its arrow would be */
 			char line[64];
 			snprintf(line, sizeof line, "wheel %d off the rail", j + 1);
-			if (p[1] - 2.0 * rad - 2.5 * la > top_y)
-				label_box(img, f, FONT_LABEL, p[0], p[1] - 2.0 * rad - 2.4 * la,
-				          line, DEEP_RED);
+			if (foot[1] + 3.6 * rad + 2.5 * la < bottom_y)
+				label_box(img, f, FONT_LABEL, p[0], foot[1] + 3.6 * rad, line,
+				          DEEP_RED);
 		}
 	}
 }

@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """End-to-end frames per second of railwave render (simulate, render with
-OSMesa, read back, encode PNG, write), at 1920x1080 and 1280x720.
+OSMesa, read back, encode PNG, write), at 1920x1080 and 1280x720, under
+constant loads and with the coupled vehicle (D with a 60 mm wheel flat in
+slow motion x10: the solver's 1e-4 s step, the profiled tyres, springs,
+force arrows and the F(t) inset).
 
     python3 tests/render/bench_render.py /path/to/railwave [FRAMES]
 
@@ -42,6 +45,13 @@ def main():
                              ("no supersampling", ("--supersample", "1"))):
             fps, mb = bench(railwave, size, frames, extra)
             print("  %-9s %-26s %6.1f frames/s  (%.2f MB per frame)" % (size, label, fps, mb))
+    coupled = ("--model", "vehicle", "--vehicle", "D", "--wheel-flat", "1:60",
+               "--slow-motion", "10")
+    for size in ("1920x1080", "1280x720"):
+        fps, mb = bench(railwave, size, frames, coupled)
+        print("  %-9s %-26s %6.1f frames/s  (%.2f MB per frame)"
+              % (size, "coupled D, flat, slow x10", fps, mb))
+    print("(the machine's cores may be shared: say so when quoting these)")
     return 0
 
 

@@ -393,15 +393,15 @@ static void coupled_body_is_drawn_lower_by_its_exaggerated_bounce(void **state)
 	rw_fe_destroy(fe);
 }
 
-/* The flash's yellow in the column of the leading wheel's contact, near
- * the rail. */
+/* The flash's yellow within a few pixels of the leading wheel's contact. */
 static int flash_pixels(const render_image *img, const render_frame_info *info)
 {
-	int n = 0, x = (int)lround(info->lead_x);
-	for (int y = (int)info->rail_rest_y - 30; y < (int)info->rail_rest_y + 30; y++) {
-		const uint8_t *p = img->px + (size_t)y * img->stride + 3 * (size_t)x;
-		n += p[0] > 235 && p[1] > 195 && p[1] < 230 && p[2] < 40;
-	}
+	int n = 0, x0 = (int)floor(info->lead_x);
+	for (int y = (int)info->rail_rest_y - 30; y < (int)info->rail_rest_y + 30; y++)
+		for (int x = x0 - 3; x <= x0 + 3; x++) {
+			const uint8_t *p = img->px + (size_t)y * img->stride + 3 * (size_t)x;
+			n += p[0] > 235 && p[1] > 195 && p[1] < 230 && p[2] < 40;
+		}
 	return n;
 }
 
