@@ -447,6 +447,8 @@ static void draw_inset(render_renderer *r, const render_snapshot *snap, render_i
 
 /* Seconds of simulated time the force history shows. */
 #define FORCE_WINDOW_S 1.0
+/* ... and at least this much, so the first frames have a readable axis. */
+#define FORCE_MIN_WINDOW_S 0.05
 
 /* The coupled vehicle's contact forces over the last second drawn: every
  * wheel thin, the leading wheel bold, the static load dashed. */
@@ -476,7 +478,7 @@ static void draw_force_inset(render_renderer *r, const render_snapshot *snap, re
 	double now = snap->time, lo, hi, step, oldest = now;
 	if (r->hist_count > 0)
 		oldest = r->hist_t[(r->hist_next - r->hist_count + FORCE_HISTORY) % FORCE_HISTORY];
-	double window = fmin(FORCE_WINDOW_S, fmax(now - oldest, 1e-3));
+	double window = fmin(FORCE_WINDOW_S, fmax(now - oldest, FORCE_MIN_WINDOW_S));
 	c.xmin = now - window;
 	c.xmax = now;
 	ticks_range(c.xmin, c.xmax, 4, &lo, &hi, &step);

@@ -333,6 +333,22 @@ static void rail_head_top_is_drawn_exaggeration_times_w_down_at_the_samples(void
 	free(mesh.v);
 }
 
+/* A coupled vehicle over a snapshot: sections x bogies x axles, every
+ * wheel in contact by 0.1 mm under 115 kN, everything else at rest. */
+static void couple(render_snapshot *s, int sections, int bogies, int axles)
+{
+	render_vehicle *v = &s->vehicle;
+	v->coupled = true;
+	v->sections = sections;
+	v->bogies = bogies;
+	v->axles = axles;
+	v->wheels = s->loads.wheel_count;
+	v->wheel_radius = SCENE_WHEEL_R;
+	for (int j = 0; j < v->wheels; j++)
+		v->wheel[j] =
+		    (rw_wheel_state){.force = 115e3, .compression = 1e-4, .static_load = 115e3};
+}
+
 /* The vertex buffer is made once from scene_vertex_capacity; a scene that
  * needed more would lose its last vertices (the vehicle). The largest
  * scenes: 64 wheels as a formula (8 sections of 2 bogies of 4 axles) and
@@ -381,7 +397,72 @@ static void vertex_count_stays_within_capacity_for_every_camera_and_64_wheels(vo
 	}
 	/* the test reaches near the bound, so it would see it shrink */
 	assert_true(most > cap / 2);
+	/* the same 64 wheels as a coupled vehicle with a profile on every
+	 * tyre: the profiled tyres, the flats' wedges and the springs */
+	fill_snapshot(&s, &vehicles[0], 1000.0);
+	s.sleeper_spacing = 0.0501;
+	couple(&s, 8, 2, 4);
+	for (int j = 0; j < RW_MAX_WHEELS; j++)
+		s.vehicle.tyre[j][3] = -1e-4f;
+	s.vehicle.has_wheel_irregularity = true;
+	for (int c = 0; c < RENDER_CAMERA_COUNT; c++) {
+		render_def d = def_for((render_camera)c);
+		d.camera_x = s.position + s.to + 100.0;
+		scene_build(&mesh, &d, &SCALES, &s);
+		if (mesh.count > cap)
+			fail_msg("coupled, camera %d: %zu > %zu", c, mesh.count, cap);
+	}
 	free(mesh.v);
+}
+
+/* The coupled vehicle stands on the displayed rail through its contacts:
+ * a wheel's centre is a radius above the rail top (which carries the rail
+ * irregularity r at the exaggeration E), plus E eta at the contact, less E
+ * times the contact's compression added since the reference; a bogie
+ * bounced by dz with its wheels where they were is drawn dz E_v lower,
+ * E_v the vehicle's own exaggeration. */
+static void coupled_wheels_and_bogies_stand_where_their_motion_puts_them(void **state)
+{
+	(void)state;
+	static render_snapshot s;
+	rw_loads v = six_axles();
+	fill_snapshot(&s, &v, 77.0);
+	couple(&s, 1, 2, 3);
+	render_def d = def_for(RENDER_CAMERA_SIDE);
+	scene_scales sc = SCALES;
+	sc.vehicle_exaggeration = 3.0 * SCALES.exaggeration;
+	scene_vehicle_reference(&sc, &s);
+	scene_pose rest, now;
+	scene_vehicle_pose(&d, &sc, &s, &rest);
+	const double r0 = 2e-3, eta = -3e-4, ddelta = 5e-5, dz = 5e-4;
+	for (int i = 0; i < s.count; i++)
+		s.vehicle.r[i] = r0;
+	s.vehicle.has_rail_irregularity = true;
+	s.vehicle.wheel[0].wheel_irregularity = eta;
+	s.vehicle.wheel[0].compression += ddelta;
+	/* the wheels as the contacts place them: z_w = w + delta - r - eta */
+	for (int j = 0; j < s.vehicle.wheels; j++)
+		s.vehicle.wheel[j].wheel_z -= r0;
+	s.vehicle.wheel[0].wheel_z += ddelta - eta;
+	s.vehicle.bogie_z[1] += dz;
+	scene_vehicle_pose(&d, &sc, &s, &now);
+	double e = SCALES.exaggeration, x0 = v.wheels[0].offset;
+	assert_close(scene_rail_top(&sc, &s, x0), SCENE_RAIL_H - e * scene_w_at(&s, x0) + e * r0,
+	             1e-12);
+	assert_close(now.wheel_y[0],
+	             SCENE_RAIL_H - e * scene_w_at(&s, x0) + e * r0 + SCENE_WHEEL_R +
+	                 e * (eta - ddelta),
+	             1e-12);
+	/* the rear bogie's wheels rise with the rail by e r0; the bogie itself,
+	 * whose frame was not lifted, sinks by E_v dz at both its ends */
+	assert_close(now.wheel_y[5] - rest.wheel_y[5], e * r0, 1e-12);
+	assert_close(now.bogie_front[1] - rest.bogie_front[1], -3.0 * e * dz, 1e-12);
+	assert_close(now.bogie_back[1] - rest.bogie_back[1], -3.0 * e * dz, 1e-12);
+	/* the front bogie, and the body, whose own bounce did not change,
+	 * stay where they were: the springs under them take it all */
+	assert_close(now.bogie_front[0] - rest.bogie_front[0], 0.0, 1e-12);
+	assert_close(now.body_back_y[0] - rest.body_back_y[0], 0.0, 1e-12);
+	assert_close(now.body_front_y[0] - rest.body_front_y[0], 0.0, 1e-12);
 }
 
 int main(void)
@@ -396,6 +477,7 @@ int main(void)
 	    cmocka_unit_test(follow_and_trackside_cameras_keep_the_vehicle_in_the_frame),
 	    cmocka_unit_test(rail_head_top_is_drawn_exaggeration_times_w_down_at_the_samples),
 	    cmocka_unit_test(vertex_count_stays_within_capacity_for_every_camera_and_64_wheels),
+	    cmocka_unit_test(coupled_wheels_and_bogies_stand_where_their_motion_puts_them),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
