@@ -68,7 +68,7 @@ static const num_spec NUM_FPS = {"frames per second", 1.0, 240.0, false};
 static const num_spec NUM_EXAGGERATION = {"times", 0.0, 1e7, true};
 static const num_spec NUM_SUPERSAMPLE = {"(1 or 2)", 1.0, 2.0, false};
 /* Slower than real time only: an impact lasts milliseconds, a frame 33. */
-static const num_spec NUM_SLOW_MOTION = {"times slower than real time", 1.0, 1e4, false};
+static const num_spec NUM_SLOW_MOTION = {"a slow-down factor", 1.0, 1e4, false};
 
 typedef struct render_opts {
 	phys_opts phys;
