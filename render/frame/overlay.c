@@ -247,7 +247,7 @@ static void draw_vehicle_marks(render_renderer *r, const render_snapshot *snap, 
 		return;
 	const text_font *f = r->font;
 	double H = img->height, la = text_ascent(f, FONT_LABEL);
-	double unit = 0.05 * H; /* px of arrow for the static load */
+	double unit = 0.04 * H; /* px of arrow for the static load */
 	for (int j = 0; j < v->wheels; j++) {
 		const rw_wheel_state *w = &v->wheel[j];
 		double x = snap->loads.wheels[j].offset, p[2], foot[2];
@@ -263,7 +263,10 @@ static void draw_vehicle_marks(render_renderer *r, const render_snapshot *snap, 
 		double y0 = foot[1] + 0.5 * la, len = unit * fmin(fmax(ratio, 0.0), 3.0);
 		double hw = fmax(2.0, 0.006 * H), head = fmin(len, 2.2 * hw);
 		rgba c = force_colour(ratio);
-		if (len > 0.5 && y0 + len < bottom_y) {
+		/* an arrow longer than the room left stops at the inset's edge,
+		 * its force written beside it like every notable one's */
+		len = fmin(len, bottom_y - y0 - 2.0);
+		if (len > 0.5) {
 			cv_rect(img, p[0] - 0.5 * hw, y0, p[0] + 0.5 * hw, y0 + len - head, c);
 			double tri[6] = {p[0] - 1.1 * hw,
 			                 y0 + len - head,
@@ -273,8 +276,18 @@ static void draw_vehicle_marks(render_renderer *r, const render_snapshot *snap, 
 			                 y0 + len};
 			cv_polygon(img, tri, 3, c);
 			/* the static load's length, a tick across the arrow */
-			cv_rect(img, p[0] - 1.6 * hw, y0 + unit - 0.6, p[0] + 1.6 * hw,
-			        y0 + unit + 0.6, INK);
+			if (unit < len)
+				cv_rect(img, p[0] - 1.6 * hw, y0 + unit - 0.6, p[0] + 1.6 * hw,
+				        y0 + unit + 0.6, INK);
+		}
+		if (ratio >= 1.5 || (ratio <= 0.5 && !lifted)) {
+			char kn[32];
+			snprintf(kn, sizeof kn, "%.0f kN", rw_n_to_kn(w->force));
+			double ta = text_ascent(f, FONT_TICK), tw = text_width(f, FONT_TICK, kn);
+			double tx = p[0] + 1.8 * hw, ty = y0 + fmax(len, 2.0 * ta) - 0.3 * ta;
+			cv_rect(img, tx - 0.3 * ta, ty - 1.3 * ta, tx + tw + 0.3 * ta,
+			        ty + 0.4 * ta, PAPER);
+			text_draw(img, f, FONT_TICK, tx, ty, 0.0, kn, INK);
 		}
 		if (lifted) {
 			/* a burst at the contact, on every frame the wheel is off: rays
@@ -368,6 +381,11 @@ static void draw_colorbar(render_renderer *r, const render_snapshot *snap, rende
 	}
 	if (y + 3.0 * step_y < y1 - 0.3 * la)
 		text_draw(img, f, FONT_SMALL, x0 + pad, y + 3.0 * step_y, 0.0, line, INK);
+	if (v->coupled && y + 4.0 * step_y < y1 - 0.3 * la)
+		text_draw(
+		    img, f, FONT_SMALL, x0 + pad, y + 4.0 * step_y, 0.0,
+		    "arrows: contact force, the tick at the static load; blue less, red twice",
+		    INK_SOFT);
 }
 
 /* The inset chart of w(xi): the FE field, the exact steady state on the
