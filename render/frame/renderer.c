@@ -170,7 +170,10 @@ static void renderer_scales(render_renderer *r, const render_snapshot *snap)
 	ticks_range(rw_m_to_mm(-fmax(0.12 * peak, up)), rw_m_to_mm(peak), 5, &lo, &hi, &step);
 	s->scene.w_lo = rw_mm_to_m(lo);
 	s->scene.w_hi = rw_mm_to_m(hi);
-	ticks_range(rw_m_to_mm(-fmax(0.15 * peak, 1.1 * up)), rw_m_to_mm(1.08 * peak), 4,
+	/* a coupled vehicle's forces vary about the first frame's: room for
+	 * half as much again */
+	double room = snap->vehicle.coupled ? 1.5 : 1.08;
+	ticks_range(rw_m_to_mm(-fmax(0.15 * peak, 1.1 * up)), rw_m_to_mm(room * peak), 4,
 	            &s->chart_lo, &s->chart_hi, &s->chart_step);
 	vehicle_scales(r, snap, frame_m);
 	s->set = true;

@@ -463,6 +463,38 @@ static void snapshot_carries_the_flat_of_its_wheel(void **state)
 	rw_fe_destroy(fe);
 }
 
+/* With a coupled vehicle the one vertical scale also keeps its
+ * irregularities in the picture: a 60 mm flat (0.36 mm deep) is drawn at
+ * most 12 cm deep, and more than 12 / 2.5 cm (the widest gap between the
+ * 1, 2, 5 steps); without one the rail's automatic scale stands. */
+static void automatic_exaggeration_keeps_a_flat_within_12_cm(void **state)
+{
+	(void)state;
+	static render_snapshot snap;
+	double e[2];
+	for (int k = 0; k < 2; k++) {
+		rw_fe *fe = make_coupled_run(k ? 60.0 : 0.0);
+		assert_int_equal(render_snapshot_take(&snap, fe), RENDER_OK);
+		render_def def = side_def();
+		char err[RENDER_ERROR_CAP];
+		render_renderer *r;
+		assert_int_equal(render_renderer_create(&r, &def, err, sizeof err), RENDER_OK);
+		render_image img;
+		assert_int_equal(render_image_alloc(&img, WIDTH, HEIGHT), RENDER_OK);
+		render_frame_info info;
+		assert_int_equal(render_renderer_draw(r, &snap, &img, &info), RENDER_OK);
+		e[k] = info.exaggeration;
+		assert_close(info.vehicle_exaggeration, info.exaggeration, 0.0);
+		render_image_free(&img);
+		render_renderer_destroy(r);
+		rw_fe_destroy(fe);
+	}
+	double depth = 0.06 * 0.06 / (16.0 * 0.625);
+	assert_true(e[1] * depth <= 0.12 && e[1] * depth > 0.12 / 2.5);
+	/* the flat, not the rail, set it here */
+	assert_true(e[1] < e[0]);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -475,6 +507,7 @@ int main(void)
 	    cmocka_unit_test(coupled_body_is_drawn_lower_by_its_exaggerated_bounce),
 	    cmocka_unit_test(lifted_wheel_flashes_and_is_counted),
 	    cmocka_unit_test(snapshot_carries_the_flat_of_its_wheel),
+	    cmocka_unit_test(automatic_exaggeration_keeps_a_flat_within_12_cm),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
