@@ -568,8 +568,9 @@ void overlay_draw(render_renderer *r, const render_snapshot *snap, render_image 
 	double py0 = 0.715 * H, py1 = H - m;
 	double band = title_height(r);
 	info->vehicle_exaggeration = scene_vehicle_exaggeration(&r->scales.scene);
-	draw_markers(r, snap, img, info, band, py0);
+	/* the arrows first: the markers' labels stay readable over them */
 	draw_vehicle_marks(r, snap, img, info, band, py0);
+	draw_markers(r, snap, img, info, band, py0);
 	draw_title(r, snap, img, &band); /* over any label that reached it */
 	if (snap->vehicle.coupled) {
 		draw_inset(r, snap, img, m, py0, 0.355 * W, py1);
