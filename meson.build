@@ -38,6 +38,21 @@ png_dep = dependency('libpng', required : render_opt)
 freetype_dep = dependency('freetype2', required : render_opt)
 zlib_dep = dependency('zlib', required : render_opt)
 have_render = osmesa_dep.found() and png_dep.found() and freetype_dep.found() and zlib_dep.found()
+# The renderer's GIF and video writers, each optional on its own (a build
+# without one says so when asked for it). giflib has no pkg-config file.
+gif_opt = get_option('gif').require(have_render, error_message : 'GIF output needs the renderer')
+gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'], required : gif_opt)
+imagequant_dep = dependency('imagequant', required : gif_opt)
+have_gif = gif_dep.found() and imagequant_dep.found()
+video_opt = get_option('video').require(have_render, error_message : 'video output needs the renderer')
+video_deps = []
+foreach name : ['libavcodec', 'libavformat', 'libavutil', 'libswscale']
+  video_deps += dependency(name, required : video_opt)
+endforeach
+have_video = true
+foreach dep : video_deps
+  have_video = have_video and dep.found()
+endforeach
 if have_render
   subdir('render')
 endif
@@ -50,6 +65,8 @@ subdir('tests')
 
 summary({
   'renderer module' : have_render,
+  'GIF (render --gif)' : have_gif,
+  'video (render --mp4)' : have_video,
   'terminal explorer' : have_tui,
   'Python module' : have_python,
 }, section : 'Features', bool_yn : true)

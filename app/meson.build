@@ -34,6 +34,8 @@ endforeach
 app_conf = configuration_data()
 app_conf.set10('RAILWAVE_HAVE_RENDER', have_render)
 app_conf.set10('RAILWAVE_HAVE_TUI', have_tui)
+app_conf.set10('RAILWAVE_HAVE_GIF', have_gif)
+app_conf.set10('RAILWAVE_HAVE_VIDEO', have_video)
 app_conf.set_quoted('RAILWAVE_MODULE_DIR', get_option('prefix') / module_dir)
 app_conf.set_quoted('RAILWAVE_MODULE_FROM_BIN', '/'.join(bindir_up) / module_dir)
 configure_file(output : 'app_config.h', configuration : app_conf)

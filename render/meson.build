@@ -48,12 +48,29 @@ render_common_src = files(
   'frame/recorder.c',
   'backend/resolve.c',
 )
+# The optional writers (meson features gif and video, top-level meson.build):
+# their sources and libraries only when found, and a macro the encoder
+# (frame/encoder.c) and the tests read to know what this build can write.
+render_format_args = []
+render_format_deps = []
+if have_gif
+  render_common_src += files('image/gif.c')
+  render_format_deps += [gif_dep, imagequant_dep]
+  render_format_args += '-DRENDER_HAVE_GIF=1'
+endif
+if have_video
+  render_common_src += files('image/video.c')
+  render_format_deps += video_deps
+  render_format_args += '-DRENDER_HAVE_VIDEO=1'
+endif
+
 # the snapshot is taken in the program (and in the tests), never in the module
 render_snapshot_src = files('api/snapshot.c')
 
-render_common_deps = [core_dep, support_dep, png_dep, freetype_dep, zlib_dep, threads_dep, m_dep]
+render_common_deps = [core_dep, support_dep, png_dep, freetype_dep, zlib_dep, threads_dep, m_dep] + render_format_deps
 render_common_lib = static_library('railwave-render-common', render_common_src,
   include_directories : render_inc,
+  c_args : render_format_args,
   dependencies : render_common_deps)
 render_common_objs = [render_scene_lib.extract_all_objects(recursive : false),
   render_common_lib.extract_all_objects(recursive : false)]

@@ -1,5 +1,6 @@
 /* railwave render: off-screen frames of the deflection wave (OSMesa,
  * FreeType, libpng), PNG files and an animated PNG. */
+#include "app_config.h"
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "commands/commands.h"
@@ -40,6 +41,8 @@ enum {
 	OPT_FORCE,
 	OPT_SUPERSAMPLE,
 	OPT_FONT,
+	OPT_GIF,
+	OPT_MP4,
 };
 
 static const struct option render_own_options[] = {
@@ -55,6 +58,8 @@ static const struct option render_own_options[] = {
     {"force", no_argument, NULL, OPT_FORCE},
     {"supersample", required_argument, NULL, OPT_SUPERSAMPLE},
     {"font", required_argument, NULL, OPT_FONT},
+    {"gif", required_argument, NULL, OPT_GIF},
+    {"mp4", required_argument, NULL, OPT_MP4},
     {NULL, 0, NULL, 0},
 };
 
@@ -77,6 +82,7 @@ typedef struct render_opts {
 	double exaggeration; /* 0: automatic */
 	double supersample;
 	render_camera camera;
+	const char *gif, *mp4;
 } render_opts;
 
 static void render_help(FILE *f)
@@ -93,6 +99,10 @@ static void render_help(FILE *f)
 	      "  --out DIR              directory of the frames (created; refused when it is\n"
 	      "                         not empty, unless --force)\n"
 	      "  --apng FILE            also (or only) one animated PNG of all the frames\n"
+	      "  --gif FILE             also (or only) an animated GIF (256 colours, dithered;\n"
+	      "                         --fps 50 at most), for presentation programs\n"
+	      "  --mp4 FILE             also (or only) an H.264 video (yuv420p: even width and\n"
+	      "                         height), for browsers and presentation programs\n"
 	      "  --force                write into a non-empty DIR (old frame_*.png removed)\n"
 	      "  --duration S           simulated seconds; default 2 (frames: S * FPS + 1)\n"
 	      "  --frames N             number of frames instead of --duration\n"
@@ -162,6 +172,12 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 	case OPT_APNG:
 		o->apng = arg;
 		return arg[0] ? EXIT_OK : diag_usage(d, "--apng '': empty file name");
+	case OPT_GIF:
+		o->gif = arg;
+		return arg[0] ? EXIT_OK : diag_usage(d, "--gif '': empty file name");
+	case OPT_MP4:
+		o->mp4 = arg;
+		return arg[0] ? EXIT_OK : diag_usage(d, "--mp4 '': empty file name");
 	case OPT_DURATION:
 		o->has_duration = true;
 		return opt_number("--duration", arg, &NUM_RDURATION, &o->duration, d);
@@ -197,6 +213,35 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 	default:
 		return diag_usage(d, "internal error: option %d", c);
 	}
+}
+
+/* What the GIF and the MP4 cannot take, refused before anything is made:
+ * one file named for two outputs, a GIF faster than its 0.01 s delays
+ * play, an odd size in yuv420p. */
+static int render_check_formats(const render_opts *o, diag *d)
+{
+	const char *names[3] = {"--apng", "--gif", "--mp4"};
+	const char *files[3] = {o->apng, o->gif, o->mp4};
+	for (int a = 0; a < 3; a++)
+		for (int b = a + 1; b < 3; b++)
+			if (files[a] && files[b] && strcmp(files[a], files[b]) == 0)
+				return diag_usage(d,
+				                  "%s '%s': the same file as %s; give each "
+				                  "output its own file",
+				                  names[b], files[b], names[a]);
+	if (o->gif && o->fps > RENDER_GIF_MAX_FPS)
+		return diag_usage(d,
+		                  "--gif with --fps %g: a GIF's frame delay is in hundredths of a "
+		                  "second and players show delays under 0.02 s as 0.1 s; give "
+		                  "--fps %g or less",
+		                  o->fps, RENDER_GIF_MAX_FPS);
+	if (o->mp4 && !render_video_size_ok(o->width, o->height))
+		return diag_usage(
+		    d,
+		    "--mp4 with --size %dx%d: H.264 in yuv420p needs an even width and "
+		    "height (e.g. --size %dx%d)",
+		    o->width, o->height, o->width & ~1, o->height & ~1);
+	return EXIT_OK;
 }
 
 /* Ctrl-C and SIGTERM: finish the frame being written, then stop. */
@@ -460,6 +505,14 @@ static int render_execute(const render_opts *o, const scenario *s, int frames, d
 	rc = scenario_check_work(s, j.fe, duration, length, d);
 	char err[RENDER_ERROR_CAP] = "";
 	render_status rs = RENDER_OK;
+	/* a renderer without the writer asked for: said once the input is good */
+	if (!rc && RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_GIF && o->gif)
+		rc = diag_fail(d, "--gif: this railwave was built without GIF output (it needs "
+		                  "giflib and libimagequant: meson setup -Dgif=enabled)");
+	if (!rc && RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_VIDEO && o->mp4)
+		rc = diag_fail(d, "--mp4: this railwave was built without video output (it needs "
+		                  "libavcodec, libavformat and libswscale: meson setup "
+		                  "-Dvideo=enabled)");
 	/* the module is loaded once the run is known to be possible */
 	if (!rc && !(j.rm = renderer_open("render", d)))
 		rc = EXIT_RUNTIME;
@@ -479,7 +532,15 @@ static int render_execute(const render_opts *o, const scenario *s, int frames, d
 		rw_fe_destroy(j.fe);
 		return rc;
 	}
-	render_encoder_def ed = {o->out, o->apng, o->width, o->height, frames, o->fps, 3};
+	render_encoder_def ed = {.dir = o->out,
+	                         .apng = o->apng,
+	                         .width = o->width,
+	                         .height = o->height,
+	                         .frames = frames,
+	                         .fps = o->fps,
+	                         .depth = 3,
+	                         .gif = o->gif,
+	                         .video = o->mp4};
 	rs = j.rm->encoder_create(&j.enc, &ed, err, sizeof err);
 	j.snap = malloc(sizeof *j.snap);
 	j.rows = calloc((size_t)frames, sizeof *j.rows);
@@ -540,9 +601,12 @@ int cmd_render(int argc, char **argv, diag *d)
 	if (o.has_duration && o.has_frames)
 		return diag_usage(d, "--duration %g with --frames %g: give one of them", o.duration,
 		                  o.frames);
-	if (!o.out && !o.apng)
-		return diag_usage(d, "render: give --out DIR and/or --apng FILE (see railwave "
-		                     "render --help)");
+	if (!o.out && !o.apng && !o.gif && !o.mp4)
+		return diag_usage(d, "render: give --out DIR, --apng FILE, --gif FILE and/or --mp4 "
+		                     "FILE (see railwave render --help)");
+	rc = render_check_formats(&o, d);
+	if (rc)
+		return rc;
 	double frames_d =
 	    o.has_frames
 	        ? o.frames

@@ -21,7 +21,7 @@
 
 #include "render.h"
 
-#define RENDER_MODULE_ABI    2
+#define RENDER_MODULE_ABI    3 /* 3: render_encoder_def grew the GIF and the video */
 #define RENDER_MODULE_FILE   "railwave-render.so"
 #define RENDER_MODULE_SYMBOL "railwave_render_module"
 

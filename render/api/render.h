@@ -56,7 +56,8 @@ extern "C" {
 	X(RENDER_ERR_IO, "a file could not be written")                                            \
 	X(RENDER_ERR_PNG, "the PNG encoder failed")                                                \
 	X(RENDER_ERR_THREAD, "a worker thread could not be started")                               \
-	X(RENDER_ERR_SOLVER, "the solver state is not finite")
+	X(RENDER_ERR_SOLVER, "the solver state is not finite")                                     \
+	X(RENDER_ERR_ENCODE, "the GIF or video encoder failed")
 
 typedef enum render_status {
 #define RENDER_STATUS_ENUM_(code, message) code,
@@ -123,6 +124,54 @@ render_status render_apng_add(render_apng *apng, const uint8_t *png, size_t size
                               size_t cap);
 render_status render_apng_finish(render_apng *apng, char *err, size_t cap);
 void render_apng_destroy(render_apng *apng);
+
+/* ------------------------------------------------------------ GIF, video */
+
+/* Built only with the meson features gif and video (RENDER_HAVE_GIF,
+ * RENDER_HAVE_VIDEO); the limits are header-only, for the program's checks
+ * before it renders. */
+
+/* A GIF's delay is in hundredths of a second, and browsers and
+ * presentation programs play a delay under 0.02 s as 0.1 s: above 50 fps a
+ * GIF would play slower than asked. */
+#define RENDER_GIF_MAX_FPS   50.0
+#define RENDER_GIF_MAX_FIXED 32 /* colours that must be in the palette */
+
+/* An animated GIF written frame by frame, looping forever, each frame
+ * shown for its share of 1/fps rounded to the GIF's 0.01 s so that the
+ * whole lasts frames/fps. A 256-colour palette (libimagequant) made from
+ * the first frame with the `fixed` colours in it and kept from frame to
+ * frame (refined to each, a new one made when a frame's colours are not
+ * in it; image/gif.c); every frame is dithered to it. Temporary file
+ * renamed by finish, removed by destroy without finish. Buffers are
+ * allocated by create. */
+typedef struct render_gif render_gif;
+
+render_status render_gif_create(render_gif **out, const char *path, int width, int height,
+                                int frames, double fps, const uint8_t (*fixed)[3], int nfixed,
+                                char *err, size_t cap);
+render_status render_gif_add(render_gif *gif, const render_image *img, char *err, size_t cap);
+render_status render_gif_finish(render_gif *gif, char *err, size_t cap);
+void render_gif_destroy(render_gif *gif);
+
+/* An MP4 of H.264 in yuv420p (libx264 through libavcodec; BT.709, limited
+ * range, tagged so), the frame rate fps, every frame 1/fps long: what
+ * browsers and presentation programs play. yuv420p halves the colour
+ * resolution, so width and height must be even (RENDER_ERR_RANGE). Same
+ * file rules as the GIF; a target that cannot seek (a pipe) gets a
+ * fragmented MP4. */
+typedef struct render_video render_video;
+
+static inline bool render_video_size_ok(int width, int height)
+{
+	return width % 2 == 0 && height % 2 == 0;
+}
+
+render_status render_video_create(render_video **out, const char *path, int width, int height,
+                                  int frames, double fps, char *err, size_t cap);
+render_status render_video_add(render_video *video, const render_image *img, char *err, size_t cap);
+render_status render_video_finish(render_video *video, char *err, size_t cap);
+void render_video_destroy(render_video *video);
 
 /* -------------------------------------------------------------- snapshot */
 
@@ -241,7 +290,8 @@ render_status render_renderer_draw(render_renderer *r, const render_snapshot *sn
 /* --------------------------------------------------------------- encoder */
 
 /* Frames numbered from 0 are written as DIR/frame_00000.png ... each under
- * a temporary name and renamed, and optionally appended to an APNG. The
+ * a temporary name and renamed, and optionally appended to an APNG, a GIF
+ * and an MP4, all encoded in the worker thread. The
  * queue holds `depth` image buffers made up front: acquire one, draw into
  * it, submit it; acquire blocks while the worker is behind. */
 typedef struct render_encoder render_encoder;
@@ -252,7 +302,9 @@ typedef struct render_encoder_def {
 	int width, height;
 	int frames; /* how many will be submitted (the APNG declares it) */
 	double fps;
-	int depth; /* buffers in the queue, 2..16; 0: 3 */
+	int depth;         /* buffers in the queue, 2..16; 0: 3 */
+	const char *gif;   /* NULL: no animated GIF (RENDER_ERR_RANGE in a build without) */
+	const char *video; /* NULL: no MP4 video (likewise) */
 } render_encoder_def;
 
 render_status render_encoder_create(render_encoder **out, const render_encoder_def *def, char *err,
@@ -265,8 +317,9 @@ void render_encoder_submit(render_encoder *enc, render_image *img);
 void render_encoder_release(render_encoder *enc, render_image *img);
 /* Frames written so far. */
 int render_encoder_done(render_encoder *enc);
-/* Waits for the queue, finishes the APNG, joins the worker and reports the
- * first failure (err: one line, with the file and the system's reason). A
+/* Waits for the queue, finishes the APNG, the GIF and the MP4, joins the
+ * worker and reports the first failure (err: one line, with the file and
+ * the system's reason). A
  * frame whose write failed leaves no file; frames written before it stay. */
 render_status render_encoder_finish(render_encoder *enc, char *err, size_t cap);
 /* Stops after the frame in progress; removes an unfinished APNG. */

@@ -1,8 +1,11 @@
 /* railwave renderer: frames encoded and written on a worker thread while
  * the next one renders. The buffers are made once; the queue is a ring of
- * indices under one mutex. */
+ * indices under one mutex. Every output of one frame (its PNG, the APNG,
+ * the GIF, the MP4) is made in that thread, one after the other. */
 #include "render.h"
+#include "scene/scene.h"
 
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +28,8 @@ struct render_encoder {
 	char error[RENDER_ERROR_CAP];
 	render_png *png;
 	render_apng *apng;
+	render_gif *gif;     /* NULL: none */
+	render_video *video; /* NULL: none */
 	pthread_mutex_t mu;
 	pthread_cond_t cv;
 	pthread_t thread;
@@ -43,7 +48,18 @@ static render_status enc_write(render_encoder *e, int i, int number, char *err, 
 {
 	const uint8_t *data;
 	size_t size;
-	render_status st = render_png_encode(e->png, &e->imgs[i], &data, &size);
+	render_status st = RENDER_OK;
+#ifdef RENDER_HAVE_GIF
+	if (e->gif)
+		st = render_gif_add(e->gif, &e->imgs[i], err, cap);
+#endif
+#ifdef RENDER_HAVE_VIDEO
+	if (st == RENDER_OK && e->video)
+		st = render_video_add(e->video, &e->imgs[i], err, cap);
+#endif
+	if (st != RENDER_OK || (!e->has_dir && !e->has_apng))
+		return st; /* no PNG wanted: not encoded */
+	st = render_png_encode(e->png, &e->imgs[i], &data, &size);
 	if (st != RENDER_OK) {
 		snprintf(err, cap, "encoding frame %d: %s", number, render_status_message(st));
 		return st;
@@ -92,6 +108,48 @@ static void *enc_worker(void *arg)
 	return NULL;
 }
 
+/* The colour map's colours, so that a GIF's palette holds the scale the
+ * rails are read against (RENDER_GIF_MAX_FIXED samples of it, rounded as
+ * the colour bar is drawn). */
+static void enc_colormap_samples(uint8_t (*out)[3], int n)
+{
+	for (int i = 0; i < n; i++) {
+		double rgb[3];
+		scene_colormap((i + 0.5) / n, rgb);
+		for (int k = 0; k < 3; k++)
+			out[i][k] = (uint8_t)lround(255.0 * rgb[k]);
+	}
+}
+
+/* The GIF and the MP4, when asked for and built. */
+static render_status enc_create_formats(render_encoder *e, const render_encoder_def *def, char *err,
+                                        size_t cap)
+{
+	render_status st = RENDER_OK;
+	if (def->gif) {
+#ifdef RENDER_HAVE_GIF
+		uint8_t fixed[RENDER_GIF_MAX_FIXED][3];
+		enc_colormap_samples(fixed, RENDER_GIF_MAX_FIXED);
+		st = render_gif_create(&e->gif, def->gif, def->width, def->height, def->frames,
+		                       def->fps, (const uint8_t(*)[3])fixed, RENDER_GIF_MAX_FIXED,
+		                       err, cap);
+#else
+		snprintf(err, cap, "this renderer module was built without GIF output");
+		st = RENDER_ERR_RANGE;
+#endif
+	}
+	if (st == RENDER_OK && def->video) {
+#ifdef RENDER_HAVE_VIDEO
+		st = render_video_create(&e->video, def->video, def->width, def->height,
+		                         def->frames, def->fps, err, cap);
+#else
+		snprintf(err, cap, "this renderer module was built without video output");
+		st = RENDER_ERR_RANGE;
+#endif
+	}
+	return st;
+}
+
 render_status render_encoder_create(render_encoder **out, const render_encoder_def *def, char *err,
                                     size_t cap)
 {
@@ -125,6 +183,8 @@ render_status render_encoder_create(render_encoder **out, const render_encoder_d
 		snprintf(err, cap, "frame buffers: %s", render_status_message(st));
 	if (st == RENDER_OK && e->has_apng)
 		st = render_apng_create(&e->apng, e->apng_path, def->frames, def->fps, err, cap);
+	if (st == RENDER_OK)
+		st = enc_create_formats(e, def, err, cap);
 	if (st == RENDER_OK) {
 		if (pthread_create(&e->thread, NULL, enc_worker, e) != 0) {
 			snprintf(err, cap, "cannot start the encoder thread");
@@ -204,12 +264,18 @@ render_status render_encoder_finish(render_encoder *e, char *err, size_t cap)
 		snprintf(err, cap, "%s", e->error);
 		return e->status;
 	}
-	if (e->has_apng) {
-		render_status st = render_apng_finish(e->apng, err, cap);
-		if (st != RENDER_OK)
-			return st;
-	}
-	return RENDER_OK;
+	render_status st = RENDER_OK;
+	if (e->has_apng)
+		st = render_apng_finish(e->apng, err, cap);
+#ifdef RENDER_HAVE_GIF
+	if (st == RENDER_OK && e->gif)
+		st = render_gif_finish(e->gif, err, cap);
+#endif
+#ifdef RENDER_HAVE_VIDEO
+	if (st == RENDER_OK && e->video)
+		st = render_video_finish(e->video, err, cap);
+#endif
+	return st;
 }
 
 void render_encoder_destroy(render_encoder *e)
@@ -226,6 +292,12 @@ void render_encoder_destroy(render_encoder *e)
 		render_image_free(&e->imgs[i]);
 	render_png_destroy(e->png);
 	render_apng_destroy(e->apng);
+#ifdef RENDER_HAVE_GIF
+	render_gif_destroy(e->gif);
+#endif
+#ifdef RENDER_HAVE_VIDEO
+	render_video_destroy(e->video);
+#endif
 	pthread_mutex_destroy(&e->mu);
 	pthread_cond_destroy(&e->cv);
 	free(e);

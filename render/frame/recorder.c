@@ -54,8 +54,12 @@ static void *rec_worker(void *arg)
 	render_encoder *enc = NULL;
 	render_status st = render_renderer_create(&r, &rec->def, err, sizeof err);
 	if (st == RENDER_OK) {
-		render_encoder_def ed = {
-		    rec->dir, NULL, rec->def.width, rec->def.height, rec->frames, rec->def.fps, 3};
+		render_encoder_def ed = {.dir = rec->dir,
+		                         .width = rec->def.width,
+		                         .height = rec->def.height,
+		                         .frames = rec->frames,
+		                         .fps = rec->def.fps,
+		                         .depth = 3};
 		st = render_encoder_create(&enc, &ed, err, sizeof err);
 	}
 	if (st != RENDER_OK)

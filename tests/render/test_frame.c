@@ -251,7 +251,7 @@ static void null_renderer_and_encoder_write_every_frame(void **state)
 	char err[RENDER_ERROR_CAP];
 	render_renderer *r;
 	assert_int_equal(render_renderer_create(&r, &def, err, sizeof err), RENDER_OK);
-	render_encoder_def ed = {dir, apng, WIDTH, HEIGHT, FRAMES, 30.0, 2};
+	render_encoder_def ed = {dir, apng, WIDTH, HEIGHT, FRAMES, 30.0, 2, NULL, NULL};
 	render_encoder *enc;
 	assert_int_equal(render_encoder_create(&enc, &ed, err, sizeof err), RENDER_OK);
 	for (int i = 0; i < FRAMES; i++) {
@@ -308,6 +308,7 @@ static void status_messages_are_the_documented_ones(void **state)
 	    "the PNG encoder failed",
 	    "a worker thread could not be started",
 	    "the solver state is not finite",
+	    "the GIF or video encoder failed",
 	};
 	assert_int_equal(RENDER_STATUS_COUNT, sizeof want / sizeof want[0]);
 	assert_int_equal(RENDER_OK, 0);

@@ -178,7 +178,7 @@ static void released_frame_is_not_written(void **state)
 	(void)state;
 	char dir[] = "/tmp/railwave-test-enc-XXXXXX";
 	assert_non_null(mkdtemp(dir));
-	render_encoder_def ed = {dir, NULL, 32, 16, 2, 10.0, 2};
+	render_encoder_def ed = {dir, NULL, 32, 16, 2, 10.0, 2, NULL, NULL};
 	char err[RENDER_ERROR_CAP];
 	render_encoder *enc;
 	assert_int_equal(render_encoder_create(&enc, &ed, err, sizeof err), RENDER_OK);
