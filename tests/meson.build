@@ -101,6 +101,11 @@ if have_render
       args : [files('render/render_test.py'), railwave_exe],
       depends : render_module,
       timeout : 300)
+    test('renderer GIF and MP4', python,
+      args : [files('render/formats_test.py'), railwave_exe, have_gif ? '1' : '0',
+        have_video ? '1' : '0'],
+      depends : render_module,
+      timeout : 300)
     benchmark('render frames', python,
       args : [files('render/bench_render.py'), railwave_exe],
       depends : render_module,
