@@ -67,7 +67,7 @@ endif
 if python.found()
   test('build features', python,
     args : [files('app/features_test.py'), railwave_exe, have_render ? '1' : '0',
-      have_tui ? '1' : '0'],
+      have_tui ? '1' : '0', have_gif ? '1' : '0', have_video ? '1' : '0'],
     timeout : 120)
 endif
 

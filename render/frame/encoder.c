@@ -108,6 +108,7 @@ static void *enc_worker(void *arg)
 	return NULL;
 }
 
+#ifdef RENDER_HAVE_GIF
 /* The colour map's colours, so that a GIF's palette holds the scale the
  * rails are read against (RENDER_GIF_MAX_FIXED samples of it, rounded as
  * the colour bar is drawn). */
@@ -120,6 +121,7 @@ static void enc_colormap_samples(uint8_t (*out)[3], int n)
 			out[i][k] = (uint8_t)lround(255.0 * rgb[k]);
 	}
 }
+#endif
 
 /* The GIF and the MP4, when asked for and built. */
 static render_status enc_create_formats(render_encoder *e, const render_encoder_def *def, char *err,

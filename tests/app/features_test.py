@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """A build without the renderer or the explorer, as its user meets it.
 
-    python3 tests/app/features_test.py /path/to/railwave RENDER TUI
+    python3 tests/app/features_test.py /path/to/railwave RENDER TUI [GIF VIDEO]
 
-RENDER and TUI are 1 or 0, as the build was configured. A feature that was
+RENDER, TUI, GIF and VIDEO are 1 or 0, as the build was configured (GIF
+and VIDEO, render --gif and --mp4, default to RENDER). A feature that was
 left out is still a known subcommand or option: it fails with exit status 1
 and one line that says what the build lacks, after bad input has been
 refused as usual (exit 2); nothing is written; and the program does not
@@ -93,6 +94,32 @@ class Features(unittest.TestCase):
         self.assertEqual(len(err.splitlines()), 1, err)
         self.assertIn("is not a renderer module of this railwave", err)
 
+    def test_gif_and_mp4_without_their_writers(self):
+        # a build without the renderer says that; one with the renderer
+        # but not the writer says that the writer is missing
+        for opt, name, feature in (("--gif", "a.gif", "gif"), ("--mp4", "a.mp4", "video")):
+            if HAVE[feature]:
+                continue
+            with tempfile.TemporaryDirectory() as d:
+                rc, out, err = rw("render", "--frames", "2", "--size", "320x180", opt, name,
+                                  cwd=d)
+                self.assertEqual((rc, out), (1, ""), err)
+                self.assertEqual(len(err.splitlines()), 1, err)
+                if HAVE["render"]:
+                    self.assertIn("%s: this railwave was built without %s output" %
+                                  (opt, "GIF" if feature == "gif" else "video"), err)
+                    self.assertIn("-D%s=enabled" % feature, err)
+                else:
+                    self.assertIn("built without the renderer", err)
+                self.assertEqual(os.listdir(d), [])
+                # bad input is still bad input, the format's own included
+                rc, _, err = rw("render", "--size", "10x10", opt, name, cwd=d)
+                self.assertEqual(rc, 2, err)
+                bad = ["--fps", "60"] if feature == "gif" else ["--size", "321x180"]
+                rc, _, err = rw("render", "--frames", "2", *bad, opt, name, cwd=d)
+                self.assertEqual(rc, 2, err)
+                self.assertEqual(os.listdir(d), [])
+
     def test_tui_without_the_explorer(self):
         if HAVE["tui"]:
             self.skipTest("built with the explorer")
@@ -108,4 +135,7 @@ class Features(unittest.TestCase):
 if __name__ == "__main__":
     RAILWAVE = os.path.abspath(sys.argv.pop(1))
     HAVE["render"], HAVE["tui"] = sys.argv.pop(1) == "1", sys.argv.pop(1) == "1"
+    for feature in ("gif", "video"):
+        HAVE[feature] = (sys.argv.pop(1) == "1" if len(sys.argv) > 1 and sys.argv[1] in "01"
+                         else HAVE["render"])
     unittest.main(verbosity=1)

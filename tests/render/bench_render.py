@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """End-to-end frames per second of railwave render (simulate, render with
-OSMesa, read back, encode PNG, write), at 1920x1080 and 1280x720.
+OSMesa, read back, encode PNG, write), at 1920x1080 and 1280x720; and at
+1920x1080 what each output costs when it is the only one (PNG frames,
+APNG, GIF, MP4) and all four at once.
 
     python3 tests/render/bench_render.py /path/to/railwave [FRAMES]
 
@@ -33,6 +35,33 @@ def bench(railwave, size, frames, extra=()):
         shutil.rmtree(out, ignore_errors=True)
 
 
+def bench_outputs(railwave, frames, outputs):
+    """(frames per second, MB per frame of each output) of one run at 1080p
+    writing `outputs` (a subset of out, apng, gif, mp4)."""
+    tmp = tempfile.mkdtemp(prefix="railwave-bench-")
+    try:
+        paths = {"out": os.path.join(tmp, "frames"), "apng": os.path.join(tmp, "a.png"),
+                 "gif": os.path.join(tmp, "a.gif"), "mp4": os.path.join(tmp, "a.mp4")}
+        args = [a for o in outputs for a in ("--" + o, paths[o])]
+        t0 = time.monotonic()
+        p = subprocess.run([railwave, "render", "--size", "1920x1080", "--frames", str(frames),
+                            *args], capture_output=True, text=True)
+        dt = time.monotonic() - t0
+        if p.returncode != 0:
+            raise SystemExit(p.stderr)
+        sizes = []
+        for o in outputs:
+            if o == "out":
+                size = sum(os.path.getsize(os.path.join(paths[o], f))
+                           for f in os.listdir(paths[o]) if f.endswith(".png"))
+            else:
+                size = os.path.getsize(paths[o])
+            sizes.append("%s %.3f" % (o, size / 1e6 / frames))
+        return frames / dt, ", ".join(sizes)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def main():
     railwave = sys.argv[1]
     frames = int(sys.argv[2]) if len(sys.argv) > 2 else 90
@@ -42,6 +71,10 @@ def main():
                              ("no supersampling", ("--supersample", "1"))):
             fps, mb = bench(railwave, size, frames, extra)
             print("  %-9s %-26s %6.1f frames/s  (%.2f MB per frame)" % (size, label, fps, mb))
+    print("railwave render 1920x1080, one output or all, %d frames each" % frames)
+    for outputs in (("out",), ("apng",), ("gif",), ("mp4",), ("out", "apng", "gif", "mp4")):
+        fps, sizes = bench_outputs(railwave, frames, outputs)
+        print("  %-20s %6.1f frames/s  (MB per frame: %s)" % ("+".join(outputs), fps, sizes))
     return 0
 
 
