@@ -101,6 +101,16 @@ def block_means(rows, w, h, k=8):
     return out
 
 
+def env():
+    """The environment rt.rw gives railwave: Mesa's OSMesa keeps its
+    framebuffers for the life of the process (LeakSanitizer's suppressions)."""
+    supp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render",
+                        "lsan-osmesa.supp")
+    e = dict(os.environ)
+    e.setdefault("LSAN_OPTIONS", "suppressions=%s:print_suppressions=0" % supp)
+    return e
+
+
 def probe(path):
     p = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
                         "-show_entries",
@@ -218,7 +228,7 @@ class FormatsTest(unittest.TestCase):
         with open(dump, "wb") as f:
             p = subprocess.run([rt.RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames",
                                 "4", "--mp4", "/dev/stdout"], stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE, timeout=120)
+                               stderr=subprocess.PIPE, timeout=120, env=env())
             f.write(p.stdout)
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertEqual(p.stdout[4:8], b"ftyp")
@@ -267,7 +277,7 @@ class FormatsTest(unittest.TestCase):
         gif, mp4 = self.path("int.gif"), self.path("int.mp4")
         p = subprocess.Popen([rt.RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames",
                               "3000", "--gif", gif, "--mp4", mp4], stdout=subprocess.DEVNULL,
-                             stderr=subprocess.PIPE, text=True)
+                             stderr=subprocess.PIPE, text=True, env=env())
         first = p.stderr.readline()  # the first progress line: frames are being written
         self.assertTrue(first.startswith("render: "), first)
         self.assertTrue([n for n in os.listdir(self.tmp) if ".part" in n])
