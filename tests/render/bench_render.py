@@ -36,19 +36,26 @@ def bench(railwave, size, frames, extra=()):
 
 
 def bench_outputs(railwave, frames, outputs):
-    """(frames per second, MB per frame of each output) of one run at 1080p
-    writing `outputs` (a subset of out, apng, gif, mp4)."""
+    """(frames per second, CPU ms per frame, MB per frame of each output) of
+    one run at 1080p writing `outputs` (a subset of out, apng, gif, mp4).
+    The CPU time (user and system, every thread) is what the outputs cost
+    whatever else the machine runs; the wall clock is not."""
     tmp = tempfile.mkdtemp(prefix="railwave-bench-")
     try:
         paths = {"out": os.path.join(tmp, "frames"), "apng": os.path.join(tmp, "a.png"),
                  "gif": os.path.join(tmp, "a.gif"), "mp4": os.path.join(tmp, "a.mp4")}
         args = [a for o in outputs for a in ("--" + o, paths[o])]
         t0 = time.monotonic()
-        p = subprocess.run([railwave, "render", "--size", "1920x1080", "--frames", str(frames),
-                            *args], capture_output=True, text=True)
-        dt = time.monotonic() - t0
-        if p.returncode != 0:
-            raise SystemExit(p.stderr)
+        with open(os.path.join(tmp, "stderr"), "w+") as err:
+            p = subprocess.Popen([railwave, "render", "--size", "1920x1080", "--frames",
+                                  str(frames), *args], stdout=subprocess.DEVNULL, stderr=err)
+            _, status, usage = os.wait4(p.pid, 0)
+            p.returncode = os.waitstatus_to_exitcode(status)
+            dt = time.monotonic() - t0
+            if p.returncode != 0:
+                err.seek(0)
+                raise SystemExit(err.read())
+        cpu_ms = 1e3 * (usage.ru_utime + usage.ru_stime) / frames
         sizes = []
         for o in outputs:
             if o == "out":
@@ -57,7 +64,7 @@ def bench_outputs(railwave, frames, outputs):
             else:
                 size = os.path.getsize(paths[o])
             sizes.append("%s %.3f" % (o, size / 1e6 / frames))
-        return frames / dt, ", ".join(sizes)
+        return frames / dt, cpu_ms, ", ".join(sizes)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -73,8 +80,9 @@ def main():
             print("  %-9s %-26s %6.1f frames/s  (%.2f MB per frame)" % (size, label, fps, mb))
     print("railwave render 1920x1080, one output or all, %d frames each" % frames)
     for outputs in (("out",), ("apng",), ("gif",), ("mp4",), ("out", "apng", "gif", "mp4")):
-        fps, sizes = bench_outputs(railwave, frames, outputs)
-        print("  %-20s %6.1f frames/s  (MB per frame: %s)" % ("+".join(outputs), fps, sizes))
+        fps, cpu_ms, sizes = bench_outputs(railwave, frames, outputs)
+        print("  %-20s %6.1f frames/s  %6.0f CPU ms per frame  (MB per frame: %s)" %
+              ("+".join(outputs), fps, cpu_ms, sizes))
     return 0
 
 
