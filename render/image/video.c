@@ -15,6 +15,7 @@
 #include "afile.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -34,6 +35,7 @@ struct render_video {
 	int write_err; /* the first failed write's errno value */
 	char path[4096];
 	int width, height, frames, added;
+	off_t base; /* where the file starts in the descriptor (a shell's stdout) */
 	AVFormatContext *fmt;
 	AVCodecContext *codec;
 	AVStream *stream;
@@ -61,15 +63,31 @@ static int video_out(void *opaque, uint8_t *data, int n)
 	return n;
 }
 
+/* libavformat counts from the start of what it wrote: a descriptor that
+ * was already past some bytes (a shell's stdout) is offset by base. */
 static int64_t video_seek(void *opaque, int64_t offset, int whence)
 {
 	render_video *v = opaque;
 	if (whence & AVSEEK_SIZE) {
 		struct stat st;
-		return fstat(v->file.fd, &st) == 0 ? (int64_t)st.st_size : AVERROR(errno);
+		return fstat(v->file.fd, &st) == 0 ? (int64_t)(st.st_size - v->base)
+		                                   : AVERROR(errno);
 	}
-	off_t at = lseek(v->file.fd, (off_t)offset, whence & ~AVSEEK_FORCE);
-	return at < 0 ? AVERROR(errno) : (int64_t)at;
+	whence &= ~AVSEEK_FORCE;
+	off_t at = lseek(v->file.fd, (off_t)offset + (whence == SEEK_SET ? v->base : 0), whence);
+	return at < 0 ? AVERROR(errno) : (int64_t)(at - v->base);
+}
+
+/* Whether the muxer may seek back: the temporary file, or a descriptor of
+ * ours on a regular file not opened for appending (where a seek would not
+ * move the writes). Else the MP4 is fragmented, which needs no seeking. */
+static bool video_seekable(render_video *v)
+{
+	if (!v->file.through)
+		return true;
+	int flags = fcntl(v->file.fd, F_GETFL);
+	v->base = lseek(v->file.fd, 0, SEEK_CUR);
+	return flags >= 0 && !(flags & O_APPEND) && v->base >= 0;
 }
 
 static render_status video_fail(render_video *v, char *err, size_t cap, const char *what, int av)
@@ -157,7 +175,7 @@ static render_status video_open(render_video *v, double fps, char *err, size_t c
 	uint8_t *buf = av_malloc(VIDEO_IO_BUFFER);
 	if (!buf)
 		return video_fail(v, err, cap, "libavformat", AVERROR(ENOMEM));
-	bool seekable = !v->file.through || lseek(v->file.fd, 0, SEEK_CUR) >= 0;
+	bool seekable = video_seekable(v);
 	v->fmt->pb = avio_alloc_context(buf, VIDEO_IO_BUFFER, 1, v, NULL, video_out,
 	                                seekable ? video_seek : NULL);
 	if (!v->fmt->pb) {

@@ -221,7 +221,7 @@ class FormatsTest(unittest.TestCase):
         self.no_partial_files()
 
     @unittest.skipUnless(FFPROBE, "ffprobe is not installed")
-    def test_mp4_to_a_pipe_is_a_playable_fragmented_mp4(self):
+    def test_mp4_and_gif_to_a_pipe_or_an_appended_file(self):
         if not HAVE["video"]:
             self.skipTest("built without video output")
         dump = self.path("piped.mp4")
@@ -232,8 +232,44 @@ class FormatsTest(unittest.TestCase):
             f.write(p.stdout)
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertEqual(p.stdout[4:8], b"ftyp")
-        self.assertIn(b"moof", p.stdout)  # fragments: written without seeking back
+        self.assertTrue(b"moof" in p.stdout, "a pipe: fragments, written without seeking back")
         self.assertEqual(int(probe(dump)["nb_read_frames"]), 4)
+        # after bytes of its own on the same descriptor, appended to a file:
+        # the video still starts where railwave began writing, and plays
+        with open(dump, "wb") as f:
+            f.write(b"head")
+        with open(dump, "ab") as f:
+            p = subprocess.run([rt.RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames",
+                                "3", "--mp4", "/dev/stdout"], stdout=f,
+                               stderr=subprocess.PIPE, timeout=120, env=env())
+        self.assertEqual(p.returncode, 0, p.stderr)
+        data = rt.read(dump)
+        self.assertEqual(data[:4], b"head")
+        self.assertTrue(b"moof" in data, "appending: no seeking back, fragments")
+        with open(dump, "wb") as f:
+            f.write(data[4:])
+        self.assertEqual(int(probe(dump)["nb_read_frames"]), 3)
+        # the same descriptor positioned, not appending: seeks count from there
+        with open(dump, "wb") as f:
+            f.write(b"head")
+        with open(dump, "r+b") as f:
+            f.seek(4)
+            p = subprocess.run([rt.RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames",
+                                "3", "--mp4", "/dev/stdout"], stdout=f,
+                               stderr=subprocess.PIPE, timeout=120, env=env())
+        self.assertEqual(p.returncode, 0, p.stderr)
+        data = rt.read(dump)
+        self.assertEqual(data[:4], b"head")
+        self.assertFalse(b"moof" in data, "positioned: one whole MP4, not fragments")
+        with open(dump, "wb") as f:
+            f.write(data[4:])
+        self.assertEqual(int(probe(dump)["nb_read_frames"]), 3)
+        if HAVE["gif"]:  # a GIF is written front to back: a pipe takes it as it is
+            p = subprocess.run([rt.RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames",
+                                "3", "--gif", "/dev/stdout"], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, timeout=120, env=env())
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(len(gif_read(p.stdout)[1]), 3)
 
     # ------------------------------------------------------- failures
 
