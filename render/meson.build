@@ -59,8 +59,8 @@ if have_gif
   render_format_args += '-DRENDER_HAVE_GIF=1'
 endif
 if have_video
-  render_common_src += files('image/video.c')
-  render_format_deps += video_deps
+  # the video writer is a module of its own (render.h), loaded with dlopen
+  render_format_deps += dependency('dl')
   render_format_args += '-DRENDER_HAVE_VIDEO=1'
 endif
 
@@ -102,3 +102,17 @@ render_module = shared_module('railwave-render', 'module.c',
   dependencies : render_common_deps + [osmesa_dep, gl_dep],
   install : true,
   install_dir : module_dir)
+
+# The video writer, a module beside the renderer's that the encoder loads
+# for --mp4 only: libavcodec and libavformat load some 120 libraries.
+if have_video
+  render_video_module = shared_module('railwave-video', 'image/video.c',
+    name_prefix : '',
+    link_args : ['-Wl,--version-script=' + meson.current_source_dir() / 'video.map'],
+    link_depends : 'video.map',
+    include_directories : render_inc,
+    dependencies : [core_dep.partial_dependency(includes : true, compile_args : true),
+      support_dep, m_dep] + video_deps,
+    install : true,
+    install_dir : module_dir)
+endif

@@ -104,7 +104,7 @@ if have_render
     test('renderer GIF and MP4', python,
       args : [files('render/formats_test.py'), railwave_exe, have_gif ? '1' : '0',
         have_video ? '1' : '0'],
-      depends : render_module,
+      depends : have_video ? [render_module, render_video_module] : render_module,
       timeout : 300)
     benchmark('render frames', python,
       args : [files('render/bench_render.py'), railwave_exe],
@@ -151,6 +151,9 @@ if python.found() and get_option('b_sanitize') == 'none'
   install_deps = [railwave_exe, core_lib.get_shared_lib(), core_lib.get_static_lib()]
   if have_render
     install_deps += render_module
+  endif
+  if have_video
+    install_deps += render_video_module
   endif
   if have_python
     install_deps += [python_ext, python_init]

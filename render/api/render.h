@@ -173,6 +173,27 @@ render_status render_video_add(render_video *video, const render_image *img, cha
 render_status render_video_finish(render_video *video, char *err, size_t cap);
 void render_video_destroy(render_video *video);
 
+/* The video writer is a module of its own, railwave-video.so beside the
+ * renderer's, which the encoder loads only for a video: libavcodec and
+ * libavformat bring some 120 libraries, which loading the renderer for
+ * PNG frames, a GIF or the sweep's plot must not pay for. Its one exported
+ * symbol is this table, checked for version and size. */
+#define RENDER_VIDEO_MODULE_FILE   "railwave-video.so"
+#define RENDER_VIDEO_MODULE_SYMBOL "railwave_video_module"
+#define RENDER_VIDEO_ABI           1
+
+typedef struct render_video_api {
+	int abi;     /* RENDER_VIDEO_ABI */
+	size_t size; /* sizeof(render_video_api) */
+	render_status (*create)(render_video **out, const char *path, int width, int height,
+	                        int frames, double fps, char *err, size_t cap);
+	render_status (*add)(render_video *video, const render_image *img, char *err, size_t cap);
+	render_status (*finish)(render_video *video, char *err, size_t cap);
+	void (*destroy)(render_video *video);
+} render_video_api;
+
+__attribute__((visibility("default"))) const render_video_api *railwave_video_module(void);
+
 /* -------------------------------------------------------------- snapshot */
 
 #define RENDER_SAMPLES 1024 /* deflection samples along the visible track */

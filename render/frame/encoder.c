@@ -2,8 +2,11 @@
  * the next one renders. The buffers are made once; the queue is a ring of
  * indices under one mutex. Every output of one frame (its PNG, the APNG,
  * the GIF, the MP4) is made in that thread, one after the other. */
+#define _GNU_SOURCE /* dladdr */
 #include "render.h"
 #include "scene/scene.h"
+
+#include <dlfcn.h>
 
 #include <math.h>
 #include <pthread.h>
@@ -28,8 +31,9 @@ struct render_encoder {
 	char error[RENDER_ERROR_CAP];
 	render_png *png;
 	render_apng *apng;
-	render_gif *gif;     /* NULL: none */
-	render_video *video; /* NULL: none */
+	render_gif *gif;              /* NULL: none */
+	render_video *video;          /* NULL: none */
+	const render_video_api *vapi; /* the video module's table, with video */
 	pthread_mutex_t mu;
 	pthread_cond_t cv;
 	pthread_t thread;
@@ -55,7 +59,7 @@ static render_status enc_write(render_encoder *e, int i, int number, char *err, 
 #endif
 #ifdef RENDER_HAVE_VIDEO
 	if (st == RENDER_OK && e->video)
-		st = render_video_add(e->video, &e->imgs[i], err, cap);
+		st = e->vapi->add(e->video, &e->imgs[i], err, cap);
 #endif
 	if (st != RENDER_OK || (!e->has_dir && !e->has_apng))
 		return st; /* no PNG wanted: not encoded */
@@ -123,6 +127,44 @@ static void enc_colormap_samples(uint8_t (*out)[3], int n)
 }
 #endif
 
+#ifdef RENDER_HAVE_VIDEO
+/* The video module, railwave-video.so beside the file this code is in (the
+ * renderer's module); loaded once and kept. NULL with err filled. */
+static const render_video_api *enc_video_module(char *err, size_t cap)
+{
+	Dl_info info;
+	char path[4200];
+	if (!dladdr((void *)(uintptr_t)enc_video_module, &info) || !info.dli_fname) {
+		snprintf(err, cap, "cannot find where the renderer module is");
+		return NULL;
+	}
+	const char *slash = strrchr(info.dli_fname, '/');
+	if (slash)
+		snprintf(path, sizeof path, "%.*s/%s", (int)(slash - info.dli_fname),
+		         info.dli_fname, RENDER_VIDEO_MODULE_FILE);
+	else
+		snprintf(path, sizeof path, "./%s", RENDER_VIDEO_MODULE_FILE);
+	void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+	if (!h) {
+		const char *why = dlerror();
+		snprintf(err, cap, "cannot load the video writer: %s", why ? why : path);
+		return NULL;
+	}
+	const render_video_api *(*fn)(void);
+	*(void **)&fn = dlsym(h, RENDER_VIDEO_MODULE_SYMBOL);
+	const render_video_api *api = fn ? fn() : NULL;
+	if (!api || api->abi != RENDER_VIDEO_ABI || api->size != sizeof *api) {
+		snprintf(err, cap,
+		         "'%s' is not the video writer of this renderer (rebuild and "
+		         "reinstall both)",
+		         path);
+		dlclose(h);
+		return NULL;
+	}
+	return api;
+}
+#endif
+
 /* The GIF and the MP4, when asked for and built. */
 static render_status enc_create_formats(render_encoder *e, const render_encoder_def *def, char *err,
                                         size_t cap)
@@ -142,8 +184,10 @@ static render_status enc_create_formats(render_encoder *e, const render_encoder_
 	}
 	if (st == RENDER_OK && def->video) {
 #ifdef RENDER_HAVE_VIDEO
-		st = render_video_create(&e->video, def->video, def->width, def->height,
-		                         def->frames, def->fps, err, cap);
+		e->vapi = enc_video_module(err, cap);
+		st = e->vapi ? e->vapi->create(&e->video, def->video, def->width, def->height,
+		                               def->frames, def->fps, err, cap)
+		             : RENDER_ERR_IO;
 #else
 		snprintf(err, cap, "this renderer module was built without video output");
 		st = RENDER_ERR_RANGE;
@@ -275,7 +319,7 @@ render_status render_encoder_finish(render_encoder *e, char *err, size_t cap)
 #endif
 #ifdef RENDER_HAVE_VIDEO
 	if (st == RENDER_OK && e->video)
-		st = render_video_finish(e->video, err, cap);
+		st = e->vapi->finish(e->video, err, cap);
 #endif
 	return st;
 }
@@ -298,7 +342,8 @@ void render_encoder_destroy(render_encoder *e)
 	render_gif_destroy(e->gif);
 #endif
 #ifdef RENDER_HAVE_VIDEO
-	render_video_destroy(e->video);
+	if (e->video)
+		e->vapi->destroy(e->video);
 #endif
 	pthread_mutex_destroy(&e->mu);
 	pthread_cond_destroy(&e->cv);

@@ -1,5 +1,6 @@
 /* railwave renderer: the MP4 writer (H.264 through libavcodec's libx264,
- * muxed by libavformat, RGB to yuv420p by libswscale).
+ * muxed by libavformat, RGB to yuv420p by libswscale), built as a module of
+ * its own, railwave-video.so, that the encoder loads for a video only.
  *
  * H.264 in yuv420p is what every browser (Debian's Chromium too), player
  * and presentation program decodes; the colour is converted with the
@@ -296,6 +297,19 @@ render_status render_video_finish(render_video *v, char *err, size_t cap)
 		return RENDER_ERR_IO;
 	}
 	return RENDER_OK;
+}
+
+const render_video_api *railwave_video_module(void)
+{
+	static const render_video_api api = {
+	    .abi = RENDER_VIDEO_ABI,
+	    .size = sizeof(render_video_api),
+	    .create = render_video_create,
+	    .add = render_video_add,
+	    .finish = render_video_finish,
+	    .destroy = render_video_destroy,
+	};
+	return &api;
 }
 
 void render_video_destroy(render_video *v)

@@ -36,7 +36,8 @@ class Features(unittest.TestCase):
 
     def test_linked_libraries(self):
         out = subprocess.run(["ldd", RAILWAVE], capture_output=True, text=True).stdout
-        for lib in ("libOSMesa", "libLLVM", "libpng", "libfreetype"):
+        for lib in ("libOSMesa", "libLLVM", "libpng", "libfreetype", "libgif", "libimagequant",
+                    "libavcodec", "libavformat", "libswscale"):
             self.assertNotIn(lib, out)  # the renderer is a module, whatever the build
         if not HAVE["tui"]:
             self.assertNotIn("libncursesw", out)

@@ -326,6 +326,35 @@ class FormatsTest(unittest.TestCase):
         self.assertFalse(os.path.exists(gif) or os.path.exists(mp4))
         self.no_partial_files()
 
+    def test_the_video_writer_is_loaded_only_for_a_video(self):
+        """The renderer's module alone, without railwave-video.so beside it:
+        PNG frames and a GIF need no libavcodec; a video says what is
+        missing (exit 1, one line) and leaves no file."""
+        if not HAVE["video"]:
+            self.skipTest("built without video output")
+        build = os.path.dirname(os.path.dirname(rt.RAILWAVE))
+        alone = os.path.join(self.tmp, "alone")
+        os.makedirs(alone, exist_ok=True)
+        module = os.path.join(alone, "railwave-render.so")
+        shutil.copy(os.path.join(build, "render", "railwave-render.so"), module)
+        out = subprocess.run(["ldd", module], capture_output=True, text=True).stdout
+        self.assertNotIn("libavcodec", out)
+        e = dict(env(), RAILWAVE_RENDER_MODULE=module)
+        gif, mp4 = self.path("alone.gif"), self.path("alone.mp4")
+        args = [rt.RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames", "2"]
+        if HAVE["gif"]:
+            p = subprocess.run(args + ["--gif", gif], capture_output=True, text=True, env=e,
+                               timeout=120)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(len(gif_read(rt.read(gif))[1]), 2)
+        p = subprocess.run(args + ["--mp4", mp4], capture_output=True, text=True, env=e,
+                           timeout=120)
+        line = self.one_line_error(p.returncode, p.stderr, 1)
+        self.assertIn("cannot load the video writer", line)
+        self.assertIn("railwave-video.so", line)
+        self.assertFalse(os.path.exists(mp4))
+        self.no_partial_files()
+
     # --------------------------------------------------------- browser
 
     @unittest.skipUnless(shutil.which("chromium"), "chromium is not installed")
