@@ -44,7 +44,8 @@ gif_opt = get_option('gif').require(have_render, error_message : 'GIF output nee
 gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'], required : gif_opt)
 imagequant_dep = dependency('imagequant', required : gif_opt)
 have_gif = gif_dep.found() and imagequant_dep.found()
-video_opt = get_option('video').require(have_render, error_message : 'video output needs the renderer')
+video_opt = get_option('video').require(have_render,
+  error_message : 'video output needs the renderer')
 video_deps = []
 foreach name : ['libavcodec', 'libavformat', 'libavutil', 'libswscale']
   video_deps += dependency(name, required : video_opt)

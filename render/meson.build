@@ -67,7 +67,8 @@ endif
 # the snapshot is taken in the program (and in the tests), never in the module
 render_snapshot_src = files('api/snapshot.c')
 
-render_common_deps = [core_dep, support_dep, png_dep, freetype_dep, zlib_dep, threads_dep, m_dep] + render_format_deps
+render_common_deps = [core_dep, support_dep, png_dep, freetype_dep, zlib_dep, threads_dep, m_dep]
+render_common_deps += render_format_deps
 render_common_lib = static_library('railwave-render-common', render_common_src,
   include_directories : render_inc,
   c_args : render_format_args,
