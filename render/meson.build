@@ -48,12 +48,30 @@ render_common_src = files(
   'frame/recorder.c',
   'backend/resolve.c',
 )
+# The optional writers (meson features gif and video, top-level meson.build):
+# their sources and libraries only when found, and a macro the encoder
+# (frame/encoder.c) and the tests read to know what this build can write.
+render_format_args = []
+render_format_deps = []
+if have_gif
+  render_common_src += files('image/gif.c')
+  render_format_deps += [gif_dep, imagequant_dep]
+  render_format_args += '-DRENDER_HAVE_GIF=1'
+endif
+if have_video
+  # the video writer is a module of its own (render.h), loaded with dlopen
+  render_format_deps += dependency('dl')
+  render_format_args += '-DRENDER_HAVE_VIDEO=1'
+endif
+
 # the snapshot is taken in the program (and in the tests), never in the module
 render_snapshot_src = files('api/snapshot.c')
 
 render_common_deps = [core_dep, support_dep, png_dep, freetype_dep, zlib_dep, threads_dep, m_dep]
+render_common_deps += render_format_deps
 render_common_lib = static_library('railwave-render-common', render_common_src,
   include_directories : render_inc,
+  c_args : render_format_args,
   dependencies : render_common_deps)
 render_common_objs = [render_scene_lib.extract_all_objects(recursive : false),
   render_common_lib.extract_all_objects(recursive : false)]
@@ -85,3 +103,17 @@ render_module = shared_module('railwave-render', 'module.c',
   dependencies : render_common_deps + [osmesa_dep, gl_dep],
   install : true,
   install_dir : module_dir)
+
+# The video writer, a module beside the renderer's that the encoder loads
+# for --mp4 only: libavcodec and libavformat load some 120 libraries.
+if have_video
+  render_video_module = shared_module('railwave-video', 'image/video.c',
+    name_prefix : '',
+    link_args : ['-Wl,--version-script=' + meson.current_source_dir() / 'video.map'],
+    link_depends : 'video.map',
+    include_directories : render_inc,
+    dependencies : [core_dep.partial_dependency(includes : true, compile_args : true),
+      support_dep, m_dep] + video_deps,
+    install : true,
+    install_dir : module_dir)
+endif

@@ -81,7 +81,7 @@ endif
 if python.found()
   test('build features', python,
     args : [files('app/features_test.py'), railwave_exe, have_render ? '1' : '0',
-      have_tui ? '1' : '0'],
+      have_tui ? '1' : '0', have_gif ? '1' : '0', have_video ? '1' : '0'],
     timeout : 120)
 endif
 
@@ -121,6 +121,11 @@ if have_render
     test('plots', python,
       args : [files('render/plot_test.py'), railwave_exe],
       depends : render_module,
+      timeout : 300)
+    test('renderer GIF and MP4', python,
+      args : [files('render/formats_test.py'), railwave_exe, have_gif ? '1' : '0',
+        have_video ? '1' : '0'],
+      depends : have_video ? [render_module, render_video_module] : render_module,
       timeout : 300)
     benchmark('render frames', python,
       args : [files('render/bench_render.py'), railwave_exe],
@@ -170,6 +175,9 @@ if python.found() and get_option('b_sanitize') == 'none'
   install_deps = [railwave_exe, core_lib.get_shared_lib(), core_lib.get_static_lib()]
   if have_render
     install_deps += render_module
+  endif
+  if have_video
+    install_deps += render_video_module
   endif
   if have_python
     install_deps += [python_ext, python_init]

@@ -1,5 +1,6 @@
 /* railwave render: off-screen frames of the deflection wave (OSMesa,
  * FreeType, libpng), PNG files and an animated PNG. */
+#include "app_config.h"
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "commands/commands.h"
@@ -42,6 +43,8 @@ enum {
 	OPT_FONT,
 	OPT_SLOW_MOTION,
 	OPT_VEHICLE_EXAGGERATION,
+	OPT_GIF,
+	OPT_MP4,
 };
 
 static const struct option render_own_options[] = {
@@ -59,6 +62,8 @@ static const struct option render_own_options[] = {
     {"font", required_argument, NULL, OPT_FONT},
     {"slow-motion", required_argument, NULL, OPT_SLOW_MOTION},
     {"vehicle-exaggeration", required_argument, NULL, OPT_VEHICLE_EXAGGERATION},
+    {"gif", required_argument, NULL, OPT_GIF},
+    {"mp4", required_argument, NULL, OPT_MP4},
     {NULL, 0, NULL, 0},
 };
 
@@ -86,6 +91,7 @@ typedef struct render_opts {
 	model_opts model;
 	double slow_motion;          /* >= 1 */
 	double vehicle_exaggeration; /* 0: automatic */
+	const char *gif, *mp4;
 } render_opts;
 
 static void render_help(FILE *f)
@@ -103,6 +109,10 @@ static void render_help(FILE *f)
 	      "  --out DIR              directory of the frames (created; refused when it is\n"
 	      "                         not empty, unless --force)\n"
 	      "  --apng FILE            also (or only) one animated PNG of all the frames\n"
+	      "  --gif FILE             also (or only) an animated GIF (256 colours, dithered;\n"
+	      "                         --fps 50 at most), for presentation programs\n"
+	      "  --mp4 FILE             also (or only) an H.264 video (yuv420p: even width and\n"
+	      "                         height), for browsers and presentation programs\n"
 	      "  --force                write into a non-empty DIR (old frame_*.png removed)\n"
 	      "  --duration S           simulated seconds; default 2 (frames: S * FPS * F + 1\n"
 	      "                         with --slow-motion F)\n"
@@ -192,6 +202,12 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 	case OPT_APNG:
 		o->apng = arg;
 		return arg[0] ? EXIT_OK : diag_usage(d, "--apng '': empty file name");
+	case OPT_GIF:
+		o->gif = arg;
+		return arg[0] ? EXIT_OK : diag_usage(d, "--gif '': empty file name");
+	case OPT_MP4:
+		o->mp4 = arg;
+		return arg[0] ? EXIT_OK : diag_usage(d, "--mp4 '': empty file name");
 	case OPT_DURATION:
 		o->has_duration = true;
 		return opt_number("--duration", arg, &NUM_RDURATION, &o->duration, d);
@@ -232,6 +248,35 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 	default:
 		return diag_usage(d, "internal error: option %d", c);
 	}
+}
+
+/* What the GIF and the MP4 cannot take, refused before anything is made:
+ * one file named for two outputs, a GIF faster than its 0.01 s delays
+ * play, an odd size in yuv420p. */
+static int render_check_formats(const render_opts *o, diag *d)
+{
+	const char *names[3] = {"--apng", "--gif", "--mp4"};
+	const char *files[3] = {o->apng, o->gif, o->mp4};
+	for (int a = 0; a < 3; a++)
+		for (int b = a + 1; b < 3; b++)
+			if (files[a] && files[b] && strcmp(files[a], files[b]) == 0)
+				return diag_usage(d,
+				                  "%s '%s': the same file as %s; give each "
+				                  "output its own file",
+				                  names[b], files[b], names[a]);
+	if (o->gif && o->fps > RENDER_GIF_MAX_FPS)
+		return diag_usage(d,
+		                  "--gif with --fps %g: a GIF's frame delay is in hundredths of a "
+		                  "second and players show delays under 0.02 s as 0.1 s; give "
+		                  "--fps %g or less",
+		                  o->fps, RENDER_GIF_MAX_FPS);
+	if (o->mp4 && !render_video_size_ok(o->width, o->height))
+		return diag_usage(
+		    d,
+		    "--mp4 with --size %dx%d: H.264 in yuv420p needs an even width and "
+		    "height (e.g. --size %dx%d)",
+		    o->width, o->height, o->width & ~1, o->height & ~1);
+	return EXIT_OK;
 }
 
 /* Ctrl-C and SIGTERM: finish the frame being written, then stop. */
@@ -591,6 +636,14 @@ static int render_execute(const render_opts *o, const scenario *s, const irregul
 	rc = scenario_check_work(s, j.fe, duration, length, d);
 	char err[RENDER_ERROR_CAP] = "";
 	render_status rs = RENDER_OK;
+	/* a renderer without the writer asked for: said once the input is good */
+	if (!rc && RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_GIF && o->gif)
+		rc = diag_fail(d, "--gif: this railwave was built without GIF output (it needs "
+		                  "giflib and libimagequant: meson setup -Dgif=enabled)");
+	if (!rc && RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_VIDEO && o->mp4)
+		rc = diag_fail(d, "--mp4: this railwave was built without video output (it needs "
+		                  "libavcodec, libavformat and libswscale: meson setup "
+		                  "-Dvideo=enabled)");
 	/* the module is loaded once the run is known to be possible */
 	if (!rc && !(j.rm = renderer_open("render", d)))
 		rc = EXIT_RUNTIME;
@@ -610,7 +663,15 @@ static int render_execute(const render_opts *o, const scenario *s, const irregul
 		rw_fe_destroy(j.fe);
 		return rc;
 	}
-	render_encoder_def ed = {o->out, o->apng, o->width, o->height, frames, o->fps, 3};
+	render_encoder_def ed = {.dir = o->out,
+	                         .apng = o->apng,
+	                         .width = o->width,
+	                         .height = o->height,
+	                         .frames = frames,
+	                         .fps = o->fps,
+	                         .depth = 3,
+	                         .gif = o->gif,
+	                         .video = o->mp4};
 	rs = j.rm->encoder_create(&j.enc, &ed, err, sizeof err);
 	j.snap = malloc(sizeof *j.snap);
 	j.rows = calloc((size_t)frames, sizeof *j.rows);
@@ -686,9 +747,12 @@ int cmd_render(int argc, char **argv, diag *d)
 	if (o.has_duration && o.has_frames)
 		return diag_usage(d, "--duration %g with --frames %g: give one of them", o.duration,
 		                  o.frames);
-	if (!o.out && !o.apng)
-		return diag_usage(d, "render: give --out DIR and/or --apng FILE (see railwave "
-		                     "render --help)");
+	if (!o.out && !o.apng && !o.gif && !o.mp4)
+		return diag_usage(d, "render: give --out DIR, --apng FILE, --gif FILE and/or --mp4 "
+		                     "FILE (see railwave render --help)");
+	rc = render_check_formats(&o, d);
+	if (rc)
+		return rc;
 	/* frames per simulated second */
 	double rate = o.fps * o.slow_motion;
 	double frames_d =
