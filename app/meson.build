@@ -91,6 +91,7 @@ if have_tui
   tui_src = files(
     'tui/main.c',
     'tui/model.c',
+    'tui/coupled.c',
     'tui/keys.c',
     'tui/view.c',
     'tui/plot.c',

@@ -18,13 +18,24 @@ const char *const tui_help_lines[] = {
     "  n          random stiffness on/off: k within +/-40 % of the modulus",
     "  space      pause / run                  .   one time step while paused",
     "  + / -      simulation rate x2 / /2 (1 = real time)",
-    "  v          second view: max deflection vs speed, and w(t) under a wheel",
+    "  v          views: the field -> max deflection vs speed (Fig. 4) and w(t)",
+    "             under a wheel -> resonance: excitations vs speed, modes, P2",
     "  w / W      next / previous wheel for w(t)     0  reset     q  quit",
     "  r          record the next seconds as PNG frames (--record-*); r stops",
+    "The coupled vehicle (masses and springs on the rail, Hertz contact):",
+    "  m          model: constant loads <-> coupled vehicle (A, C, D, quarter)",
+    "  e          wheel harmonic (eq. 2) on/off    k / K  its order -/+ (1-50)",
+    "  u / U      harmonic amplitude -/+ (0.05-10 mm)",
+    "  f          wheel flat on the leading wheel on/off",
+    "  l / L      flat length -/+ 10 mm (10-500 mm)",
+    "  i / I      joint dip -/+ (0 = none to 50 mrad; needs joints, j)",
+    "  c / C      FRA class of a random rail profile: none, 6 (best) ... 1",
+    "  t          support: linear -> tensionless -> hardening (either model)",
     "",
     "Model: constant wheel loads on an Euler-Bernoulli beam on a viscoelastic",
-    "Winkler foundation, solved in time by finite elements (FE). Faint dots: the",
-    "exact steady state of a uniform beam with the k and c under the lead wheel.",
+    "Winkler foundation, solved in time by finite elements (FE); or (m) the",
+    "vehicle's bodies, bogies and wheelsets on it through the contact. Faint: the",
+    "exact steady state (constant loads) of a uniform beam with the local k and c.",
     "The default track's v_cr is about 2300 km/h; to see the lag and the wave",
     "ahead at train speeds run  railwave tui --track soft  (v_cr about 234 km/h).",
     NULL,
@@ -33,7 +44,7 @@ const char *const tui_help_lines[] = {
 const char *const tui_hint_keys[] = {
     "? help",   "q quit",    "r record",  "<-/-> speed", "s season", "[ ] modulus",
     "a/A load", "b vehicle", "d damping", "j joints",    "n random", "spc pause",
-    "+/- rate", "v view",    "0 reset",   NULL,
+    "+/- rate", "v view",    "m model",   "0 reset",     NULL,
 };
 
 /* A change's note goes to the hint bar; a refused change still redraws:
@@ -132,8 +143,40 @@ unsigned tui_key(tui_model *m, tui_ui *ui, int key)
 		return changed(ui, &note, tui_record_toggle(ui->record, m, &note));
 	case 'v':
 	case 'V':
-		ui->view = !ui->view;
+		ui->view = (ui->view + 1) % TUI_VIEWS;
 		return TUI_REDRAW | TUI_RELAYOUT;
+	case 'm':
+	case 'M':
+		return changed(ui, &note, tui_model_coupled_toggle(m, &note));
+	case 'e':
+	case 'E':
+		return changed(ui, &note, tui_model_harmonic_toggle(m, &note));
+	case 'k':
+		return changed(ui, &note, tui_model_harmonic_order(m, -1, &note));
+	case 'K':
+		return changed(ui, &note, tui_model_harmonic_order(m, +1, &note));
+	case 'u':
+		return changed(ui, &note, tui_model_harmonic_amplitude(m, -1, &note));
+	case 'U':
+		return changed(ui, &note, tui_model_harmonic_amplitude(m, +1, &note));
+	case 'f':
+	case 'F':
+		return changed(ui, &note, tui_model_flat_toggle(m, &note));
+	case 'l':
+		return changed(ui, &note, tui_model_flat_length(m, -1, &note));
+	case 'L':
+		return changed(ui, &note, tui_model_flat_length(m, +1, &note));
+	case 'i':
+		return changed(ui, &note, tui_model_dip_step(m, -1, &note));
+	case 'I':
+		return changed(ui, &note, tui_model_dip_step(m, +1, &note));
+	case 'c':
+		return changed(ui, &note, tui_model_fra_step(m, +1, &note));
+	case 'C':
+		return changed(ui, &note, tui_model_fra_step(m, -1, &note));
+	case 't':
+	case 'T':
+		return changed(ui, &note, tui_model_support_next(m, &note));
 	case 'w':
 		return changed(ui, &note, tui_model_wheel_next(m, +1, &note));
 	case 'W':

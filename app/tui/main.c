@@ -225,7 +225,7 @@ static void tui_run(tui_app *app)
 		            rw_ms_to_kmh(tui_model_vcr(m)));
 	while (!tui_quit_signal) {
 		if (flags & TUI_RELAYOUT)
-			tui_view_layout(v, COLS, LINES, ui->view);
+			tui_view_layout(v, COLS, LINES, ui->view, m->coupled);
 		double t = now_s();
 		ui->wall = t;
 		if (tui_record_poll(ui->record, t, ui->hint[0] ? ui->hint_until : 0.0,
@@ -243,8 +243,9 @@ static void tui_run(tui_app *app)
 			const bool one = (flags & TUI_STEP) != 0;
 			long want = one ? 1 : tui_clock_owed(&ui->clock, wall_dt, dt);
 			bool capped;
-			long done = tui_model_advance(m, want, t + (one ? 1.0 : TUI_STEP_SHARE) * period,
-			                              now_s, &watch, &capped, &note);
+			long done =
+			    tui_model_advance(m, want, t + (one ? 1.0 : TUI_STEP_SHARE) * period,
+			                      now_s, &watch, &capped, &note);
 			if (done < 0)
 				ui->clock.paused = true; /* the solver stopped: 0 resets */
 			else if (!one)

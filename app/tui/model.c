@@ -1,6 +1,8 @@
 /* railwave explorer: the model. */
 #include "tui/model.h"
 
+#include "tui/coupled.h"
+
 #include "cli/diag.h"
 #include "railwave/units.h"
 
@@ -11,8 +13,9 @@
 #include <string.h>
 #include <strings.h>
 
-/* The vehicles `b` cycles through, before any the user named. */
-static const char *const preset_vehicles[] = {"A", "C", "D", "single"};
+/* The vehicles `b` cycles through, before any the user named: those with
+ * masses for the coupled model first. */
+static const char *const preset_vehicles[] = {"A", "C", "D", "quarter", "single"};
 
 /* The damping values `d` cycles through, kN s/m^2: PHYSICS.md gives 30-100
  * for pads and ballast; 10 and 20 show a lightly damped track, 45 is the
@@ -46,7 +49,7 @@ static double vehicle_axle_load(const rw_loads *v)
 
 /* The current vehicle with its wheels scaled to the chosen axle load, so a
  * vehicle whose wheels differ keeps their proportions. */
-static void model_loaded_vehicle(const tui_model *m, rw_loads *out)
+void tui_model_loaded_vehicle(const tui_model *m, rw_loads *out)
 {
 	*out = m->vehicles[m->vehicle].loads;
 	double base = vehicle_axle_load(out);
@@ -97,6 +100,18 @@ static void model_compose_track(tui_model *m)
 		d->random.corr = TUI_RANDOM_CORR;
 	}
 	d->random.enabled = m->random;
+	tui_coupled_support(m, d);
+}
+
+/* The maxima "since the last change" start again. */
+static void maxima_clear(tui_model *m)
+{
+	for (int j = 0; j < RW_MAX_WHEELS; j++) {
+		m->force_max[j] = 0.0;
+		m->lost_since[j] = false;
+	}
+	m->dyn_max = m->dyn_now = 0.0;
+	m->force_peak = 0.0;
 }
 
 /* Rebuilds the solver's track after an input change; on failure the hint
@@ -112,6 +127,7 @@ static bool model_apply_track(tui_model *m, tui_note *note)
 		return false;
 	}
 	m->changed_at = rw_fe_time(m->fe);
+	maxima_clear(m);
 	return true;
 }
 
@@ -155,6 +171,13 @@ static void time_clear(tui_model *m)
 	m->last_sample = -1.0;
 }
 
+void tui_model_changed(tui_model *m)
+{
+	m->changed_at = rw_fe_time(m->fe);
+	time_clear(m);
+	maxima_clear(m);
+}
+
 /* Builds the solver for the current inputs at the starting position. */
 static rw_status model_build(tui_model *m)
 {
@@ -162,7 +185,7 @@ static rw_status model_build(tui_model *m)
 	rw_status st = rw_track_init(&m->track, &m->track_def);
 	if (st != RW_OK)
 		return st;
-	model_loaded_vehicle(m, &m->veh);
+	tui_model_loaded_vehicle(m, &m->veh);
 	rw_fe_def def = rw_fe_default_def();
 	def.speed = m->target;
 	def.max_speed = window_speed(m->target);
@@ -179,6 +202,7 @@ static rw_status model_build(tui_model *m)
 	m->steady_key[0] = -1.0;
 	m->changed_at = 0.0;
 	time_clear(m);
+	maxima_clear(m);
 	return RW_OK;
 }
 
@@ -198,6 +222,8 @@ static void model_inputs_from_start(tui_model *m, int vehicle)
 	m->target = s->speed;
 	m->accel = m->start.accel;
 	m->wheel = 0;
+	m->support = s->track.support.law;
+	tui_coupled_defaults(m);
 }
 
 static int model_find_vehicle(const tui_model *m, const char *spec)
@@ -362,8 +388,15 @@ bool tui_model_axle_step(tui_model *m, int dir, tui_note *note)
 	}
 	double old = m->axle_load;
 	m->axle_load = rw_kn_to_n(kn);
+	if (m->coupled) { /* the body's mass scaled to the axle load */
+		if (!tui_coupled_apply(m, note)) {
+			m->axle_load = old;
+			return false;
+		}
+		return true;
+	}
 	rw_loads v;
-	model_loaded_vehicle(m, &v);
+	tui_model_loaded_vehicle(m, &v);
 	rw_status st = rw_fe_update_loads(m->fe, &v);
 	if (st != RW_OK) {
 		m->axle_load = old;
@@ -373,6 +406,7 @@ bool tui_model_axle_step(tui_model *m, int dir, tui_note *note)
 	m->veh = v;
 	m->steady_ok = false;
 	m->changed_at = rw_fe_time(m->fe);
+	maxima_clear(m);
 	return true;
 }
 
@@ -381,9 +415,27 @@ bool tui_model_vehicle_next(tui_model *m, tui_note *note)
 	int old = m->vehicle;
 	double old_load = m->axle_load;
 	m->vehicle = (m->vehicle + 1) % m->vehicle_count;
+	/* the coupled model takes only the vehicles with masses */
+	while (m->coupled && !m->vehicles[m->vehicle].has_masses && m->vehicle != old)
+		m->vehicle = (m->vehicle + 1) % m->vehicle_count;
 	m->axle_load = vehicle_axle_load(&m->vehicles[m->vehicle].loads);
+	if (m->coupled) {
+		if (m->vehicle == old || !tui_coupled_apply(m, note)) {
+			if (m->vehicle == old)
+				tui_note_set(note, true,
+				             "no other vehicle has masses for the coupled "
+				             "model (m: constant loads)");
+			m->vehicle = old;
+			m->axle_load = old_load;
+			return false;
+		}
+		tui_note_set(note, false, "coupled vehicle %s at its own axle load, %.0f kN: %s",
+		             m->vehicle_names[m->vehicle], rw_n_to_kn(m->axle_load),
+		             m->vehicles[m->vehicle].description);
+		return true;
+	}
 	rw_loads v;
-	model_loaded_vehicle(m, &v);
+	tui_model_loaded_vehicle(m, &v);
 	rw_status st = rw_fe_set_loads(m->fe, &v);
 	if (st != RW_OK) {
 		m->vehicle = old;
@@ -393,10 +445,9 @@ bool tui_model_vehicle_next(tui_model *m, tui_note *note)
 	}
 	m->veh = v;
 	m->steady_ok = false;
-	m->changed_at = rw_fe_time(m->fe);
 	if (m->wheel >= v.wheel_count)
 		m->wheel = 0;
-	time_clear(m);
+	tui_model_changed(m);
 	tui_note_set(note, false, "vehicle %s at its own axle load, %.0f kN: %s",
 	             m->vehicle_names[m->vehicle], rw_n_to_kn(m->axle_load),
 	             m->vehicles[m->vehicle].description);
@@ -432,6 +483,13 @@ bool tui_model_joints_toggle(tui_model *m, tui_note *note)
 		m->joints = !m->joints;
 		return false;
 	}
+	/* the dips sit on the joints: the coupled vehicle starts again on them */
+	if (m->coupled && m->irr.dip_mrad > 0.0 && !tui_coupled_apply(m, note)) {
+		m->joints = !m->joints;
+		tui_note_set(note, true, "joints refused with the joint dip; unchanged");
+		model_apply_track(m, note); /* the track it had, which ran */
+		return false;
+	}
 	if (m->joints)
 		tui_note_set(note, false,
 		             "rail joints every %.1f m (zone %.2f m, k x %.2f at the "
@@ -460,6 +518,28 @@ bool tui_model_random_toggle(tui_model *m, tui_note *note)
 	return true;
 }
 
+bool tui_model_support_next(tui_model *m, tui_note *note)
+{
+	rw_support_law old = m->support;
+	m->support = (rw_support_law)((m->support + 1) % 3);
+	if (!model_apply_track(m, note)) {
+		m->support = old;
+		return false;
+	}
+	const rw_support *s = &m->track_def.support;
+	if (m->support == RW_SUPPORT_LINEAR)
+		tui_note_set(note, false, "linear support: q = k w");
+	else if (m->support == RW_SUPPORT_TENSIONLESS)
+		tui_note_set(note, false,
+		             "tensionless support: no reaction where the sleepers lift off");
+	else
+		tui_note_set(note, false,
+		             "hardening support: tangent from k0 %.1f MPa at no load to k from "
+		             "w0 %.0f mm",
+		             rw_pa_to_mpa(s->k0), rw_m_to_mm(s->w0));
+	return true;
+}
+
 bool tui_model_wheel_next(tui_model *m, int dir, tui_note *note)
 {
 	int n = m->veh.wheel_count;
@@ -480,6 +560,14 @@ static void time_record(tui_model *m)
 	rw_fe_eval(m->fe, rw_fe_position(m->fe) + m->veh.wheels[m->wheel].offset, &p);
 	m->samp_t[m->time_head] = (float)t;
 	m->samp_w[m->time_head] = (float)p.w;
+	if (rw_fe_vehicle(m->fe)) { /* its state read after this batch */
+		const rw_wheel_state *ws = &m->wstate[m->wheel];
+		m->samp_f[m->time_head] = (float)ws->force;
+		m->samp_r[m->time_head] = (float)(ws->rail_irregularity + ws->wheel_irregularity);
+	} else {
+		m->samp_f[m->time_head] = (float)m->veh.wheels[m->wheel].load;
+		m->samp_r[m->time_head] = 0.0f;
+	}
 	m->time_head = (m->time_head + 1) % TUI_TIME_SAMPLES;
 	if (m->time_count < TUI_TIME_SAMPLES)
 		m->time_count++;
@@ -490,7 +578,10 @@ long tui_model_advance(tui_model *m, long want, double deadline, double (*now_fn
                        const tui_watch *watch, bool *capped, tui_note *note)
 {
 	const double dt = rw_fe_dt(m->fe);
-	const long chunk = (long)fmax(1.0, floor(TUI_SAMPLE_DT / dt));
+	/* the coupled vehicle is read after every step (a flat's impact lasts
+	 * a few of them: its peak must not fall between two readings) */
+	const bool coupled = rw_fe_vehicle(m->fe) != NULL;
+	const long chunk = coupled ? 1 : (long)fmax(1.0, floor(TUI_SAMPLE_DT / dt));
 	long done = 0;
 	*capped = false;
 	while (done < want) {
@@ -506,6 +597,8 @@ long tui_model_advance(tui_model *m, long want, double deadline, double (*now_fn
 		done += n;
 		if (watch)
 			watch->stepped(watch->ctx, m->fe);
+		if (coupled)
+			tui_coupled_read(m);
 		time_record(m);
 		if (done < want && now_fn() > deadline) {
 			*capped = true;
@@ -527,6 +620,15 @@ static tui_series *series_current(tui_model *m)
 	c.damping = m->track_def.damping;
 	c.joints = m->joints;
 	c.random = m->random;
+	c.coupled = m->coupled;
+	c.support = (int)m->support;
+	if (m->coupled) { /* the irregularities make another curve of the coupled model only */
+		c.order = m->irr.harmonic ? m->irr.order : 0;
+		c.amplitude = m->irr.harmonic ? m->irr.amplitude_mm : 0.0;
+		c.flat = m->irr.flat ? m->irr.flat_mm : 0.0;
+		c.dip = m->joints ? m->irr.dip_mrad : 0.0;
+		c.fra = m->irr.fra;
+	}
 	m->stamp++;
 	if (m->series_now >= 0 && memcmp(&m->series[m->series_now].config, &c, sizeof c) == 0) {
 		m->series[m->series_now].stamp = m->stamp;
@@ -552,13 +654,29 @@ static tui_series *series_current(tui_model *m)
 		s->config = c;
 		s->vmax = tui_model_vmax(m);
 		for (int i = 0; i < TUI_SPEED_BINS; i++)
-			s->fe[i] = s->exact[i] = NAN;
+			s->fe[i] = s->exact[i] = s->force[i] = NAN;
 		char name[sizeof m->vehicle_names[0]];
 		memcpy(name, m->vehicle_names[m->vehicle], sizeof name);
-		snprintf(s->label, sizeof s->label, "%s %.0f kN, %s %.0f MPa, c %.0f%s%s", name,
-		         rw_n_to_kn(m->axle_load), tui_season_name(m->season),
-		         rw_pa_to_mpa(m->track_def.modulus), rw_ns_to_kns(m->track_def.damping),
-		         m->joints ? ", joints" : "", m->random ? ", random k" : "");
+		char irr[64] = "";
+		int n = 0;
+		if (c.order)
+			n += snprintf(irr + n, sizeof irr - (size_t)n, ", k%d %.2g mm", c.order,
+			              c.amplitude);
+		if (c.flat > 0.0 && n >= 0 && (size_t)n < sizeof irr)
+			n += snprintf(irr + n, sizeof irr - (size_t)n, ", flat %.0f", c.flat);
+		if (c.dip > 0.0 && n >= 0 && (size_t)n < sizeof irr)
+			n += snprintf(irr + n, sizeof irr - (size_t)n, ", dip %.0f", c.dip);
+		if (c.fra && n >= 0 && (size_t)n < sizeof irr)
+			snprintf(irr + n, sizeof irr - (size_t)n, ", FRA%d", c.fra);
+		snprintf(s->label, sizeof s->label, "%s%s %.0f kN, %s %.0f MPa, c %.0f%s%s%s%s",
+		         name, c.coupled ? " coupled" : "", rw_n_to_kn(m->axle_load),
+		         tui_season_name(m->season), rw_pa_to_mpa(m->track_def.modulus),
+		         rw_ns_to_kns(m->track_def.damping), m->joints ? ", joints" : "",
+		         m->random ? ", random k" : "",
+		         m->support == RW_SUPPORT_LINEAR        ? ""
+		         : m->support == RW_SUPPORT_TENSIONLESS ? ", tensionless"
+		                                                : ", hardening",
+		         irr);
 	}
 	m->series_now = pick;
 	m->series[pick].stamp = m->stamp;
@@ -584,6 +702,9 @@ static void series_exact_more(tui_model *m, tui_series *s, double deadline, doub
 
 void tui_model_observe(tui_model *m, double deadline, double (*now_fn)(void))
 {
+	if (!rw_fe_vehicle(m->fe))
+		tui_coupled_read(m); /* the constant loads, for the panels */
+	tui_coupled_observe(m);
 	m->metrics_ok = rw_fe_metrics(m->fe, &m->metrics) == RW_OK;
 	const double v = rw_fe_speed(m->fe);
 	m->local = rw_track_beam_at(&m->track, rw_fe_position(m->fe));
@@ -599,8 +720,14 @@ void tui_model_observe(tui_model *m, double deadline, double (*now_fn)(void))
 	 * it out of the curve of max deflection against speed */
 	if (m->metrics_ok && rw_fe_time(m->fe) - m->changed_at > TUI_SETTLE_S) {
 		int bin = (int)(v / s->vmax * TUI_SPEED_BINS);
-		if (bin >= 0 && bin < TUI_SPEED_BINS)
+		if (bin >= 0 && bin < TUI_SPEED_BINS) {
 			s->fe[bin] = (float)m->metrics.max_deflection;
+			/* the largest force in the bin: a flat's blows come and go */
+			if (m->coupled &&
+			    (isnan(s->force[bin]) || m->force_peak > (double)s->force[bin]))
+				s->force[bin] = (float)m->force_peak;
+		}
 	}
+	m->force_peak = 0.0;
 	series_exact_more(m, s, deadline, now_fn);
 }

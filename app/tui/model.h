@@ -2,7 +2,8 @@
  * how it is drawn or of the user interface's state (tui/ui.h).
  *
  * The inputs the user changes (vehicle, axle load, speed, season and
- * modulus, damping, joints, random stiffness), the live
+ * modulus, damping, joints, random stiffness; the model, constant loads or
+ * the coupled vehicle, its irregularities and the support's law), the live
  * finite-element solver built from them, the metrics read off it, the
  * exact steady state of the local uniform beam as a reference, and the
  * history buffers of the second view. All physics comes from the core;
@@ -42,6 +43,19 @@
 #define TUI_SAMPLE_DT    2e-3 /* s of simulated time between samples */
 #define TUI_SETTLE_S     1.0  /* s after a change before the speed curve records */
 
+/* The coupled vehicle's inputs (tui/coupled.c): steps and ranges, user
+ * units, as the command line's (config/irregularity.c) where it has them. */
+#define TUI_HARMONIC_MAX_ORDER 50    /* the core's and the option's bound */
+#define TUI_FLAT_MIN_MM        10.0  /* a flat's length: 10 mm steps up to */
+#define TUI_FLAT_MAX_MM        500.0 /* the option's bound */
+#define TUI_FLAT_STEP_MM       10.0
+#define TUI_FLAT_DEFAULT_MM    60.0        /* a flat that lifts the wheel at 100 km/h */
+#define TUI_DIP_MAX_MRAD       50.0        /* the option's bound */
+#define TUI_HARDEN_K0_SHARE    (1.0 / 3.0) /* hardening: k0 of the track's lowest k */
+#define TUI_HARDEN_W0_MM       1.0         /* ... reaching the modulus from 1 mm */
+#define TUI_FRA_SEED           1           /* the random profile's seed (the option's default) */
+#define TUI_MODES_HARMONICS    10          /* wheel harmonics drawn in the resonance view */
+
 typedef enum tui_season { TUI_SUMMER, TUI_WINTER, TUI_CUSTOM } tui_season;
 
 /* What makes one curve of max deflection against speed: a change of any of
@@ -50,6 +64,13 @@ typedef struct tui_config {
 	int vehicle;
 	double axle_load, modulus, damping; /* N, Pa, N s/m^2 */
 	bool joints, random;
+	bool coupled;
+	int support;      /* rw_support_law */
+	int order;        /* wheel harmonic's order; 0: none */
+	double amplitude; /* mm */
+	double flat;      /* mm; 0: none */
+	double dip;       /* mrad; 0: none */
+	int fra;          /* 0: none */
 } tui_config;
 
 typedef struct tui_series {
@@ -59,6 +80,7 @@ typedef struct tui_series {
 	double vmax;                 /* m/s, right end of the bins: 1.5 v_cr */
 	float fe[TUI_SPEED_BINS];    /* m, latest FE max deflection per bin; NAN: none */
 	float exact[TUI_SPEED_BINS]; /* m, exact steady state; NAN: not yet */
+	float force[TUI_SPEED_BINS]; /* N, coupled: the largest contact force seen; NAN: none */
 	int exact_next;              /* next bin of the exact curve to compute */
 	long stamp;                  /* last use, to replace the oldest */
 } tui_series;
@@ -87,6 +109,30 @@ typedef struct tui_start {
 	double accel; /* m/s^2 */
 } tui_start;
 
+/* The irregularities the keys set (user units), kept while they are off
+ * so that turning one on again restores its value. */
+typedef struct tui_irregular {
+	bool harmonic;       /* the paper's eq. 2, one harmonic on every wheel */
+	int order;           /* k */
+	double amplitude_mm; /* of the harmonic */
+	bool flat;           /* on the leading wheel */
+	double flat_mm;      /* its length */
+	double dip_mrad;     /* joint dip's half angle; 0: none */
+	int fra;             /* FRA class 1..6 of a random profile; 0: none */
+} tui_irregular;
+
+/* The resonance view's data for the current vehicle and track: its modes on
+ * rigid track and P2, recomputed when what they depend on changes. */
+typedef struct tui_modes {
+	bool ok; /* false: the vehicle has no masses (why says so) */
+	char why[160];
+	double key[3]; /* vehicle, axle load, modulus they are for */
+	int count;
+	rw_mode mode[RW_MAX_VEHICLE_DOFS];
+	double p2;     /* Hz, the leading wheelset's */
+	double radius; /* m, the wheel's */
+} tui_modes;
+
 typedef struct tui_model {
 	tui_start start;
 	/* inputs */
@@ -100,6 +146,10 @@ typedef struct tui_model {
 	bool joints, random;
 	double target; /* m/s */
 	double accel;  /* m/s^2 */
+	bool coupled;  /* the vehicle's masses on the rail; else constant loads */
+	rw_support_law support;
+	tui_irregular irr;
+	rw_vehicle_def vdef; /* coupled: the current vehicle's masses at axle_load */
 	/* solver */
 	rw_track track;
 	rw_loads veh; /* the vehicle with the current loads */
@@ -112,6 +162,16 @@ typedef struct tui_model {
 	bool steady_ok;
 	rw_metrics steady_metrics;
 	double steady_key[3]; /* speed, modulus, damping the steady state is for */
+	/* the coupled vehicle's readings (constant loads: the loads, and 0) */
+	rw_wheel_state wstate[RW_MAX_WHEELS];
+	double force_max[RW_MAX_WHEELS]; /* N, since the last change */
+	double dyn_now, dyn_max;         /* max force / static load: now, since the change */
+	double force_peak;               /* N, largest force since the last observe */
+	bool lost_since[RW_MAX_WHEELS];  /* the wheel left the rail since the last change */
+	int dof_count;
+	rw_dof dof[RW_MAX_VEHICLE_DOFS];
+	double dof_z[RW_MAX_VEHICLE_DOFS]; /* m, rad */
+	tui_modes modes;
 	/* running */
 	double last_sample; /* simulated time of the last history sample */
 	double changed_at;  /* simulated time of the last change but speed */
@@ -122,6 +182,8 @@ typedef struct tui_model {
 	int wheel;                      /* chosen wheel for w(t) */
 	float samp_t[TUI_TIME_SAMPLES]; /* s */
 	float samp_w[TUI_TIME_SAMPLES]; /* m */
+	float samp_f[TUI_TIME_SAMPLES]; /* N, the wheel's contact force */
+	float samp_r[TUI_TIME_SAMPLES]; /* m, rail + wheel irregularity under it */
 	int time_head, time_count;
 } tui_model;
 
@@ -146,6 +208,21 @@ bool tui_model_joints_toggle(tui_model *m, tui_note *note);
 bool tui_model_random_toggle(tui_model *m, tui_note *note);
 bool tui_model_wheel_next(tui_model *m, int dir, tui_note *note);
 bool tui_model_reset(tui_model *m, tui_note *note);
+
+/* The coupled vehicle's keys (tui/coupled.c). Each switches live: a
+ * refusal from the core is told in the note and the previous model keeps
+ * running. */
+bool tui_model_coupled_toggle(tui_model *m, tui_note *note);
+bool tui_model_harmonic_toggle(tui_model *m, tui_note *note);
+bool tui_model_harmonic_order(tui_model *m, int dir, tui_note *note);
+bool tui_model_harmonic_amplitude(tui_model *m, int dir, tui_note *note);
+bool tui_model_flat_toggle(tui_model *m, tui_note *note);
+bool tui_model_flat_length(tui_model *m, int dir, tui_note *note);
+bool tui_model_dip_step(tui_model *m, int dir, tui_note *note);
+bool tui_model_fra_step(tui_model *m, int dir, tui_note *note);
+bool tui_model_support_next(tui_model *m, tui_note *note);
+/* "constant loads" or "coupled vehicle (Hertz contact)": what runs. */
+const char *tui_model_name(const tui_model *m);
 
 /* Takes up to `want` solver steps, stopping once the clock passes deadline
  * (s, from now_fn; *capped then); watch (may be NULL) sees every batch.

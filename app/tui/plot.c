@@ -100,8 +100,9 @@ static int map_x(double val, double lo, double hi, int px_w)
 static void y_axis(const tui_view *v, int y0, int rows, double lo, double hi, bool top_is_lo)
 {
 	const int w = v->lay.axis_w, label = tui_attr(v->term, TUI_PAIR_LABEL);
+	const int x0 = v->lay.plot_x - w; /* a chart beside another has its own margin */
 	for (int r = 0; r < rows; r++)
-		tui_put(v, y0 + r, 0, w, A_NORMAL, "%s", "");
+		tui_put(v, y0 + r, x0, w, A_NORMAL, "%s", "");
 	double step = nice_step(hi - lo, rows / 2 > 1 ? rows / 2 : 1);
 	int d = ticks_decimals(step, 4);
 	bool used[TUI_CANVAS_MAX_ROWS] = {false};
@@ -111,8 +112,8 @@ static void y_axis(const tui_view *v, int y0, int rows, double lo, double hi, bo
 			continue;
 		used[r] = true;
 		double shown = fabs(t) < 1e-9 * step ? 0.0 : t;
-		tui_put(v, y0 + r, 0, w - 1, label, "%*.*f", w - 1, d, shown);
-		tui_put(v, y0 + r, w - 1, 1, label, "%s", v->g.tick);
+		tui_put(v, y0 + r, x0, w - 1, label, "%*.*f", w - 1, d, shown);
+		tui_put(v, y0 + r, x0 + w - 1, 1, label, "%s", v->g.tick);
 	}
 }
 
@@ -121,8 +122,9 @@ static void x_axis(const tui_view *v, int y, double lo, double hi, double scale,
 {
 	const tui_layout *l = &v->lay;
 	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
-	tui_put(v, y, 0, l->cols, A_NORMAL, "%s", "");
-	tui_put(v, y, 0, l->axis_w, label, "%s", unit);
+	const int x0 = l->plot_x - l->axis_w;
+	tui_put(v, y, x0, l->axis_w + l->plot_w + 1, A_NORMAL, "%s", "");
+	tui_put(v, y, x0, l->axis_w, label, "%s", unit);
 	double step = nice_step((hi - lo) * scale, l->plot_w / 9);
 	int d = ticks_decimals(step, 4), end = l->plot_x - 1;
 	for (double t = ceil(lo * scale / step) * step; t <= hi * scale + 1e-9 * step; t += step) {
@@ -398,53 +400,72 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 /* The title row of a history chart. */
 static void chart_title(const tui_view *v, int y, const char *text)
 {
-	tui_put(v, y, 0, v->lay.cols, tui_attr(v->term, TUI_PAIR_LABEL) | TUI_BOLD, " %s", text);
+	const tui_layout *l = &v->lay;
+	tui_put(v, y, l->plot_x - l->axis_w, l->axis_w + l->plot_w + 1,
+	        tui_attr(v->term, TUI_PAIR_LABEL) | TUI_BOLD, " %s", text);
 }
 
-/* Max deflection against speed, one curve per set of inputs, with the
- * exact steady curve of the current one. */
-static void plot_speed(tui_view *v, const tui_model *m, double wall)
+/* Fig. 4 live in rows y..y+h-1: max deflection against speed, one curve
+ * per set of inputs with the exact steady curve of the current one; or
+ * (force) the largest contact force per speed bin of the coupled curves,
+ * with the current static wheel load as the reference. */
+static void plot_speed_in(tui_view *v, const tui_model *m, double wall, int y0, int rows,
+                          bool force, tui_scale *scale, double vtop)
 {
 	const tui_layout *l = &v->lay;
-	const int pw = 2 * l->plot_w, ph = 4 * l->h1_h;
+	const int pw = 2 * l->plot_w, ph = 4 * rows;
 	double vmax = 0.0, ymax = 0.0;
 	for (int i = 0; i < TUI_SERIES; i++) {
 		const tui_series *s = &m->series[i];
-		if (!s->used)
+		if (!s->used || (force && !s->config.coupled))
 			continue;
 		vmax = fmax(vmax, s->vmax);
 		for (int b = 0; b < TUI_SPEED_BINS; b++) {
-			if (!isnan(s->fe[b]))
-				ymax = fmax(ymax, (double)s->fe[b]);
-			if (i == m->series_now && !isnan(s->exact[b]))
+			const float *val = force ? s->force : s->fe;
+			if (!isnan(val[b]))
+				ymax = fmax(ymax, (double)val[b]);
+			if (!force && i == m->series_now && !isnan(s->exact[b]))
 				ymax = fmax(ymax, (double)s->exact[b]);
 		}
 	}
+	double p0 = 0.0; /* the static wheel load: the force's reference */
+	for (int j = 0; force && j < m->veh.wheel_count; j++)
+		p0 = fmax(p0, m->wstate[j].static_load);
+	ymax = fmax(ymax, p0);
 	if (!(vmax > 0.0))
 		vmax = tui_model_vmax(m);
-	scale_fit(&v->hist_scale, 0.0, ticks_ceil_fine(fmax(rw_m_to_mm(ymax) * 1.1, 0.1)), wall);
-	const double yhi = rw_mm_to_m(v->hist_scale.hi);
+	if (vtop > 0.0) /* beside the resonance chart: its speeds */
+		vmax = vtop;
+	const double unit = force ? 1e-3 : 1e3;
+	scale_fit(scale, 0.0, ticks_ceil_fine(fmax(ymax * unit * 1.1, 0.1)), wall);
+	const double yhi = scale->hi / unit;
 	tui_canvas *c = &v->canvas;
-	tui_canvas_clear(c, l->plot_w, l->h1_h);
+	tui_canvas_clear(c, l->plot_w, rows);
 	int vcr_px = map_x(tui_model_vcr(m), 0.0, vmax, pw);
 	for (int y = 0; y < ph; y += 2)
 		tui_canvas_dot(c, vcr_px, y, TUI_LAYER_GRID);
+	if (force && p0 > 0.0)
+		for (int px = 0; px < pw; px += 2)
+			tui_canvas_dot(c, px, map_y(p0, 0.0, yhi, ph, false), TUI_LAYER_REF);
 	for (int i = 0; i < TUI_SERIES; i++) {
 		const tui_series *s = &m->series[i];
-		if (!s->used)
+		if (!s->used || (force && !s->config.coupled))
 			continue;
 		const bool now = i == m->series_now;
+		const float *val = force ? s->force : s->fe;
 		int prev_b = -10, prev_y = 0;
 		for (int b = 0; b < TUI_SPEED_BINS; b++) {
 			double sp = (b + 0.5) / TUI_SPEED_BINS * s->vmax;
+			if (sp > vmax)
+				break;
 			int px = map_x(sp, 0.0, vmax, pw);
-			if (now && !isnan(s->exact[b]) && b % 2 == 0)
+			if (!force && now && !isnan(s->exact[b]) && b % 2 == 0)
 				tui_canvas_dot(c, px,
 				               map_y((double)s->exact[b], 0.0, yhi, ph, false),
 				               TUI_LAYER_REF);
-			if (isnan(s->fe[b]))
+			if (isnan(val[b]))
 				continue;
-			int py = map_y((double)s->fe[b], 0.0, yhi, ph, false);
+			int py = map_y((double)val[b], 0.0, yhi, ph, false);
 			int layer = now ? TUI_LAYER_MAIN : TUI_LAYER_ALT;
 			if (b - prev_b <= 3)
 				tui_canvas_line(
@@ -457,65 +478,110 @@ static void plot_speed(tui_view *v, const tui_model *m, double wall)
 			prev_y = py;
 		}
 	}
-	if (m->metrics_ok) {
+	double now_val = 0.0;
+	for (int j = 0; force && j < m->veh.wheel_count; j++)
+		now_val = fmax(now_val, m->force_max[j]);
+	if (!force)
+		now_val = m->metrics.max_deflection;
+	if (m->metrics_ok && (!force || m->coupled)) {
 		int px = map_x(rw_fe_speed(m->fe), 0.0, vmax, pw);
-		int py = map_y(m->metrics.max_deflection, 0.0, yhi, ph, false);
+		int py = map_y(now_val, 0.0, yhi, ph, false);
 		tui_canvas_line(c, px - 1, py, px + 1, py, TUI_LAYER_MARK);
 		tui_canvas_line(c, px, py - 1, px, py + 1, TUI_LAYER_MARK);
 	}
-	blit(v, l->h1_y, false);
-	y_axis(v, l->h1_y, l->h1_h, 0.0, v->hist_scale.hi, false);
+	blit(v, y0, false);
+	y_axis(v, y0, rows, 0.0, scale->hi, false);
 	char t[200];
-	const bool wide = l->cols >= 130;
-	snprintf(t, sizeof t,
-	         "Max deflection, mm, %s speed (%s)  %s%s FE  %s%s exact%s  %s v_cr %.0f km/h",
-	         wide ? "against" : "vs",
-	         wide ? "the paper's Fig. 4, gathered live" : "Fig. 4, live", v->g.hline,
-	         v->g.hline, v->g.dot, v->g.dot, wide ? " steady state, uniform beam" : "",
-	         v->g.bar, rw_ms_to_kmh(tui_model_vcr(m)));
-	chart_title(v, l->h1_y - 1, t);
+	const bool wide = l->plot_w >= 120;
+	if (force)
+		snprintf(t, sizeof t,
+		         "Max wheel force, kN, vs speed (coupled vehicle, per speed bin)  %s%s "
+		         "static load%s",
+		         v->g.dot, v->g.dot, m->coupled ? "" : "  (m: the coupled vehicle)");
+	else
+		snprintf(t, sizeof t,
+		         "Max deflection, mm, %s speed (%s)  %s%s FE  %s%s exact%s  %s v_cr %.0f "
+		         "km/h",
+		         wide ? "against" : "vs",
+		         wide ? "the paper's Fig. 4, gathered live" : "Fig. 4, live", v->g.hline,
+		         v->g.hline, v->g.dot, v->g.dot,
+		         wide ? " steady state, uniform beam, constant loads" : "", v->g.bar,
+		         rw_ms_to_kmh(tui_model_vcr(m)));
+	chart_title(v, y0 - 1, t);
 	int row = 0;
-	for (int i = 0; i < TUI_SERIES && row < l->h1_h; i++) {
+	for (int i = 0; i < TUI_SERIES && row < rows; i++) {
 		const tui_series *s = &m->series[i];
-		if (!s->used)
+		if (!s->used || (force && !s->config.coupled))
 			continue;
 		int a = tui_attr(v->term, i == m->series_now ? TUI_PAIR_FE : TUI_PAIR_ALT);
 		char lab[sizeof s->label + 10]; /* the label, " (now)" and two blanks */
 		snprintf(lab, sizeof lab, " %s%s ", s->label, i == m->series_now ? " (now)" : "");
-		plot_label(v, l->h1_y + row++, l->plot_w - 1, a, lab);
+		plot_label(v, y0 + row++, l->plot_w - 1, a, lab);
 	}
-	x_axis(v, l->h1_y + l->h1_h, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
+	x_axis(v, y0 + rows, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
 }
 
-/* w under the chosen wheel against simulated time. */
+/* The scale of the samples of the ring after t0 (user units: val x unit),
+ * with some room around them, into s. */
+static void time_fit(tui_scale *s, const tui_model *m, const float *val, double t0, double unit,
+                     double ref_lo, double ref_hi, double min_pad, double wall)
+{
+	double lo = ref_lo, hi = ref_hi;
+	for (int k = 0; k < m->time_count; k++) {
+		int i = (m->time_head - 1 - k + TUI_TIME_SAMPLES) % TUI_TIME_SAMPLES;
+		if ((double)m->samp_t[i] < t0)
+			break;
+		lo = fmin(lo, (double)val[i] * unit);
+		hi = fmax(hi, (double)val[i] * unit);
+	}
+	if (lo > hi) /* nothing recorded yet */
+		lo = hi = 0.0;
+	double pad = fmax(0.1 * (hi - lo), fmax(0.02 * fmax(fabs(lo), fabs(hi)), min_pad));
+	double step = nice_step(hi - lo + 2.0 * pad, 4);
+	scale_fit(s, floor((lo - pad) / step) * step, ceil((hi + pad) / step) * step, wall);
+}
+
+/* The samples after t0 as a line on the canvas, val x unit against the
+ * scale lo..hi (top_is_lo: w downward). */
+static void time_line(tui_view *v, const tui_model *m, const float *val, double t0, double unit,
+                      double lo, double hi, bool top_is_lo, int layer)
+{
+	tui_canvas *c = &v->canvas;
+	const int pw = tui_canvas_px_w(c), ph = tui_canvas_px_h(c);
+	const double tnow = rw_fe_time(m->fe);
+	int prev_x = -1, prev_y = 0;
+	for (int k = m->time_count - 1; k >= 0; k--) { /* oldest first */
+		int i = (m->time_head - 1 - k + TUI_TIME_SAMPLES) % TUI_TIME_SAMPLES;
+		if ((double)m->samp_t[i] < t0)
+			continue;
+		int px = map_x((double)m->samp_t[i], t0, tnow, pw);
+		int py = map_y((double)val[i] * unit, lo, hi, ph, top_is_lo);
+		if (prev_x >= 0)
+			tui_canvas_line(c, prev_x, prev_y, px, py, layer);
+		else
+			tui_canvas_dot(c, px, py, layer);
+		prev_x = px;
+		prev_y = py;
+	}
+}
+
+/* w under the chosen wheel against simulated time; for the coupled
+ * vehicle with that wheel's contact force over it (its own scale, at the
+ * right) and the irregularity under it (rail + wheel) in a chart below. */
 static void plot_time(tui_view *v, const tui_model *m, double wall)
 {
 	const tui_layout *l = &v->lay;
 	const int pw = 2 * l->plot_w, ph = 4 * l->h2_h;
 	const double tnow = rw_fe_time(m->fe), t0 = tnow - TUI_TIME_SPAN;
-	double wmin = HUGE_VAL, wmax = -HUGE_VAL;
-	for (int k = 0; k < m->time_count; k++) {
-		int i = (m->time_head - 1 - k + TUI_TIME_SAMPLES) % TUI_TIME_SAMPLES;
-		if ((double)m->samp_t[i] < t0)
-			break;
-		wmin = fmin(wmin, (double)m->samp_w[i]);
-		wmax = fmax(wmax, (double)m->samp_w[i]);
-	}
 	rw_point ref = {0};
 	const double off = m->veh.wheels[m->wheel].offset;
+	double rlo = HUGE_VAL, rhi = -HUGE_VAL;
 	if (m->steady_ok) {
 		rw_steady_eval(&m->steady, &m->veh, off, &ref);
-		wmax = fmax(wmax, ref.w);
-		wmin = fmin(wmin, ref.w);
+		rlo = rhi = rw_m_to_mm(ref.w);
 	}
-	if (wmin > wmax) /* nothing recorded yet */
-		wmin = wmax = 0.0;
 	/* around the data, so a joint or a transient shows; the axis says where */
-	double a = rw_m_to_mm(wmin), b = rw_m_to_mm(wmax);
-	double pad = fmax(0.1 * (b - a), fmax(0.02 * fmax(fabs(a), fabs(b)), 0.01));
-	double step = nice_step(b - a + 2.0 * pad, 4);
-	scale_fit(&v->time_scale, floor((a - pad) / step) * step, ceil((b + pad) / step) * step,
-	          wall);
+	time_fit(&v->time_scale, m, m->samp_w, t0, 1e3, rlo, rhi, 0.01, wall);
 	const double ylo = rw_mm_to_m(v->time_scale.lo), yhi = rw_mm_to_m(v->time_scale.hi);
 	tui_canvas *c = &v->canvas;
 	tui_canvas_clear(c, l->plot_w, l->h2_h);
@@ -524,38 +590,335 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 	if (m->steady_ok)
 		for (int px = 0; px < pw; px += 2)
 			tui_canvas_dot(c, px, map_y(ref.w, ylo, yhi, ph, true), TUI_LAYER_REF);
-	int prev_x = -1, prev_y = 0;
-	for (int k = m->time_count - 1; k >= 0; k--) { /* oldest first */
-		int i = (m->time_head - 1 - k + TUI_TIME_SAMPLES) % TUI_TIME_SAMPLES;
-		if ((double)m->samp_t[i] < t0)
-			continue;
-		int px = map_x((double)m->samp_t[i], t0, tnow, pw);
-		int py = map_y((double)m->samp_w[i], ylo, yhi, ph, true);
-		if (prev_x >= 0)
-			tui_canvas_line(c, prev_x, prev_y, px, py, TUI_LAYER_MAIN);
-		else
-			tui_canvas_dot(c, px, py, TUI_LAYER_MAIN);
-		prev_x = px;
-		prev_y = py;
+	const bool coupled = m->coupled && l->h3_h > 0;
+	if (coupled) { /* the force first, so that w stays on top */
+		double p0 = rw_n_to_kn(m->wstate[m->wheel].static_load);
+		time_fit(&v->force_scale, m, m->samp_f, t0, 1e-3, p0, p0, 0.5, wall);
+		time_line(v, m, m->samp_f, t0, 1e-3, v->force_scale.lo, v->force_scale.hi, false,
+		          TUI_LAYER_ALT);
 	}
+	time_line(v, m, m->samp_w, t0, 1.0, ylo, yhi, true, TUI_LAYER_MAIN);
 	blit(v, l->h2_y, false);
 	y_axis(v, l->h2_y, l->h2_h, v->time_scale.lo, v->time_scale.hi, true);
-	char t[200];
+	char t[240];
 	char where[48];
 	if (m->wheel == 0)
 		snprintf(where, sizeof where, "the leading wheel");
 	else
 		snprintf(where, sizeof where, "wheel %d, %.2f m behind the lead", m->wheel + 1,
 		         -off);
-	snprintf(t, sizeof t, "w, mm, under %s, last %.0f s (w: wheel)  %s%s FE  %s%s exact steady",
-	         where, TUI_TIME_SPAN, v->g.hline, v->g.hline, v->g.dot, v->g.dot);
+	if (coupled) {
+		const int alt = tui_attr(v->term, TUI_PAIR_ALT);
+		char f[48];
+		snprintf(f, sizeof f, " F %.1f kN ", v->force_scale.hi);
+		plot_label(v, l->h2_y, l->plot_w - 1, alt, f);
+		snprintf(f, sizeof f, " F %.1f kN ", v->force_scale.lo);
+		plot_label(v, l->h2_y + l->h2_h - 1, l->plot_w - 1, alt, f);
+		snprintf(t, sizeof t,
+		         "w, mm, under %s (w: wheel)  %s%s w  %s%s its contact force, kN (scale "
+		         "at the right, up)  %s%s exact steady",
+		         where, v->g.hline, v->g.hline, v->g.hline, v->g.hline, v->g.dot, v->g.dot);
+	} else {
+		snprintf(t, sizeof t,
+		         "w, mm, under %s, last %.0f s (w: wheel)  %s%s FE  %s%s exact steady",
+		         where, TUI_TIME_SPAN, v->g.hline, v->g.hline, v->g.dot, v->g.dot);
+	}
 	chart_title(v, l->h2_y - 1, t);
 	x_axis(v, l->h2_y + l->h2_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
+	if (!coupled)
+		return;
+	/* the irregularity under the wheel: r(x) + eta(s), mm, up = pressing */
+	time_fit(&v->irr_scale, m, m->samp_r, t0, 1e3, 0.0, 0.0, 0.01, wall);
+	tui_canvas_clear(c, l->plot_w, l->h3_h);
+	const int ph3 = 4 * l->h3_h;
+	if (v->irr_scale.lo < 0.0 && v->irr_scale.hi > 0.0)
+		tui_canvas_dotted_row(c, map_y(0.0, v->irr_scale.lo, v->irr_scale.hi, ph3, false),
+		                      TUI_LAYER_GRID);
+	time_line(v, m, m->samp_r, t0, 1e3, v->irr_scale.lo, v->irr_scale.hi, false,
+	          TUI_LAYER_MAIN);
+	blit(v, l->h3_y, false);
+	y_axis(v, l->h3_y, l->h3_h, v->irr_scale.lo, v->irr_scale.hi, false);
+	snprintf(t, sizeof t,
+	         "irregularity under it, mm: rail r(x) + wheel eta(s), + presses wheel and rail "
+	         "together");
+	chart_title(v, l->h3_y - 1, t);
+	x_axis(v, l->h3_y + l->h3_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
 }
 
 void tui_plot_history(tui_view *v, const tui_model *m, double wall)
 {
 	tui_put(v, 1, 0, v->lay.cols, A_NORMAL, "%s", "");
-	plot_speed(v, m, wall);
+	plot_speed_in(v, m, wall, v->lay.h1_y, v->lay.h1_h, false, &v->hist_scale, 0.0);
 	plot_time(v, m, wall);
+}
+
+/* ------------------------------------------------------- resonance view */
+
+/* A log frequency axis, lo..hi Hz over rows cells: 1, 2, 5 x 10^n. */
+#define RES_F_LO 0.5
+#define RES_F_HI 500.0
+
+static int map_log(double f, int px_h)
+{
+	return map_y(log10(f), log10(RES_F_LO), log10(RES_F_HI), px_h, false);
+}
+
+static void log_axis(const tui_view *v, int y0, int rows)
+{
+	const int w = v->lay.axis_w, label = tui_attr(v->term, TUI_PAIR_LABEL);
+	const int x0 = v->lay.plot_x - w;
+	for (int r = 0; r < rows; r++)
+		tui_put(v, y0 + r, x0, w, A_NORMAL, "%s", "");
+	int last = -2;
+	for (double dec = 0.1; dec < RES_F_HI * 1.001; dec *= 10.0)
+		for (int k = 0; k < 3; k++) {
+			double f = dec * (k == 0 ? 1.0 : k == 1 ? 2.0 : 5.0);
+			if (f < RES_F_LO * 0.999 || f > RES_F_HI * 1.001)
+				continue;
+			int r = map_log(f, 4 * rows) / 4;
+			if (r < 0 || r >= rows || r == last || (k > 0 && rows < 12))
+				continue;
+			last = r;
+			tui_put(v, y0 + r, x0, w - 1, label, "%*g", w - 1, f);
+			tui_put(v, y0 + r, x0 + w - 1, 1, label, "%s", v->g.tick);
+		}
+}
+
+/* The periodic excitations of the explorer's run, as wavelengths (m):
+ * the wheel harmonics k = 1..TUI_MODES_HARMONICS (2 pi R / k), joint
+ * passing (when there are joints), sleeper passing. */
+typedef struct res_line {
+	double wavelength;
+	char name[16];
+	bool live; /* what this run has: the harmonic set, the joints */
+} res_line;
+
+static int res_lines(const tui_model *m, res_line *out)
+{
+	int n = 0;
+	const double turn = 2.0 * M_PI * (m->modes.ok ? m->modes.radius : 0.625);
+	for (int k = 1; k <= TUI_MODES_HARMONICS; k++) {
+		out[n].wavelength = turn / k;
+		snprintf(out[n].name, sizeof out[n].name, "k%d", k);
+		out[n++].live = m->coupled && m->irr.harmonic && m->irr.order == k;
+	}
+	if (m->irr.harmonic && m->irr.order > TUI_MODES_HARMONICS) {
+		out[n].wavelength = turn / m->irr.order;
+		snprintf(out[n].name, sizeof out[n].name, "k%d", m->irr.order);
+		out[n++].live = m->coupled;
+	}
+	if (m->joints) {
+		out[n].wavelength = m->track_def.joints.spacing;
+		snprintf(out[n].name, sizeof out[n].name, "joints");
+		out[n++].live = true;
+	}
+	out[n].wavelength = m->track_def.sleeper_spacing;
+	snprintf(out[n].name, sizeof out[n].name, "sleepers");
+	out[n++].live = true;
+	return n;
+}
+
+/* What an excitation can meet: the body and bogie modes (the rigid
+ * track's wheelset modes become P2 on the rail, as in `railwave modes`),
+ * one per frequency, and P2. */
+typedef struct res_target {
+	double f, zeta; /* Hz; zeta 0: P2, no damping of its own here */
+	char name[48];
+	int count;
+} res_target;
+
+static int res_targets(const tui_model *m, res_target *out, int cap)
+{
+	int n = 0;
+	for (int i = 0; m->modes.ok && i < m->modes.count && n < cap - 1; i++) {
+		const rw_mode *md = &m->modes.mode[i];
+		if (strncmp(md->name, "wheelset", 8) == 0)
+			continue;
+		if (n > 0 && fabs(out[n - 1].f - md->frequency) <= 1e-6 * md->frequency) {
+			/* identical parts: "body 1 pitch" stands for "bodies pitch" */
+			char part[16];
+			int num, len;
+			if (out[n - 1].count++ == 1 &&
+			    sscanf(out[n - 1].name, "%15[a-z] %d %n", part, &num, &len) == 2) {
+				char motion[sizeof out[0].name];
+				snprintf(motion, sizeof motion, "%s", out[n - 1].name + len);
+				snprintf(out[n - 1].name, sizeof out[0].name, "%s %.40s",
+				         strcmp(part, "body") == 0 ? "bodies" : "bogies", motion);
+			}
+			continue;
+		}
+		out[n].f = md->frequency;
+		out[n].zeta = md->damping_ratio;
+		out[n].count = 1;
+		snprintf(out[n++].name, sizeof out[0].name, "%s", md->name);
+	}
+	if (m->modes.ok && n < cap) {
+		out[n].f = m->modes.p2;
+		out[n].zeta = 0.0;
+		out[n].count = 1;
+		snprintf(out[n++].name, sizeof out[0].name, "P2");
+	}
+	return n;
+}
+
+/* The speed range of the chart, m/s: to 160 km/h, or past the set speed
+ * in steps of 50 km/h so that it does not move with every key. */
+static double res_vmax(const tui_model *m)
+{
+	double kmh = fmax(160.0, 50.0 * ceil(1.25 * rw_ms_to_kmh(m->target) / 50.0));
+	return fmin(rw_kmh_to_ms(kmh), tui_model_vmax(m));
+}
+
+/* The `modes` table as a picture: excitation frequency against speed (one
+ * line per excitation, f = v / wavelength), the modes as bands of their
+ * half-power width f (1 -/+ zeta) and P2 as a line, the current speed as a
+ * cursor, the coincidences marked and the nearest ones listed. */
+static void plot_modes(tui_view *v, const tui_model *m)
+{
+	const tui_layout *l = &v->lay;
+	const int pw = 2 * l->plot_w, ph = 4 * l->res_h;
+	const double vmax = res_vmax(m);
+	res_line lines[TUI_MODES_HARMONICS + 3];
+	const int nl = res_lines(m, lines);
+	res_target tg[RW_MAX_VEHICLE_DOFS + 1];
+	const int nt = res_targets(m, tg, RW_MAX_VEHICLE_DOFS + 1);
+	tui_canvas *c = &v->canvas;
+	tui_canvas_clear(c, l->plot_w, l->res_h);
+	for (int i = 0; i < nt; i++) {
+		int y = map_log(tg[i].f, ph);
+		if (tg[i].zeta > 0.0) {
+			int y1 = map_log(tg[i].f * (1.0 + tg[i].zeta), ph);
+			int y2 = map_log(fmax(tg[i].f * (1.0 - tg[i].zeta), RES_F_LO), ph);
+			for (int yy = y1; yy <= y2; yy += 2)
+				for (int px = yy % 4 * 2; px < pw; px += 16)
+					tui_canvas_dot(c, px, yy, TUI_LAYER_GRID);
+		}
+		tui_canvas_dotted_row(c, y, tg[i].zeta > 0.0 ? TUI_LAYER_REF : TUI_LAYER_MARK);
+	}
+	for (int e = 0; e < nl; e++) {
+		int prev = 0;
+		for (int px = 0; px < pw; px++) {
+			double sp = vmax * px / (pw - 1);
+			double f = fmax(sp / lines[e].wavelength, RES_F_LO * 0.5);
+			int py = map_log(f, ph);
+			if (px > 0)
+				tui_canvas_line(c, px - 1, prev, px, py,
+				                lines[e].live ? TUI_LAYER_MAIN : TUI_LAYER_ALT);
+			prev = py;
+		}
+	}
+	/* the coincidences: a small cross where a line meets a mode or P2 */
+	const double vnow = rw_fe_speed(m->fe);
+	int best[3] = {-1, -1, -1};
+	double best_d[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+	for (int e = 0; e < nl; e++)
+		for (int i = 0; i < nt; i++) {
+			double sp = tg[i].f * lines[e].wavelength;
+			if (!(sp > 0.0 && sp <= vmax))
+				continue;
+			int px = map_x(sp, 0.0, vmax, pw), py = map_log(tg[i].f, ph);
+			tui_canvas_line(c, px - 1, py - 1, px + 1, py + 1, TUI_LAYER_MARK);
+			tui_canvas_line(c, px - 1, py + 1, px + 1, py - 1, TUI_LAYER_MARK);
+			double d = fabs(sp - vnow);
+			for (int b = 0; b < 3; b++)
+				if (d < best_d[b]) {
+					for (int k = 2; k > b; k--) {
+						best_d[k] = best_d[k - 1];
+						best[k] = best[k - 1];
+					}
+					best_d[b] = d;
+					best[b] = e * (RW_MAX_VEHICLE_DOFS + 1) + i;
+					break;
+				}
+		}
+	/* the cursor: the current speed */
+	const int cur = map_x(vnow, 0.0, vmax, pw);
+	for (int y = 0; y < ph; y += 2)
+		tui_canvas_dot(c, cur, y, TUI_LAYER_MARK);
+	blit(v, l->res_y, false);
+	log_axis(v, l->res_y, l->res_h);
+	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
+	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
+	/* the cursor's label above the chart, its glyph in the cursor's column */
+	tui_put(v, l->res_y - 1, l->plot_x - l->axis_w, l->axis_w + l->plot_w + 1, A_NORMAL, "%s",
+	        "");
+	char s[160];
+	snprintf(s, sizeof s, "%.0f km/h", rw_ms_to_kmh(vnow));
+	const int col = cur / 2, n = tui_text_width(s);
+	if (col >= 0 && col < l->plot_w) {
+		tui_put(v, l->res_y - 1, l->plot_x + col, 1, mark, "%s", v->g.down);
+		if (col + 2 + n <= l->plot_w)
+			tui_put(v, l->res_y - 1, l->plot_x + col + 2, n, mark, "%s", s);
+		else if (col - 1 - n >= 0)
+			tui_put(v, l->res_y - 1, l->plot_x + col - 1 - n, n, mark, "%s", s);
+	}
+	/* the modes' names at the left (one a row), the lines' at their top end */
+	int used_row = -1;
+	for (int i = nt - 1; i >= 0; i--) { /* P2 first */
+		int r = map_log(tg[i].f, ph) / 4;
+		if (r < 0 || r >= l->res_h || r == used_row)
+			continue;
+		used_row = r;
+		if (tg[i].count > 1)
+			snprintf(s, sizeof s, " %s (x%d) %.1f Hz ", tg[i].name, tg[i].count,
+			         tg[i].f);
+		else
+			snprintf(s, sizeof s, " %s %.1f Hz ", tg[i].name, tg[i].f);
+		plot_label(v, l->res_y + r, 0, tg[i].zeta > 0.0 ? label : mark, s);
+	}
+	for (int e = 0; e < nl; e++) {
+		if (e >= 3 && e < TUI_MODES_HARMONICS - 1 && !lines[e].live)
+			continue; /* k1-k3, k10 and the live ones: enough to read the fan */
+		double ftop = vmax / lines[e].wavelength; /* at the right edge */
+		int r, colx;
+		if (ftop > RES_F_HI) { /* leaves through the top */
+			r = 0;
+			colx = map_x(RES_F_HI * lines[e].wavelength, 0.0, vmax, pw) / 2;
+		} else {
+			r = map_log(ftop, ph) / 4;
+			colx = l->plot_w - 1;
+		}
+		plot_label(v, l->res_y + r, colx,
+		           tui_attr(v->term, lines[e].live ? TUI_PAIR_FE : TUI_PAIR_ALT),
+		           lines[e].name);
+	}
+	/* the nearest coincidences, in the bottom row */
+	int len = snprintf(s, sizeof s, " nearest coincidences:");
+	for (int b = 0; b < 3 && best[b] >= 0 && len > 0 && (size_t)len < sizeof s; b++) {
+		int e = best[b] / (RW_MAX_VEHICLE_DOFS + 1),
+		    i = best[b] % (RW_MAX_VEHICLE_DOFS + 1);
+		len += snprintf(s + len, sizeof s - (size_t)len, "%s %s %s %s at %.0f km/h",
+		                b ? "," : "", lines[e].name, v->g.times, tg[i].name,
+		                rw_ms_to_kmh(tg[i].f * lines[e].wavelength));
+	}
+	if (best[0] < 0)
+		snprintf(s, sizeof s, " no coincidence below %.0f km/h", rw_ms_to_kmh(vmax));
+	plot_label(v, l->res_y + l->res_h - 1, 0, mark, s);
+	if (!m->modes.ok) {
+		snprintf(s, sizeof s, " no modes: %.120s ", m->modes.why);
+		plot_label(v, l->res_y + l->res_h / 2, 0, tui_attr(v->term, TUI_PAIR_WARN), s);
+	}
+	snprintf(s, sizeof s,
+	         "Resonance: excitation frequency, Hz, vs speed  %s%s k v/2%sR, joints, sleepers  "
+	         "%s%s modes (rigid track), P2",
+	         v->g.hline, v->g.hline, v->term->utf8 ? "π" : "pi", v->g.dot, v->g.dot);
+	chart_title(v, l->res_y - 2, s);
+	x_axis(v, l->res_y + l->res_h, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
+}
+
+void tui_plot_resonance(tui_view *v, const tui_model *m, double wall)
+{
+	tui_layout *l = &v->lay;
+	const int px = l->plot_x, pw = l->plot_w;
+	l->plot_x = l->res_x;
+	l->plot_w = l->res_w;
+	plot_modes(v, m);
+	if (l->fig_w >= 20) {
+		l->plot_x = l->fig_x;
+		l->plot_w = l->fig_w;
+		plot_speed_in(v, m, wall, l->f1_y, l->f1_h, true, &v->fig_scale, res_vmax(m));
+		plot_speed_in(v, m, wall, l->f2_y, l->f2_h, false, &v->hist_scale, res_vmax(m));
+	}
+	l->plot_x = px;
+	l->plot_w = pw;
 }

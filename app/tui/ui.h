@@ -16,11 +16,12 @@
 #define TUI_HINT_S   5.0 /* wall s a message stays in the hint bar */
 #define TUI_RATE_MIN (1.0 / 64.0)
 #define TUI_RATE_MAX 64.0
+#define TUI_VIEWS    3 /* the field, the histories, the resonance */
 
 /* How fast the simulation runs against the wall clock: what the user set
  * (rate, pause) and what the machine achieves. */
 typedef struct tui_clock {
-	double rate;      /* simulated seconds per wall second */
+	double rate; /* simulated seconds per wall second */
 	bool paused;
 	double debt;      /* s of simulated time owed to the clock */
 	double rt_factor; /* achieved simulated / wall time, smoothed */
@@ -29,7 +30,7 @@ typedef struct tui_clock {
 
 typedef struct tui_ui {
 	tui_clock clock;
-	int view; /* 0: field, 1: history */
+	int view; /* 0: field, 1: history, 2: resonance (TUI_VIEWS in all) */
 	bool help;
 	char hint[200];
 	bool hint_warn;

@@ -57,14 +57,17 @@ void tui_view_init(tui_view *v, const tui_term *term)
 	v->clear = true;
 	tui_scale none = {0.0, 0.0, -1.0};
 	v->w_scale = v->x_scale = v->hist_scale = v->time_scale = none;
+	v->force_scale = v->irr_scale = v->fig_scale = none;
 }
 
-void tui_view_layout(tui_view *v, int cols, int rows, int view)
+void tui_view_layout(tui_view *v, int cols, int rows, int view, bool coupled)
 {
 	tui_layout *l = &v->lay;
 	memset(l, 0, sizeof *l);
 	l->cols = cols;
 	l->rows = rows;
+	l->view = view;
+	l->coupled = coupled;
 	l->small = cols < TUI_MIN_COLS || rows < TUI_MIN_ROWS;
 	v->clear = true;
 	if (l->small)
@@ -75,10 +78,12 @@ void tui_view_layout(tui_view *v, int cols, int rows, int view)
 	if (l->plot_w > TUI_CANVAS_MAX_COLS)
 		l->plot_w = TUI_CANVAS_MAX_COLS;
 	l->hint_y = rows - 1;
-	l->panel_h = 9; /* a header and eight lines */
+	/* a header and eight lines; on a tall terminal fourteen, for the
+	 * coupled vehicle's inputs and its wheels, bodies and bogies */
+	l->panel_h = rows >= TUI_TALL_ROWS ? TUI_TALL_PANEL : 9;
 	l->panel_y = l->hint_y - l->panel_h;
 	l->status_y = -1;
-	if (view == 1 && rows < 40) { /* the charts need the rows more */
+	if (view > 0 && rows < 40) { /* the charts need the rows more */
 		l->panel_h = 0;
 		l->status_y = l->hint_y - 1;
 		l->panel_y = l->status_y;
@@ -98,6 +103,23 @@ void tui_view_layout(tui_view *v, int cols, int rows, int view)
 	l->h1_y = 2;
 	l->h2_h = area - 4 - l->h1_h;
 	l->h2_y = l->h1_y + l->h1_h + 2;
+	if (coupled && l->h2_h >= 8) { /* w and the force, and the irregularity below */
+		int both = l->h2_h + 2;
+		l->h2_h = (both - 4) * 2 / 3;
+		l->h3_h = both - 4 - l->h2_h;
+		l->h3_y = l->h2_y + l->h2_h + 2;
+	}
+	/* resonance view: the chart over 55 % of the width, full height */
+	l->res_x = l->axis_w;
+	l->res_w = (cols - 2 * l->axis_w) * 55 / 100;
+	l->res_y = 3;
+	l->res_h = area - 3;
+	l->fig_x = l->res_x + l->res_w + l->axis_w + 1;
+	l->fig_w = cols - l->fig_x - 1;
+	l->f1_y = 2;
+	l->f1_h = (area - 4) / 2;
+	l->f2_y = l->f1_y + l->f1_h + 2;
+	l->f2_h = area - 4 - l->f1_h;
 	/* panels: inputs, metrics and, when there is room, the model */
 	if (cols >= 130) {
 		l->in_w = 42;
@@ -169,11 +191,20 @@ static void draw_title(tui_view *v, const tui_model *m, const tui_ui *ui)
 		snprintf(right, sizeof right, " sim time %.2f s %s real-time %.2f%s %s %2.0f fps ",
 		         rw_fe_time(m->fe), v->g.bar, c->rt_factor, v->g.times, v->g.bar, ui->fps);
 	int rw = tui_text_width(right);
-	tui_put(v, 0, 0, l->cols - rw, bar | TUI_BOLD, " railwave: %s%s",
-	        ui->view ? "Fig. 4 live and w(t)" : "deflection field",
-	        l->cols >= 130 ? "; moving constant wheel loads, Euler-Bernoulli beam on "
-	                         "viscoelastic Winkler foundation"
-	                       : "");
+	static const char *const names[TUI_VIEWS] = {"deflection field", "Fig. 4 live and w(t)",
+	                                             "resonance"};
+	char model[96];
+	if (m->coupled)
+		snprintf(model, sizeof model, "coupled vehicle %s", m->vehicle_names[m->vehicle]);
+	else
+		snprintf(model, sizeof model, "constant loads");
+	tui_put(v, 0, 0, l->cols - rw, bar | TUI_BOLD, " railwave: %s, %s%s", names[ui->view],
+	        model,
+	        l->cols < 130 ? ""
+	        : m->coupled  ? " (masses, springs, Hertz contact) on an Euler-Bernoulli beam "
+	                        "on a viscoelastic Winkler foundation"
+	                      : " on an Euler-Bernoulli beam on a viscoelastic Winkler "
+	                        "foundation");
 	tui_put(v, 0, l->cols - rw, rw, c->behind ? tui_attr(v->term, TUI_PAIR_WARN) : bar, "%s",
 	        right);
 }
@@ -187,46 +218,131 @@ static void panel_line(tui_view *v, int y, int x, int w, const char *label, cons
 	tui_put(v, y, x + lw, w - lw, A_NORMAL, "%s", value);
 }
 
+/* One line of the inputs panel; the lower its rank, the sooner it gives
+ * way on a short terminal. */
+typedef struct input_line {
+	const char *label;
+	char value[96];
+	int rank;
+} input_line;
+
+/* The coupled vehicle's inputs: what each irregularity is set to, said
+ * "(m)" under constant loads, which do not feel them. */
+static int coupled_inputs(const tui_model *m, const tui_glyphs *g, input_line *in)
+{
+	const tui_irregular *r = &m->irr;
+	const char *later = m->coupled ? "" : " (m)";
+	int n = 0;
+	in[n] = (input_line){"Harmonic", "", 5};
+	if (r->harmonic)
+		snprintf(in[n].value, sizeof in[n].value, "k %d, %.2f mm%s", r->order,
+		         r->amplitude_mm, later);
+	else
+		snprintf(in[n].value, sizeof in[n].value, "off (k %d, %.2f mm)", r->order,
+		         r->amplitude_mm);
+	n++;
+	in[n] = (input_line){"Wheel flat", "", 5};
+	if (r->flat)
+		snprintf(in[n].value, sizeof in[n].value, "%.0f mm, leading wheel%s", r->flat_mm,
+		         later);
+	else
+		snprintf(in[n].value, sizeof in[n].value, "off (%.0f mm)", r->flat_mm);
+	n++;
+	in[n] = (input_line){"Joint dip", "", 5};
+	if (r->dip_mrad > 0.0)
+		snprintf(in[n].value, sizeof in[n].value, "%.0f mrad%s%s", r->dip_mrad,
+		         m->joints ? "" : ", no joints (j)", later);
+	else
+		snprintf(in[n].value, sizeof in[n].value, "off");
+	n++;
+	in[n] = (input_line){"Track class", "", 5};
+	if (r->fra)
+		snprintf(in[n].value, sizeof in[n].value, "FRA class %d, seed %d%s", r->fra,
+		         TUI_FRA_SEED, later);
+	else
+		snprintf(in[n].value, sizeof in[n].value, "smooth");
+	n++;
+	in[n] = (input_line){"Support", "", 5};
+	const rw_support *s = &m->track_def.support;
+	if (m->support == RW_SUPPORT_HARDENING)
+		snprintf(in[n].value, sizeof in[n].value, "hardening, k0 %.1f%sk at %.0f mm",
+		         rw_pa_to_mpa(s->k0), g->arrow, rw_m_to_mm(s->w0));
+	else
+		snprintf(in[n].value, sizeof in[n].value, "%s",
+		         m->support == RW_SUPPORT_TENSIONLESS ? "tensionless" : "linear");
+	n++;
+	return n;
+}
+
 static void draw_inputs(tui_view *v, const tui_model *m, const tui_ui *ui)
 {
 	const tui_layout *l = &v->lay;
 	const int x = l->in_x, w = l->in_w, y = l->panel_y;
 	const tui_glyphs *g = &v->g;
-	char s[160];
+	input_line in[16];
+	int n = 0;
 	tui_put(v, y, x, w, tui_attr(v->term, TUI_PAIR_BAR), " Inputs");
-	snprintf(s, sizeof s, "%s  (%d wheels, %.1f m)", m->vehicle_names[m->vehicle],
-	         m->veh.wheel_count, rw_loads_length(&m->veh));
-	panel_line(v, y + 1, x, w, "Vehicle", s);
-	snprintf(s, sizeof s, "%.0f kN", rw_n_to_kn(m->axle_load));
-	panel_line(v, y + 2, x, w, "Axle load", s);
+	in[n] = (input_line){"Vehicle", "", 9};
+	snprintf(in[n++].value, sizeof in[0].value, "%s  (%d wheels, %.1f m)",
+	         m->vehicle_names[m->vehicle], m->veh.wheel_count, rw_loads_length(&m->veh));
+	in[n] = (input_line){"Model", "", m->coupled ? 8 : 1};
+	snprintf(in[n++].value, sizeof in[0].value, "%s",
+	         m->coupled ? "coupled vehicle, Hertz" : "constant loads");
+	in[n] = (input_line){"Axle load", "", 4};
+	snprintf(in[n++].value, sizeof in[0].value, "%.0f kN", rw_n_to_kn(m->axle_load));
+	in[n] = (input_line){"Speed", "", 9};
 	double now = rw_ms_to_kmh(rw_fe_speed(m->fe)), set = rw_ms_to_kmh(m->target);
 	if (fabs(now - set) > 0.05)
-		snprintf(s, sizeof s, "%.0f km/h  now %.1f", set, now);
+		snprintf(in[n++].value, sizeof in[0].value, "%.0f km/h  now %.1f", set, now);
 	else
-		snprintf(s, sizeof s, "%.0f km/h  reached", set);
-	panel_line(v, y + 3, x, w, "Speed", s);
-	snprintf(s, sizeof s, "%s, k %.0f MPa", tui_season_name(m->season),
+		snprintf(in[n++].value, sizeof in[0].value, "%.0f km/h  reached", set);
+	in[n] = (input_line){"Season", "", 4};
+	snprintf(in[n++].value, sizeof in[0].value, "%s, k %.0f MPa", tui_season_name(m->season),
 	         rw_pa_to_mpa(m->track_def.modulus));
-	panel_line(v, y + 4, x, w, "Season", s);
+	in[n] = (input_line){"Damping", "", 3};
 	rw_beam nb = {m->track_def.rail.ei, m->track_def.rail.mass + m->track_def.added_mass,
 	              m->track_def.modulus, m->track_def.damping};
-	snprintf(s, sizeof s, "%.0f %s  %s %.3f", rw_ns_to_kns(m->track_def.damping), g->kns,
-	         g->zeta, nb.damping / rw_beam_critical_damping(&nb));
-	panel_line(v, y + 5, x, w, "Damping", s);
+	snprintf(in[n++].value, sizeof in[0].value, "%.0f %s  %s %.3f",
+	         rw_ns_to_kns(m->track_def.damping), g->kns, g->zeta,
+	         nb.damping / rw_beam_critical_damping(&nb));
+	in[n] = (input_line){"Joints", "", 3};
 	if (m->joints)
-		snprintf(s, sizeof s, "on, every %.1f m", m->track_def.joints.spacing);
+		snprintf(in[n++].value, sizeof in[0].value, "on, every %.1f m",
+		         m->track_def.joints.spacing);
 	else
-		snprintf(s, sizeof s, "off (welded)");
-	panel_line(v, y + 6, x, w, "Joints", s);
+		snprintf(in[n++].value, sizeof in[0].value, "off (welded)");
+	in[n] = (input_line){"Random k", "", 3};
 	if (m->random)
-		snprintf(s, sizeof s, "on, %.0f%s%.0f MPa", rw_pa_to_mpa(m->track_def.random.lo),
-		         g->dash, rw_pa_to_mpa(m->track_def.random.hi));
+		snprintf(in[n++].value, sizeof in[0].value, "on, %.0f%s%.0f MPa",
+		         rw_pa_to_mpa(m->track_def.random.lo), g->dash,
+		         rw_pa_to_mpa(m->track_def.random.hi));
 	else
-		snprintf(s, sizeof s, "off");
-	panel_line(v, y + 7, x, w, "Random k", s);
-	snprintf(s, sizeof s, "%s, rate %g%s", ui->clock.paused ? "PAUSED" : "running",
-	         ui->clock.rate, g->times);
-	panel_line(v, y + 8, x, w, "Simulation", s);
+		snprintf(in[n++].value, sizeof in[0].value, "off");
+	/* the coupled inputs matter under constant loads only if there is room */
+	int extra = coupled_inputs(m, g, in + n);
+	for (int i = 0; i < extra; i++)
+		in[n + i].rank = m->coupled ? 6 : 1;
+	n += extra;
+	in[n] = (input_line){"Simulation", "", 2};
+	snprintf(in[n++].value, sizeof in[0].value, "%s, rate %g%s",
+	         ui->clock.paused ? "PAUSED" : "running", ui->clock.rate, g->times);
+	/* as many as fit, the highest ranks, in their order */
+	const int rows = l->panel_h - 1;
+	int cut = 0; /* lines of rank <= cut give way */
+	for (;;) {
+		int kept = 0;
+		for (int i = 0; i < n; i++)
+			kept += in[i].rank > cut;
+		if (kept <= rows)
+			break;
+		cut++;
+	}
+	int row = 1;
+	for (int i = 0; i < n && row <= rows; i++)
+		if (in[i].rank > cut)
+			panel_line(v, y + row++, x, w, in[i].label, in[i].value);
+	for (; row <= rows; row++)
+		tui_put(v, y + row, x, w, A_NORMAL, "%s", "");
 }
 
 /* One metric: the live FE value and the exact steady one. */
@@ -269,6 +385,111 @@ static void draw_metrics(tui_view *v, const tui_model *m)
 	metric_line(v, y + 7, "Critical speed", "km/h", 0, rw_ms_to_kmh(f->critical_speed), fo,
 	            rw_ms_to_kmh(e->critical_speed), eo);
 	metric_line(v, y + 8, "v / v_cr", "", 3, f->speed_ratio, fo, e->speed_ratio, eo);
+	if (l->panel_h < TUI_TALL_PANEL)
+		return;
+	/* a tall panel: the coupled vehicle's extremes below */
+	for (int r = 9; r < l->panel_h; r++)
+		tui_put(v, y + r, l->met_x, l->met_w, A_NORMAL, "%s", "");
+	if (!m->coupled)
+		return;
+	double fmax = 0.0, fnow = 0.0;
+	int off = 0, off_since = 0;
+	for (int j = 0; j < m->veh.wheel_count; j++) {
+		fmax = fmax > m->force_max[j] ? fmax : m->force_max[j];
+		fnow = fnow > m->wstate[j].force ? fnow : m->wstate[j].force;
+		off += !(m->wstate[j].force > 0.0);
+		off_since += m->lost_since[j];
+	}
+	tui_put(v, y + 9, l->met_x, l->met_w, tui_attr(v->term, TUI_PAIR_BAR), "%-17s%9s %-5s %9s",
+	        " Coupled vehicle", "now", "", "max");
+	metric_line(v, y + 10, "Dynamic factor", "", 3, m->dyn_now, true, m->dyn_max, true);
+	metric_line(v, y + 11, "Max wheel force", "kN", 1, rw_n_to_kn(fnow), true, rw_n_to_kn(fmax),
+	            true);
+	metric_line(v, y + 12, "Wheels lifted", "", 0, off, true, off_since, true);
+	tui_put(v, y + 13, l->met_x, l->met_w, tui_attr(v->term, TUI_PAIR_LABEL),
+	        " max since the last change; DF: F / static");
+}
+
+/* The bar of a wheel's contact force, cells wide, over 0 to TUI_BAR_SPAN
+ * static loads, the static load marked. */
+#define TUI_BAR_SPAN 2.5
+static void force_bar(const tui_view *v, int y, int x, int cells, const rw_wheel_state *w,
+                      bool lost_since)
+{
+	const bool utf8 = v->term->utf8;
+	const double p0 = w->static_load > 0.0 ? w->static_load : 1.0;
+	const double f = w->force / (TUI_BAR_SPAN * p0) * cells;
+	const int mark = (int)lround(cells / TUI_BAR_SPAN);
+	const bool lost = !(w->force > 0.0);
+	const int fill_attr = tui_attr(v->term, lost_since ? TUI_PAIR_WARN : TUI_PAIR_FE);
+	for (int c = 0; c < cells; c++) {
+		const char *ch;
+		int a = fill_attr;
+		if (c == mark && f < c + 1)
+			ch = utf8 ? "│" : "|", a = tui_attr(v->term, TUI_PAIR_MARK);
+		else if (f >= c + 1)
+			ch = utf8 ? "█" : "#";
+		else if (f > c + 0.5)
+			ch = utf8 ? "▌" : "#";
+		else
+			ch = utf8 ? "·" : ".", a = tui_attr(v->term, TUI_PAIR_REF);
+		tui_put(v, y, x + c, 1, a, "%s", ch);
+	}
+	if (f > cells)
+		tui_put(v, y, x + cells - 1, 1, tui_attr(v->term, TUI_PAIR_MARK), "%s",
+		        utf8 ? "▶" : ">");
+	(void)lost;
+}
+
+/* The coupled vehicle: every wheel's contact force as a bar (the static
+ * load marked, a wheel off the rail flagged), the dynamic factor, and the
+ * bodies' and bogies' bounce and pitch, in the panel at x, w. */
+static void draw_wheels(tui_view *v, const tui_model *m, int x, int w)
+{
+	const tui_layout *l = &v->lay;
+	const int y = l->panel_y, rows = l->panel_h - 1;
+	const int warn = tui_attr(v->term, TUI_PAIR_WARN);
+	tui_put(v, y, x, w, tui_attr(v->term, TUI_PAIR_BAR),
+	        " Wheel forces, kN (%s static)  DF %.2f now, %.2f max", v->g.bar, m->dyn_now,
+	        m->dyn_max);
+	const int n = m->veh.wheel_count;
+	int row = 1;
+	const int cells = w - 4 - 18;
+	for (int j = 0; j < n && row <= rows; j++, row++) {
+		if (row == rows && j < n - 1) {
+			tui_put(v, y + row, x, w, A_NORMAL, "  ... %d more wheels", n - j);
+			row++;
+			break;
+		}
+		const rw_wheel_state *ws = &m->wstate[j];
+		const bool lost = !(ws->force > 0.0);
+		tui_put(v, y + row, x, 4, tui_attr(v->term, TUI_PAIR_LABEL), " %2d", j + 1);
+		if (cells >= 4)
+			force_bar(v, y + row, x + 4, cells, ws, m->lost_since[j]);
+		tui_put(v, y + row, x + 4 + (cells >= 4 ? cells : 0), 18,
+		        lost ? warn : (int)A_NORMAL, " %6.1f%s", rw_n_to_kn(ws->force),
+		        lost ? " OFF RAIL" : "");
+	}
+	/* the bodies and bogies, one line each, while rows are left */
+	for (int i = 0; i < m->dof_count && row <= rows; i++) {
+		const rw_dof d = m->dof[i];
+		if (d.kind != RW_DOF_BODY_BOUNCE && d.kind != RW_DOF_BOGIE_BOUNCE)
+			continue;
+		const bool body = d.kind == RW_DOF_BODY_BOUNCE;
+		const rw_dof_kind pk = body ? RW_DOF_BODY_PITCH : RW_DOF_BOGIE_PITCH;
+		char pitch[48] = "";
+		for (int k = 0; k < m->dof_count; k++)
+			if (m->dof[k].kind == pk && m->dof[k].index == d.index)
+				snprintf(pitch, sizeof pitch, "  pitch %+7.3f mrad",
+				         m->dof_z[k] * 1e3);
+		tui_put(v, y + row, x, 12, tui_attr(v->term, TUI_PAIR_LABEL), " %s %d",
+		        body ? "Body" : "Bogie", d.index + 1);
+		tui_put(v, y + row, x + 12, w - 12, A_NORMAL, "bounce %7.2f mm%s",
+		        rw_m_to_mm(m->dof_z[i]), pitch);
+		row++;
+	}
+	for (; row <= rows; row++)
+		tui_put(v, y + row, x, w, A_NORMAL, "%s", "");
 }
 
 /* The wide-terminal panel: how the numbers were made. */
@@ -278,7 +499,13 @@ static void draw_info(tui_view *v, const tui_model *m)
 	if (l->info_w <= 0)
 		return;
 	const int x = l->info_x, w = l->info_w, y = l->panel_y;
+	if (m->coupled) {
+		draw_wheels(v, m, x, w);
+		return;
+	}
 	char s[160];
+	for (int r = 9; r < l->panel_h; r++)
+		tui_put(v, y + r, x, w, A_NORMAL, "%s", "");
 	rw_fe_view fv;
 	rw_fe_view_get(m->fe, &fv);
 	tui_put(v, y, x, w, tui_attr(v->term, TUI_PAIR_BAR), " Model and track");
@@ -433,6 +660,8 @@ static void draw_small(tui_view *v)
 void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui)
 {
 	const double wall = ui->wall;
+	if (v->lay.view != ui->view || v->lay.coupled != m->coupled)
+		tui_view_layout(v, v->lay.cols, v->lay.rows, ui->view, m->coupled);
 	v->which = ui->view;
 	if (v->clear) {
 		erase();
@@ -445,11 +674,16 @@ void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui)
 	draw_title(v, m, ui);
 	if (ui->view == 0)
 		tui_plot_field(v, m, wall);
-	else
+	else if (ui->view == 1)
 		tui_plot_history(v, m, wall);
+	else
+		tui_plot_resonance(v, m, wall);
 	if (v->lay.panel_h > 0) {
 		draw_inputs(v, m, ui);
-		draw_metrics(v, m);
+		if (m->coupled && v->lay.info_w <= 0) /* no third panel: the wheels first */
+			draw_wheels(v, m, v->lay.met_x, v->lay.cols - v->lay.met_x);
+		else
+			draw_metrics(v, m);
 		draw_info(v, m);
 	} else {
 		draw_status(v, m);

@@ -15,12 +15,16 @@
 #include <curses.h>
 #include <stdbool.h>
 
-#define TUI_MIN_COLS 80
-#define TUI_MIN_ROWS 24
-#define TUI_BOLD     ((int)A_BOLD) /* ncurses attributes are unsigned */
+#define TUI_MIN_COLS   80
+#define TUI_MIN_ROWS   24
+#define TUI_BOLD       ((int)A_BOLD) /* ncurses attributes are unsigned */
+#define TUI_TALL_ROWS  44            /* from here the panels have fourteen lines */
+#define TUI_TALL_PANEL 15
 
 typedef struct tui_layout {
 	int cols, rows;
+	int view;           /* what it was made for: the view, */
+	bool coupled;       /* and the model */
 	bool small;         /* below TUI_MIN_COLS x TUI_MIN_ROWS */
 	int axis_w;         /* left margin for the vertical axis */
 	int plot_x, plot_w; /* columns of the plots */
@@ -28,8 +32,13 @@ typedef struct tui_layout {
 	int train_y;          /* body row; the bogies and wheels below it */
 	int chart_y, chart_h; /* the deflection field */
 	int track_y, k_y, xaxis_y;
-	/* history view: a title row above and an axis row below each */
-	int h1_y, h1_h, h2_y, h2_h;
+	/* history view: a title row above and an axis row below each; h3 (the
+	 * irregularity under the wheel) only for the coupled model */
+	int h1_y, h1_h, h2_y, h2_h, h3_y, h3_h;
+	/* resonance view: the chart at the left, Fig. 4 (force over
+	 * deflection) at the right */
+	int res_x, res_w, res_y, res_h;
+	int fig_x, fig_w, f1_y, f1_h, f2_y, f2_h;
 	/* panels and bars */
 	int panel_y, panel_h; /* panel_h 0: no panels (history view, short terminal) */
 	int status_y;         /* a one-line status instead of the panels; -1: none */
@@ -56,7 +65,7 @@ typedef struct tui_view {
 	tui_layout lay;
 	bool clear; /* erase once before the next frame: the layout changed */
 	int which;  /* the view being drawn: 0 field, 1 histories (ui->view) */
-	tui_scale w_scale, x_scale, hist_scale, time_scale;
+	tui_scale w_scale, x_scale, hist_scale, time_scale, force_scale, irr_scale, fig_scale;
 	tui_canvas canvas;
 	/* per-pixel samples of the field view, fixed size */
 	double fe_w[2 * TUI_CANVAS_MAX_COLS];
@@ -67,7 +76,7 @@ typedef struct tui_view {
 void tui_view_init(tui_view *v, const tui_term *term);
 /* Recomputes the layout from the terminal size, for view 0 (the field) or
  * 1 (the histories). */
-void tui_view_layout(tui_view *v, int cols, int rows, int view);
+void tui_view_layout(tui_view *v, int cols, int rows, int view, bool coupled);
 /* Draws one frame of the model and the user interface's state (ui->wall:
  * wall-clock s, for hysteresis) into the ncurses buffer; the caller
  * refreshes. */
@@ -79,5 +88,6 @@ void tui_put(const tui_view *v, int y, int x, int w, int attr, const char *fmt, 
 int tui_text_width(const char *s);
 void tui_plot_field(tui_view *v, const tui_model *m, double wall);
 void tui_plot_history(tui_view *v, const tui_model *m, double wall);
+void tui_plot_resonance(tui_view *v, const tui_model *m, double wall);
 
 #endif

@@ -1,0 +1,374 @@
+/* railwave explorer: the coupled vehicle. The keys that put the vehicle's
+ * masses on the rail and excite them (the irregularities of the command
+ * line: a wheel harmonic of the paper's eq. 2, a flat on the leading
+ * wheel, joint dips, an FRA random profile), and the readings the screen
+ * shows of it: every wheel's contact, the dynamic factor, the bodies' and
+ * bogies' bounce and pitch, the modes and P2 of the resonance view. All
+ * physics comes from the core (rw_fe_set_coupling switches a running
+ * solver, keeping its clock and speed, and refuses before changing
+ * anything); this file chooses the inputs and keeps the values. */
+#include "tui/coupled.h"
+
+#include "railwave/units.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* The amplitudes u/U step through, mm: a worn wheel's out-of-roundness is
+ * tenths of a millimetre, 10 mm is the option's bound. */
+static const double amplitude_steps_mm[] = {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0};
+/* The joint dips i/I step through, mrad (0: none); dipped joints measure a
+ * few mrad, 50 is the option's bound. */
+static const double dip_steps_mrad[] = {0.0, 1.0,  2.0,  3.0,  4.0,  5.0,
+                                        7.0, 10.0, 15.0, 20.0, 30.0, 50.0};
+
+#define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+void tui_coupled_defaults(tui_model *m)
+{
+	m->coupled = false;
+	m->irr.harmonic = false;
+	m->irr.order = 1;
+	m->irr.amplitude_mm = 0.5;
+	m->irr.flat = false;
+	m->irr.flat_mm = TUI_FLAT_DEFAULT_MM;
+	m->irr.dip_mrad = 0.0;
+	m->irr.fra = 0;
+}
+
+/* The lowest modulus anywhere on the track d describes: hardening's k0
+ * must stay below it (rw_support). */
+static double lowest_modulus(const rw_track_def *d)
+{
+	double k = d->random.enabled ? d->random.lo : d->modulus;
+	for (int i = 0; !d->random.enabled && i < d->segment_count; i++)
+		k = fmin(k, d->segments[i].modulus);
+	if (d->joints.spacing > 0.0)
+		k *= fmin(1.0, fmin(d->joints.dip, d->joints.bar));
+	return k;
+}
+
+void tui_coupled_support(const tui_model *m, rw_track_def *d)
+{
+	d->support = m->base_track.support;
+	d->support.law = m->support;
+	if (m->support == RW_SUPPORT_HARDENING) {
+		d->support.k0 = TUI_HARDEN_K0_SHARE * lowest_modulus(d);
+		d->support.w0 = rw_mm_to_m(TUI_HARDEN_W0_MM);
+	}
+}
+
+/* The core's irregularities for the inputs. */
+static rw_coupling_def coupling_def(const tui_model *m)
+{
+	rw_coupling_def c = rw_coupling_default_def();
+	rw_irregularity_def *d = &c.irregularity;
+	const tui_irregular *r = &m->irr;
+	if (r->harmonic) {
+		d->harmonic_count = 1;
+		d->harmonics[0].order = r->order;
+		d->harmonics[0].amplitude = rw_mm_to_m(r->amplitude_mm);
+		d->harmonics[0].phase = 0.0;
+	}
+	if (r->flat) {
+		d->flat_wheel = 0;
+		d->flat_length = rw_mm_to_m(r->flat_mm);
+	}
+	if (r->dip_mrad > 0.0 && m->track_def.joints.spacing > 0.0)
+		d->joint_dip = r->dip_mrad * 1e-3;
+	if (r->fra > 0) {
+		d->track_class = r->fra;
+		d->seed = TUI_FRA_SEED;
+	}
+	return c;
+}
+
+/* The current vehicle's masses at the chosen axle load; false with why. */
+static bool vehicle_def(const tui_model *m, rw_vehicle_def *out, char *why, size_t cap)
+{
+	const vehicle_desc *v = &m->vehicles[m->vehicle];
+	if (vehicle_masses_missing(v, why, cap))
+		return false;
+	*out = v->body_def;
+	if (rw_vehicle_def_set_axle_load(out, m->axle_load) != RW_OK) {
+		snprintf(why, cap, "its bogies and wheelsets alone weigh more than %.0f kN an axle",
+		         rw_n_to_kn(m->axle_load));
+		return false;
+	}
+	return true;
+}
+
+bool tui_coupled_apply(tui_model *m, tui_note *note)
+{
+	rw_status st;
+	if (m->coupled) {
+		rw_vehicle_def vd;
+		char why[160];
+		if (!vehicle_def(m, &vd, why, sizeof why)) {
+			tui_note_set(note, true,
+			             "vehicle %s cannot be coupled: %s (b: A, C, D, quarter have "
+			             "masses)",
+			             m->vehicle_names[m->vehicle], why);
+			return false;
+		}
+		rw_coupling_def c = coupling_def(m);
+		if ((st = rw_fe_set_coupling(m->fe, &vd, &c)) != RW_OK) {
+			tui_note_set(note, true,
+			             "refused by the solver: %s; the previous model runs on",
+			             rw_status_message(st));
+			return false;
+		}
+		m->vdef = vd;
+		m->veh = *rw_fe_loads(m->fe); /* the masses' static loads on rigid track */
+	} else {
+		rw_loads v;
+		tui_model_loaded_vehicle(m, &v);
+		if (rw_fe_vehicle(m->fe) && (st = rw_fe_set_coupling(m->fe, NULL, NULL)) != RW_OK) {
+			tui_note_set(note, true,
+			             "refused by the solver: %s; the previous model runs on",
+			             rw_status_message(st));
+			return false;
+		}
+		/* the vehicle's own constant loads, not its masses' static ones
+		 * (a three-axle bogie shares its load by its springs) */
+		if ((st = rw_fe_set_loads(m->fe, &v)) != RW_OK) {
+			m->veh = *rw_fe_loads(m->fe); /* constant loads still: the masses' */
+			tui_note_set(note, true,
+			             "the vehicle's loads refused: %s; its masses' static "
+			             "loads run instead",
+			             rw_status_message(st));
+		} else {
+			m->veh = v;
+		}
+	}
+	m->steady_ok = false;
+	if (m->wheel >= m->veh.wheel_count)
+		m->wheel = 0;
+	tui_model_changed(m);
+	m->dof_count = 0;
+	return true;
+}
+
+void tui_coupled_read(tui_model *m)
+{
+	const bool coupled = rw_fe_vehicle(m->fe) != NULL;
+	double dyn = 0.0;
+	for (int j = 0; j < m->veh.wheel_count; j++) {
+		rw_wheel_state *w = &m->wstate[j];
+		rw_fe_wheel_state(m->fe, j, w);
+		m->force_max[j] = fmax(m->force_max[j], w->force);
+		m->force_peak = fmax(m->force_peak, w->force);
+		if (coupled && !(w->force > 0.0))
+			m->lost_since[j] = true;
+		if (w->static_load > 0.0)
+			dyn = fmax(dyn, w->force / w->static_load);
+	}
+	m->dyn_now = dyn;
+	m->dyn_max = fmax(m->dyn_max, dyn);
+}
+
+/* The modes on rigid track and P2 of the current vehicle, when its masses,
+ * axle load or the track's modulus changed (the only allocation: a small
+ * vehicle, at such a change). */
+static void modes_update(tui_model *m)
+{
+	tui_modes *md = &m->modes;
+	double key[3] = {(double)m->vehicle, m->axle_load, m->track_def.modulus};
+	if (memcmp(key, md->key, sizeof key) == 0)
+		return;
+	memcpy(md->key, key, sizeof key);
+	md->ok = false;
+	md->count = 0;
+	rw_vehicle_def vd;
+	if (!vehicle_def(m, &vd, md->why, sizeof md->why))
+		return;
+	rw_vehicle *veh = NULL;
+	rw_status st = rw_vehicle_create(&veh, &vd);
+	if (st != RW_OK) {
+		snprintf(md->why, sizeof md->why, "%s", rw_status_message(st));
+		return;
+	}
+	md->count = rw_vehicle_modes(veh, md->mode, RW_MAX_VEHICLE_DOFS);
+	rw_loads loads;
+	rw_vehicle_static_loads(veh, &loads);
+	rw_vehicle_destroy(veh);
+	/* P2 as `railwave modes` gives it: the unsprung mass on one rail on the
+	 * nominal track through the contact spring at the leading wheel's load */
+	const double hertz = vd.hertz > 0.0 ? vd.hertz : rw_hertz_constant(vd.wheel_radius);
+	const double mass = 0.5 * (vd.wheelset_mass + vd.motor_axle_share * vd.motor_mass);
+	const rw_track_def *t = &m->track_def;
+	rw_beam b = {t->rail.ei, t->rail.mass + t->added_mass, t->modulus, t->damping};
+	md->p2 = rw_p2_frequency(&b, mass, rw_hertz_linear_stiffness(hertz, loads.wheels[0].load));
+	md->radius = vd.wheel_radius;
+	md->ok = true;
+}
+
+void tui_coupled_observe(tui_model *m)
+{
+	const rw_vehicle *veh = rw_fe_vehicle(m->fe);
+	m->dof_count = 0;
+	if (veh) {
+		m->dof_count = rw_fe_vehicle_state(m->fe, m->dof_z, NULL, RW_MAX_VEHICLE_DOFS);
+		for (int i = 0; i < m->dof_count; i++)
+			m->dof[i] = rw_vehicle_dof(veh, i);
+	}
+	modes_update(m);
+}
+
+const char *tui_model_name(const tui_model *m)
+{
+	return m->coupled ? "coupled vehicle" : "constant loads";
+}
+
+/* An irregularity changed (its old value in *old, restored on a refusal):
+ * live on the coupled model, kept for later under constant loads. */
+static bool irr_changed(tui_model *m, const tui_irregular *old, tui_note *note)
+{
+	if (!m->coupled) {
+		size_t len = strlen(note->text);
+		snprintf(note->text + len, sizeof note->text - len,
+		         "%s(felt by the coupled vehicle: m)", len ? "; " : "");
+		return true;
+	}
+	if (!tui_coupled_apply(m, note)) {
+		m->irr = *old;
+		return false;
+	}
+	return true;
+}
+
+bool tui_model_coupled_toggle(tui_model *m, tui_note *note)
+{
+	m->coupled = !m->coupled;
+	if (!tui_coupled_apply(m, note)) {
+		m->coupled = !m->coupled;
+		return false;
+	}
+	if (m->coupled)
+		tui_note_set(note, false,
+		             "coupled vehicle %s: bodies, bogies and wheelsets on springs, Hertz "
+		             "contact, from static equilibrium (m: constant loads)",
+		             m->vehicle_names[m->vehicle]);
+	else
+		tui_note_set(note, false, "constant wheel loads (m: the coupled vehicle)");
+	return true;
+}
+
+bool tui_model_harmonic_toggle(tui_model *m, tui_note *note)
+{
+	tui_irregular old = m->irr;
+	m->irr.harmonic = !m->irr.harmonic;
+	if (m->irr.harmonic)
+		tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm on every wheel (eq. 2)",
+		             m->irr.order, m->irr.amplitude_mm);
+	else
+		tui_note_set(note, false, "wheel harmonic off");
+	return irr_changed(m, &old, note);
+}
+
+bool tui_model_harmonic_order(tui_model *m, int dir, tui_note *note)
+{
+	tui_irregular old = m->irr;
+	int k = m->irr.order + dir;
+	if (k < 1 || k > TUI_HARMONIC_MAX_ORDER) {
+		tui_note_set(note, true, "harmonic order stops at %d: the range is 1-%d",
+		             m->irr.order, TUI_HARMONIC_MAX_ORDER);
+		return false;
+	}
+	m->irr.order = k;
+	m->irr.harmonic = true;
+	double f = k * rw_fe_speed(m->fe) / (2.0 * M_PI * (m->modes.ok ? m->modes.radius : 0.625));
+	tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm: %.1f Hz at this speed", k,
+	             m->irr.amplitude_mm, f);
+	return irr_changed(m, &old, note);
+}
+
+bool tui_model_harmonic_amplitude(tui_model *m, int dir, tui_note *note)
+{
+	tui_irregular old = m->irr;
+	int i = 0;
+	while (i + 1 < N_OF(amplitude_steps_mm) &&
+	       amplitude_steps_mm[i] < m->irr.amplitude_mm - 1e-9)
+		i++;
+	int next = i + dir;
+	if (next < 0 || next >= N_OF(amplitude_steps_mm)) {
+		tui_note_set(note, true,
+		             "harmonic amplitude stops at %.2f mm: the range is %.2f-%.0f mm",
+		             m->irr.amplitude_mm, amplitude_steps_mm[0],
+		             amplitude_steps_mm[N_OF(amplitude_steps_mm) - 1]);
+		return false;
+	}
+	m->irr.amplitude_mm = amplitude_steps_mm[next];
+	m->irr.harmonic = true;
+	tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm", m->irr.order,
+	             m->irr.amplitude_mm);
+	return irr_changed(m, &old, note);
+}
+
+bool tui_model_flat_toggle(tui_model *m, tui_note *note)
+{
+	tui_irregular old = m->irr;
+	m->irr.flat = !m->irr.flat;
+	if (m->irr.flat)
+		tui_note_set(note, false, "a %.0f mm flat on the leading wheel", m->irr.flat_mm);
+	else
+		tui_note_set(note, false, "wheel flat off");
+	return irr_changed(m, &old, note);
+}
+
+bool tui_model_flat_length(tui_model *m, int dir, tui_note *note)
+{
+	tui_irregular old = m->irr;
+	double mm = m->irr.flat_mm + dir * TUI_FLAT_STEP_MM;
+	if (mm < TUI_FLAT_MIN_MM - 1e-9 || mm > TUI_FLAT_MAX_MM + 1e-9) {
+		tui_note_set(note, true, "flat length stops at %.0f mm: the range is %.0f-%.0f mm",
+		             m->irr.flat_mm, TUI_FLAT_MIN_MM, TUI_FLAT_MAX_MM);
+		return false;
+	}
+	m->irr.flat_mm = mm;
+	m->irr.flat = true;
+	tui_note_set(note, false, "a %.0f mm flat on the leading wheel", mm);
+	return irr_changed(m, &old, note);
+}
+
+bool tui_model_dip_step(tui_model *m, int dir, tui_note *note)
+{
+	tui_irregular old = m->irr;
+	int i = 0;
+	while (i + 1 < N_OF(dip_steps_mrad) && dip_steps_mrad[i] < m->irr.dip_mrad - 1e-9)
+		i++;
+	int next = i + dir;
+	if (next < 0 || next >= N_OF(dip_steps_mrad)) {
+		tui_note_set(note, true, "joint dip stops at %.0f mrad: the range is 0 (none)-%.0f",
+		             m->irr.dip_mrad, TUI_DIP_MAX_MRAD);
+		return false;
+	}
+	if (dip_steps_mrad[next] > 0.0 && !m->joints) {
+		tui_note_set(note, true, "a joint dip needs joints: j turns them on");
+		return false;
+	}
+	m->irr.dip_mrad = dip_steps_mrad[next];
+	if (m->irr.dip_mrad > 0.0)
+		tui_note_set(note, false, "joint dip: a V of 2 x %.0f mrad at every joint",
+		             m->irr.dip_mrad);
+	else
+		tui_note_set(note, false, "joint dip off");
+	return irr_changed(m, &old, note);
+}
+
+bool tui_model_fra_step(tui_model *m, int dir, tui_note *note)
+{
+	tui_irregular old = m->irr;
+	/* none, then from the best class to the worst: 0, 6, 5, ..., 1 */
+	int pos = m->irr.fra == 0 ? 0 : 7 - m->irr.fra;
+	pos = ((pos + dir) % 7 + 7) % 7;
+	m->irr.fra = pos == 0 ? 0 : 7 - pos;
+	if (m->irr.fra)
+		tui_note_set(note, false,
+		             "random rail profile of FRA class %d (6 best, 1 worst), seed %d",
+		             m->irr.fra, TUI_FRA_SEED);
+	else
+		tui_note_set(note, false, "no random rail profile");
+	return irr_changed(m, &old, note);
+}
