@@ -47,6 +47,17 @@ const char *const tui_hint_keys[] = {
     "+/- rate", "v view",    "m model",   "0 reset",     NULL,
 };
 
+int tui_help_page_lines(int rows) { return rows - 2 > 1 ? rows - 2 : 1; }
+
+int tui_help_pages(int rows)
+{
+	int n = 0;
+	while (tui_help_lines[n])
+		n++;
+	int per = tui_help_page_lines(rows);
+	return (n + per - 1) / per;
+}
+
 /* A change's note goes to the hint bar; a refused change still redraws:
  * the hint bar says why it stopped. */
 static unsigned changed(tui_ui *ui, const tui_note *note, bool ok)
@@ -78,7 +89,12 @@ unsigned tui_key(tui_model *m, tui_ui *ui, int key)
 	if (key == KEY_RESIZE)
 		return TUI_RELAYOUT | TUI_REDRAW;
 	if (ui->help && key != ERR) {
-		ui->help = false; /* any key closes the help; q still quits */
+		/* ? and space turn a long help's pages; any other key closes it */
+		if ((key == '?' || key == ' ') && ui->help_page + 1 < tui_help_pages(LINES)) {
+			ui->help_page++;
+			return TUI_REDRAW;
+		}
+		ui->help = false; /* q still quits */
 		if (key != 'q' && key != 'Q')
 			return TUI_REDRAW;
 	}
@@ -185,6 +201,7 @@ unsigned tui_key(tui_model *m, tui_ui *ui, int key)
 	case 'h':
 	case KEY_F(1):
 		ui->help = true;
+		ui->help_page = 0;
 		return TUI_REDRAW;
 	case 12: /* Ctrl-L: repaint everything */
 		return TUI_RELAYOUT | TUI_REDRAW;

@@ -20,6 +20,10 @@ unsigned tui_key(tui_model *m, tui_ui *ui, int key);
 
 /* The help overlay's lines (NULL-terminated), and the hint bar's keys. */
 extern const char *const tui_help_lines[];
+/* How many of them a page holds on a terminal of rows lines, and how many
+ * pages they take. */
+int tui_help_page_lines(int rows);
+int tui_help_pages(int rows);
 extern const char *const tui_hint_keys[];
 
 #endif

@@ -316,7 +316,10 @@ bool tui_model_speed_step(tui_model *m, double kmh, tui_note *note)
 		}
 		v = 0.0;
 	}
-	return model_set_target(m, v, note);
+	if (!model_set_target(m, v, note))
+		return false;
+	maxima_clear(m); /* the maxima are of the speed set */
+	return true;
 }
 
 bool tui_model_season_next(tui_model *m, tui_note *note)

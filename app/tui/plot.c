@@ -150,6 +150,8 @@ static void plot_label(const tui_view *v, int y, int col, int attr, const char *
 	int c = col + n <= l->plot_w ? col : col - n + 1;
 	if (c < 0)
 		c = 0;
+	if (n > l->plot_w - c) /* clipped to the plot: a chart may stand beside it */
+		n = l->plot_w - c;
 	tui_put(v, y, l->plot_x + c, n, attr, "%s", text);
 }
 
@@ -765,7 +767,8 @@ static int res_targets(const tui_model *m, res_target *out, int cap)
  * in steps of 50 km/h so that it does not move with every key. */
 static double res_vmax(const tui_model *m)
 {
-	double kmh = fmax(160.0, 50.0 * ceil(1.25 * rw_ms_to_kmh(m->target) / 50.0));
+	/* (less a hair: 120 km/h is 33.33 m/s and back 120.0000001) */
+	double kmh = fmax(160.0, 50.0 * ceil(1.25 * rw_ms_to_kmh(m->target) / 50.0 - 1e-6));
 	return fmin(rw_kmh_to_ms(kmh), tui_model_vmax(m));
 }
 

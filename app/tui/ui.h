@@ -32,6 +32,7 @@ typedef struct tui_ui {
 	tui_clock clock;
 	int view; /* 0: field, 1: history, 2: resonance (TUI_VIEWS in all) */
 	bool help;
+	int help_page; /* from 0, when the help needs more than one screen */
 	char hint[200];
 	bool hint_warn;
 	double hint_until;  /* wall-clock s; the hint bar shows keys after */

@@ -193,13 +193,16 @@ static void draw_title(tui_view *v, const tui_model *m, const tui_ui *ui)
 	int rw = tui_text_width(right);
 	static const char *const names[TUI_VIEWS] = {"deflection field", "Fig. 4 live and w(t)",
 	                                             "resonance"};
+	static const char *const short_names[TUI_VIEWS] = {"field", "Fig. 4, w(t)", "resonance"};
+	const bool wide = l->cols >= 130;
 	char model[96];
 	if (m->coupled)
-		snprintf(model, sizeof model, "coupled vehicle %s", m->vehicle_names[m->vehicle]);
+		snprintf(model, sizeof model, "%s %s", wide ? "coupled vehicle" : "coupled",
+		         m->vehicle_names[m->vehicle]);
 	else
 		snprintf(model, sizeof model, "constant loads");
-	tui_put(v, 0, 0, l->cols - rw, bar | TUI_BOLD, " railwave: %s, %s%s", names[ui->view],
-	        model,
+	tui_put(v, 0, 0, l->cols - rw, bar | TUI_BOLD, " railwave: %s, %s%s",
+	        wide ? names[ui->view] : short_names[ui->view], model,
 	        l->cols < 130 ? ""
 	        : m->coupled  ? " (masses, springs, Hertz contact) on an Euler-Bernoulli beam "
 	                        "on a viscoelastic Winkler foundation"
@@ -547,6 +550,14 @@ static void draw_status(tui_view *v, const tui_model *m)
 	        m->metrics.speed_ratio, v->g.bar, m->vehicle_names[m->vehicle],
 	        rw_n_to_kn(m->axle_load), v->g.bar, tui_season_name(m->season),
 	        rw_pa_to_mpa(m->track_def.modulus));
+	if (m->coupled) /* the dynamic factor first: the model's own reading */
+		tui_put(v, l->status_y, 0, l->cols, tui_attr(v->term, TUI_PAIR_LABEL),
+		        " Speed %s %s DF %.2f now, %.2f max %s Max deflection %.3f mm %s coupled "
+		        "%s %.0f kN %s %s %.0f MPa",
+		        sp, v->g.bar, m->dyn_now, m->dyn_max, v->g.bar,
+		        rw_m_to_mm(m->metrics.max_deflection), v->g.bar,
+		        m->vehicle_names[m->vehicle], rw_n_to_kn(m->axle_load), v->g.bar,
+		        tui_season_name(m->season), rw_pa_to_mpa(m->track_def.modulus));
 }
 
 /* A recording's progress at the left of the hint bar; returns the
@@ -620,7 +631,9 @@ static void draw_hint(tui_view *v, const tui_model *m, const tui_ui *ui)
 	tui_put(v, l->hint_y, x, w, bar, "%s", keys);
 }
 
-static void draw_help(tui_view *v)
+/* The help overlay, one page of it when it does not fit (? and space turn
+ * the pages, tui_key). */
+static void draw_help(tui_view *v, int page)
 {
 	const tui_layout *l = &v->lay;
 	int n = 0, w = 0;
@@ -631,12 +644,21 @@ static void draw_help(tui_view *v)
 	w += 4;
 	if (w > l->cols)
 		w = l->cols;
-	int h = n + 2 < l->rows ? n + 2 : l->rows;
+	const int per = tui_help_page_lines(l->rows), pages = tui_help_pages(l->rows);
+	if (page >= pages) /* the terminal grew */
+		page = pages - 1;
+	const int first = page * per, shown = n - first < per ? n - first : per;
+	int h = shown + 2;
 	int y0 = (l->rows - h) / 2, x0 = (l->cols - w) / 2;
 	const int bar = tui_attr(v->term, TUI_PAIR_BAR);
-	tui_put(v, y0, x0, w, bar | TUI_BOLD, " %s", "Help (? or any key closes)");
-	for (int i = 0; i < h - 2; i++)
-		tui_put(v, y0 + 1 + i, x0, w, A_NORMAL, "  %s", tui_help_lines[i]);
+	if (pages > 1)
+		tui_put(v, y0, x0, w, bar | TUI_BOLD,
+		        " Help, page %d of %d (? or space: next page; any other key closes)",
+		        page + 1, pages);
+	else
+		tui_put(v, y0, x0, w, bar | TUI_BOLD, " %s", "Help (? or any key closes)");
+	for (int i = 0; i < shown; i++)
+		tui_put(v, y0 + 1 + i, x0, w, A_NORMAL, "  %s", tui_help_lines[first + i]);
 	tui_put(v, y0 + h - 1, x0, w, bar, " %s", "");
 }
 
@@ -690,5 +712,5 @@ void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui)
 	}
 	draw_hint(v, m, ui);
 	if (ui->help)
-		draw_help(v);
+		draw_help(v, ui->help_page);
 }

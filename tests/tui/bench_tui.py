@@ -66,7 +66,11 @@ def main():
              ("soft track, 300 km/h (1.28 v_cr)", ["--track", "soft", "--speed", "300"], [],
               None),
              ("locomotive D coupled, FRA class 4 profile, 100 km/h", ["--vehicle", "D"],
-              ["m", "c", "c", "c"], "FRA class 4")]
+              ["m", "c", "c", "c"], "FRA class 4"),
+             ("the same, w(t) view", ["--vehicle", "D"], ["m", "c", "c", "c", "v"],
+              "irregularity under it"),
+             ("the same, resonance view", ["--vehicle", "D"], ["m", "c", "c", "c", "v", "v"],
+              "nearest coincidences")]
     try:
         for title, args, keys, says in cases:
             name = f"bench{len(title)}"

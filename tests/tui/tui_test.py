@@ -129,6 +129,9 @@ def number(pattern):
 
 
 SET_SPEED = r"Speed +(\d+) km/h"
+AXLE_LOAD = r"Axle load +(\d+) kN"
+WHEEL_1 = r" 1 [█▌│·▶]+ +(\d+\.\d)"  # the leading wheel's bar and its force, kN
+DF_MAX = r"Dynamic factor +\d+\.\d+ +(\d+\.\d+)"
 MAX_DEFLECTION = r"Max deflection +(\d+\.\d+) mm"
 VEHICLE = r"Vehicle +(\S+)"
 REC = r"REC (\d+)/(\d+) frames"
@@ -158,6 +161,20 @@ def frame_files(test, d):
     for n in names:
         test.assertEqual(png_size(os.path.join(d, n)), (320, 180), n)
     return len(names)
+
+
+def title(text):
+    return text.splitlines()[0] if text else ""
+
+
+def cursor(text):
+    """The resonance view's speed cursor: (its column, the speed it says),
+    from the row above the chart; None when it is not drawn."""
+    for line in text.splitlines()[1:4]:
+        m = re.search(r"▼ (\d+) km/h", line)
+        if m:
+            return line.index("▼"), int(m.group(1))
+    return None
 
 
 @unittest.skipIf(TMUX is None, "tmux is not installed (the CI installs it: .ci/run)")
@@ -393,6 +410,161 @@ class Explorer(unittest.TestCase):
         coloured = tmux("capture-pane", "-p", "-e", "-t", p.name)
         self.assertIsNone(re.search(r"\x1b\[[0-9;]*(3[0-7]|4[0-7]|38;|48;)", coloured),
                           "colour escapes with NO_COLOR set")
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
+
+@unittest.skipIf(TMUX is None, "tmux is not installed (the CI installs it: .ci/run)")
+class CoupledVehicle(unittest.TestCase):
+    """The coupled vehicle (m) and its irregularities, live."""
+
+    start = Explorer.start
+    check_clock_runs = Explorer.check_clock_runs
+
+    def coupled(self, *args):
+        p = self.start(160, 48, "--vehicle", "D", *args)
+        p.keys("m")
+        p.wait(lambda t: "coupled vehicle D" in title(t) and re.search(WHEEL_1, t),
+               "the coupled vehicle's title and wheel forces after m")
+        return p
+
+    def forces(self, p, seconds, after=2.0):
+        """The leading wheel's printed force, read off the screen over
+        `seconds` of simulated time from `after` seconds on: each change
+        starts the vehicle again in static equilibrium, at speed, and the
+        transient that sets off (P2 and the bogies' modes, damped within a
+        tenth of a second, the bodies' within about one) is not what is
+        looked at."""
+        clock = number(r"sim time (\d+\.\d+) s")
+        t0 = p.wait(clock, "the simulated time") + after
+        out = []
+        end = time.monotonic() + 3 * (seconds + after) + 10
+        while time.monotonic() < end:
+            text = p.text()
+            f, c = number(WHEEL_1)(text), clock(text)
+            if f is not None and c is not None and c >= t0:
+                out.append(f)
+            if c is not None and c >= t0 + seconds:
+                return out
+            time.sleep(0.1)
+        self.fail(f"the simulated time did not pass {t0 + seconds:.2f} s:\n{p.text()}")
+
+    def test_m_switches_to_the_coupled_vehicle_and_back(self):
+        p = self.start(160, 48, "--vehicle", "D")
+        p.wait(lambda t: "constant loads" in title(t), "the title naming constant loads")
+        self.assertNotIn("Wheel forces", p.text())
+        p.keys("m")
+        p.wait(lambda t: "coupled vehicle D" in title(t) and "Wheel forces" in t
+               and "constant loads" not in title(t) and "Bogie 4" in t,
+               "the coupled vehicle named in the title, its wheels, bodies and bogies")
+        self.check_clock_runs(p)
+        p.keys("m")
+        p.wait(lambda t: "constant loads" in title(t) and "Wheel forces" not in t,
+               "constant loads back after m again")
+        self.check_clock_runs(p)
+        # a small terminal: the wheels take the metrics' place
+        p.resize(80, 24)
+        p.keys("m")
+        p.wait(lambda t: "coupled D" in title(t) and "Wheel forces" in t
+               and re.search(WHEEL_1, t), "the wheel forces at 80x24")
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
+    def test_a_vehicle_without_masses_is_refused_and_loads_run_on(self):
+        p = self.start(160, 48, "--vehicle", "single")
+        p.keys("m")
+        p.wait(lambda t: "cannot be coupled" in t, "the refusal's note")
+        self.assertIn("constant loads", title(p.text()))
+        self.assertNotIn("Wheel forces", p.text())
+        self.check_clock_runs(p)
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
+    def test_a_wheel_flat_makes_the_leading_wheel_force_vary(self):
+        p = self.coupled()
+        p0 = p.wait(number(AXLE_LOAD), "the axle load") / 2.0
+        smooth = self.forces(p, 3.0)
+        self.assertGreaterEqual(len(smooth), 10, "too few readings")
+        # smooth uniform track: the static load, to the 0.1 kN the bar prints
+        # (the contact converges to 1e-9 of it, the masses give D's axle
+        # load to 4e-5)
+        for f in smooth:
+            self.assertLessEqual(abs(f - p0), 0.1, f"{f} kN on smooth track: {smooth}")
+        df_smooth = number(DF_MAX)(p.text())
+        p.keys("f")
+        p.wait(lambda t: re.search(r"Wheel flat +\d+ mm, leading wheel", t), "the flat's input")
+        flat = self.forces(p, 3.0)
+        off = [f for f in flat if abs(f - p0) > 1.0]  # ten times the smooth track's bound
+        self.assertGreaterEqual(len(off), 3, f"the flat's force does not vary: {flat}")
+        self.assertGreater(number(DF_MAX)(p.text()), df_smooth, "no larger dynamic factor")
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
+    def test_the_irregularity_keys_show_their_values(self):
+        p = self.coupled()
+        steps = [("e", r"Harmonic +k 1, 0\.50 mm"), ("K", r"Harmonic +k 2, 0\.50 mm"),
+                 ("U", r"Harmonic +k 2, 1\.00 mm"), ("f", r"Wheel flat +60 mm, leading"),
+                 ("L", r"Wheel flat +70 mm, leading"), ("I", r"a joint dip needs joints"),
+                 ("j", r"Joints +on, every"), ("I", r"Joint dip +1 mrad"),
+                 ("c", r"Track class +FRA class 6"), ("C", r"Track class +smooth"),
+                 ("t", r"Support +tensionless"), ("t", r"Support +hardening, k0"),
+                 ("t", r"Support +linear")]
+        for key, says in steps:
+            p.keys(key)
+            p.wait(lambda t: re.search(says, t), f"{says!r} after {key}")
+        self.assertIn("coupled vehicle D", title(p.text()))
+        self.check_clock_runs(p)
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
+    def test_the_resonance_view_draws_the_speed_cursor_and_moves_it(self):
+        p = self.coupled("--accel", "20")
+        p.keys("v", "v")
+        p.wait(lambda t: "Resonance" in t and cursor(t) and "P2" in t
+               and "nearest coincidences" in t and "Max wheel force" in t,
+               "the resonance view with its cursor, P2, coincidences and Fig. 4")
+        col, kmh = cursor(p.text())
+        p.keys("PageUp")  # the chart's speeds stay 0-160 km/h: only the cursor moves
+        p.wait(lambda t: (c := cursor(t)) and c[1] == kmh + 20 and c[0] > col,
+               f"the cursor at {kmh + 20} km/h, right of column {col}")
+        p.keys("PageDown", "PageDown")
+        p.wait(lambda t: (c := cursor(t)) and c[1] == kmh - 20 and c[0] < col,
+               f"the cursor at {kmh - 20} km/h, left of column {col}")
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
+    def test_it_says_when_the_machine_cannot_keep_up(self):
+        # a flat needs steps of 0.1 ms; asked for 64 times real time, no
+        # machine keeps up with D's twenty degrees of freedom on the rail
+        p = self.coupled()
+        p.keys("f")
+        p.wait(lambda t: re.search(r"Wheel flat +\d+ mm, leading wheel", t), "the flat's input")
+        p.keys(*["+"] * 6)
+        p.wait(lambda t: "rate 64" in t, "the simulation rate at 64")
+        p.wait(lambda t: "machine cannot keep up" in t, "the warning that it falls behind",
+               timeout=15)
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
+    def test_help_lists_the_new_keys(self):
+        keys = ["m          model", "e          wheel harmonic", "k / K", "u / U",
+                "f          wheel flat", "l / L", "i / I      joint dip",
+                "c / C      FRA class", "t          support"]
+        p = self.start(160, 48)
+        p.keys("?")
+        text = p.wait(lambda t: "railwave explorer: keys" in t and t, "the help")
+        for k in keys:
+            self.assertIn(k, text)
+        p.keys("Escape")
+        p.wait(lambda t: "railwave explorer: keys" not in t, "the help closed")
+        # on a small terminal, in pages: ? turns them
+        p.resize(80, 24)
+        p.keys("?")
+        p.wait(lambda t: "page 1 of 2" in t and "m          model" in t, "the help's page 1")
+        p.keys("?")
+        p.wait(lambda t: "page 2 of 2" in t and "t          support" in t, "the help's page 2")
+        p.keys("?")
+        p.wait(lambda t: "Help" not in t, "the help closed after its last page")
         p.keys("q")
         self.assertEqual(p.wait_exit(), 0)
 
