@@ -147,6 +147,7 @@ bool tui_coupled_apply(tui_model *m, tui_note *note)
 		m->wheel = 0;
 	tui_model_changed(m);
 	m->dof_count = 0;
+	tui_coupled_read(m); /* the new wheels, also while paused */
 	return true;
 }
 
@@ -278,9 +279,12 @@ bool tui_model_harmonic_order(tui_model *m, int dir, tui_note *note)
 	}
 	m->irr.order = k;
 	m->irr.harmonic = true;
-	double f = k * rw_fe_speed(m->fe) / (2.0 * M_PI * (m->modes.ok ? m->modes.radius : 0.625));
-	tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm: %.1f Hz at this speed", k,
-	             m->irr.amplitude_mm, f);
+	if (m->modes.ok) /* the modes know the wheel's radius */
+		tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm: %.1f Hz at this speed",
+		             k, m->irr.amplitude_mm,
+		             k * rw_fe_speed(m->fe) / (2.0 * M_PI * m->modes.radius));
+	else
+		tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm", k, m->irr.amplitude_mm);
 	return irr_changed(m, &old, note);
 }
 

@@ -698,13 +698,14 @@ typedef struct res_line {
 static int res_lines(const tui_model *m, res_line *out)
 {
 	int n = 0;
-	const double turn = 2.0 * M_PI * (m->modes.ok ? m->modes.radius : 0.625);
-	for (int k = 1; k <= TUI_MODES_HARMONICS; k++) {
+	/* the wheel's radius comes with its masses: without them, no harmonics */
+	const double turn = 2.0 * M_PI * m->modes.radius;
+	for (int k = 1; m->modes.ok && k <= TUI_MODES_HARMONICS; k++) {
 		out[n].wavelength = turn / k;
 		snprintf(out[n].name, sizeof out[n].name, "k%d", k);
 		out[n++].live = m->coupled && m->irr.harmonic && m->irr.order == k;
 	}
-	if (m->irr.harmonic && m->irr.order > TUI_MODES_HARMONICS) {
+	if (m->modes.ok && m->irr.harmonic && m->irr.order > TUI_MODES_HARMONICS) {
 		out[n].wavelength = turn / m->irr.order;
 		snprintf(out[n].name, sizeof out[n].name, "k%d", m->irr.order);
 		out[n++].live = m->coupled;

@@ -204,8 +204,7 @@ static void draw_title(tui_view *v, const tui_model *m, const tui_ui *ui)
 	tui_put(v, 0, 0, l->cols - rw, bar | TUI_BOLD, " railwave: %s, %s%s",
 	        wide ? names[ui->view] : short_names[ui->view], model,
 	        l->cols < 130 ? ""
-	        : m->coupled  ? " (masses, springs, Hertz contact) on an Euler-Bernoulli beam "
-	                        "on a viscoelastic Winkler foundation"
+	        : m->coupled  ? " (masses, springs, Hertz contact) on a Winkler-founded beam"
 	                      : " on an Euler-Bernoulli beam on a viscoelastic Winkler "
 	                        "foundation");
 	tui_put(v, 0, l->cols - rw, rw, c->behind ? tui_attr(v->term, TUI_PAIR_WARN) : bar, "%s",
@@ -423,25 +422,22 @@ static void force_bar(const tui_view *v, int y, int x, int cells, const rw_wheel
 	const double p0 = w->static_load > 0.0 ? w->static_load : 1.0;
 	const double f = w->force / (TUI_BAR_SPAN * p0) * cells;
 	const int mark = (int)lround(cells / TUI_BAR_SPAN);
-	const bool lost = !(w->force > 0.0);
-	const int fill_attr = tui_attr(v->term, lost_since ? TUI_PAIR_WARN : TUI_PAIR_FE);
+	/* a wheel that left the rail since the last change: its bar in the
+	 * warning colour, so a short lift-off stays visible */
+	const int fill = tui_attr(v->term, lost_since ? TUI_PAIR_WARN : TUI_PAIR_FE);
+	const int ref = tui_attr(v->term, TUI_PAIR_REF), at = tui_attr(v->term, TUI_PAIR_MARK);
 	for (int c = 0; c < cells; c++) {
-		const char *ch;
-		int a = fill_attr;
-		if (c == mark && f < c + 1)
-			ch = utf8 ? "│" : "|", a = tui_attr(v->term, TUI_PAIR_MARK);
-		else if (f >= c + 1)
-			ch = utf8 ? "█" : "#";
+		if (f >= c + 1)
+			tui_put(v, y, x + c, 1, fill, "%s", utf8 ? "█" : "#");
+		else if (c == mark)
+			tui_put(v, y, x + c, 1, at, "%s", utf8 ? "│" : "|");
 		else if (f > c + 0.5)
-			ch = utf8 ? "▌" : "#";
+			tui_put(v, y, x + c, 1, fill, "%s", utf8 ? "▌" : "#");
 		else
-			ch = utf8 ? "·" : ".", a = tui_attr(v->term, TUI_PAIR_REF);
-		tui_put(v, y, x + c, 1, a, "%s", ch);
+			tui_put(v, y, x + c, 1, ref, "%s", utf8 ? "·" : ".");
 	}
-	if (f > cells)
-		tui_put(v, y, x + cells - 1, 1, tui_attr(v->term, TUI_PAIR_MARK), "%s",
-		        utf8 ? "▶" : ">");
-	(void)lost;
+	if (f > cells) /* beyond the bar's span */
+		tui_put(v, y, x + cells - 1, 1, at, "%s", utf8 ? "▶" : ">");
 }
 
 /* The coupled vehicle: every wheel's contact force as a bar (the static
