@@ -25,6 +25,15 @@ static const double dip_steps_mrad[] = {0.0, 1.0,  2.0,  3.0,  4.0,  5.0,
 
 #define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
+static void applied_record(tui_model *m)
+{
+	m->applied.coupled = m->coupled;
+	m->applied.irr = m->irr;
+	m->applied.vehicle = m->vehicle;
+	m->applied.axle_load = m->axle_load;
+	m->pending = false;
+}
+
 void tui_coupled_defaults(tui_model *m)
 {
 	m->coupled = false;
@@ -35,6 +44,7 @@ void tui_coupled_defaults(tui_model *m)
 	m->irr.flat_mm = TUI_FLAT_DEFAULT_MM;
 	m->irr.dip_mrad = 0.0;
 	m->irr.fra = 0;
+	applied_record(m); /* the constant loads the model is built with */
 }
 
 /* The lowest modulus anywhere on the track d describes: hardening's k0
@@ -99,7 +109,10 @@ static bool vehicle_def(const tui_model *m, rw_vehicle_def *out, char *why, size
 	return true;
 }
 
-bool tui_coupled_apply(tui_model *m, tui_note *note)
+/* Puts the current vehicle's masses and irregularities on the running
+ * solver (m->coupled) or its constant loads back; false with the core's
+ * refusal in note, the solver unchanged. */
+static bool coupled_apply(tui_model *m, tui_note *note)
 {
 	rw_status st;
 	if (m->coupled) {
@@ -222,9 +235,35 @@ const char *tui_model_name(const tui_model *m)
 	return m->coupled ? "coupled vehicle" : "constant loads";
 }
 
-/* An irregularity changed (its old value in *old, restored on a refusal):
- * live on the coupled model, kept for later under constant loads. */
-static bool irr_changed(tui_model *m, const tui_irregular *old, tui_note *note)
+void tui_coupled_request(tui_model *m) { m->pending = true; }
+
+bool tui_model_commit(tui_model *m, tui_note *note)
+{
+	if (!m->pending)
+		return false;
+	m->pending = false;
+	const bool was = m->applied.coupled;
+	if (!coupled_apply(m, note)) {
+		m->coupled = m->applied.coupled;
+		m->irr = m->applied.irr;
+		m->vehicle = m->applied.vehicle;
+		m->axle_load = m->applied.axle_load;
+		return false;
+	}
+	applied_record(m);
+	if (m->coupled && !was)
+		tui_note_set(note, false,
+		             "coupled vehicle %s: bodies, bogies and wheelsets on springs, Hertz "
+		             "contact, from static equilibrium (m: constant loads)",
+		             m->vehicle_names[m->vehicle]);
+	else if (!m->coupled && was)
+		tui_note_set(note, false, "constant wheel loads (m: the coupled vehicle)");
+	return true;
+}
+
+/* An irregularity changed: live on the coupled model (at the next commit),
+ * kept for later under constant loads. */
+static bool irr_changed(tui_model *m, tui_note *note)
 {
 	if (!m->coupled) {
 		size_t len = strlen(note->text);
@@ -232,45 +271,31 @@ static bool irr_changed(tui_model *m, const tui_irregular *old, tui_note *note)
 		         "%s(felt by the coupled vehicle: m)", len ? "; " : "");
 		return true;
 	}
-	if (!tui_coupled_apply(m, note)) {
-		m->irr = *old;
-		return false;
-	}
+	tui_coupled_request(m);
 	return true;
 }
 
 bool tui_model_coupled_toggle(tui_model *m, tui_note *note)
 {
 	m->coupled = !m->coupled;
-	if (!tui_coupled_apply(m, note)) {
-		m->coupled = !m->coupled;
-		return false;
-	}
-	if (m->coupled)
-		tui_note_set(note, false,
-		             "coupled vehicle %s: bodies, bogies and wheelsets on springs, Hertz "
-		             "contact, from static equilibrium (m: constant loads)",
-		             m->vehicle_names[m->vehicle]);
-	else
-		tui_note_set(note, false, "constant wheel loads (m: the coupled vehicle)");
+	tui_coupled_request(m); /* the commit says what runs, or why not */
+	tui_note_set(note, false, "%s", m->coupled ? "coupling the vehicle" : "constant loads");
 	return true;
 }
 
 bool tui_model_harmonic_toggle(tui_model *m, tui_note *note)
 {
-	tui_irregular old = m->irr;
 	m->irr.harmonic = !m->irr.harmonic;
 	if (m->irr.harmonic)
 		tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm on every wheel (eq. 2)",
 		             m->irr.order, m->irr.amplitude_mm);
 	else
 		tui_note_set(note, false, "wheel harmonic off");
-	return irr_changed(m, &old, note);
+	return irr_changed(m, note);
 }
 
 bool tui_model_harmonic_order(tui_model *m, int dir, tui_note *note)
 {
-	tui_irregular old = m->irr;
 	int k = m->irr.order + dir;
 	if (k < 1 || k > TUI_HARMONIC_MAX_ORDER) {
 		tui_note_set(note, true, "harmonic order stops at %d: the range is 1-%d",
@@ -285,12 +310,11 @@ bool tui_model_harmonic_order(tui_model *m, int dir, tui_note *note)
 		             k * rw_fe_speed(m->fe) / (2.0 * M_PI * m->modes.radius));
 	else
 		tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm", k, m->irr.amplitude_mm);
-	return irr_changed(m, &old, note);
+	return irr_changed(m, note);
 }
 
 bool tui_model_harmonic_amplitude(tui_model *m, int dir, tui_note *note)
 {
-	tui_irregular old = m->irr;
 	int i = 0;
 	while (i + 1 < N_OF(amplitude_steps_mm) &&
 	       amplitude_steps_mm[i] < m->irr.amplitude_mm - 1e-9)
@@ -307,23 +331,21 @@ bool tui_model_harmonic_amplitude(tui_model *m, int dir, tui_note *note)
 	m->irr.harmonic = true;
 	tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm", m->irr.order,
 	             m->irr.amplitude_mm);
-	return irr_changed(m, &old, note);
+	return irr_changed(m, note);
 }
 
 bool tui_model_flat_toggle(tui_model *m, tui_note *note)
 {
-	tui_irregular old = m->irr;
 	m->irr.flat = !m->irr.flat;
 	if (m->irr.flat)
 		tui_note_set(note, false, "a %.0f mm flat on the leading wheel", m->irr.flat_mm);
 	else
 		tui_note_set(note, false, "wheel flat off");
-	return irr_changed(m, &old, note);
+	return irr_changed(m, note);
 }
 
 bool tui_model_flat_length(tui_model *m, int dir, tui_note *note)
 {
-	tui_irregular old = m->irr;
 	double mm = m->irr.flat_mm + dir * TUI_FLAT_STEP_MM;
 	if (mm < TUI_FLAT_MIN_MM - 1e-9 || mm > TUI_FLAT_MAX_MM + 1e-9) {
 		tui_note_set(note, true, "flat length stops at %.0f mm: the range is %.0f-%.0f mm",
@@ -333,12 +355,11 @@ bool tui_model_flat_length(tui_model *m, int dir, tui_note *note)
 	m->irr.flat_mm = mm;
 	m->irr.flat = true;
 	tui_note_set(note, false, "a %.0f mm flat on the leading wheel", mm);
-	return irr_changed(m, &old, note);
+	return irr_changed(m, note);
 }
 
 bool tui_model_dip_step(tui_model *m, int dir, tui_note *note)
 {
-	tui_irregular old = m->irr;
 	int i = 0;
 	while (i + 1 < N_OF(dip_steps_mrad) && dip_steps_mrad[i] < m->irr.dip_mrad - 1e-9)
 		i++;
@@ -358,12 +379,11 @@ bool tui_model_dip_step(tui_model *m, int dir, tui_note *note)
 		             m->irr.dip_mrad);
 	else
 		tui_note_set(note, false, "joint dip off");
-	return irr_changed(m, &old, note);
+	return irr_changed(m, note);
 }
 
 bool tui_model_fra_step(tui_model *m, int dir, tui_note *note)
 {
-	tui_irregular old = m->irr;
 	/* none, then from the best class to the worst: 0, 6, 5, ..., 1 */
 	int pos = m->irr.fra == 0 ? 0 : 7 - m->irr.fra;
 	pos = ((pos + dir) % 7 + 7) % 7;
@@ -374,5 +394,5 @@ bool tui_model_fra_step(tui_model *m, int dir, tui_note *note)
 		             m->irr.fra, TUI_FRA_SEED);
 	else
 		tui_note_set(note, false, "no random rail profile");
-	return irr_changed(m, &old, note);
+	return irr_changed(m, note);
 }

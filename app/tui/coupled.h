@@ -18,10 +18,9 @@ void tui_model_loaded_vehicle(const tui_model *m, rw_loads *out);
 void tui_coupled_defaults(tui_model *m);
 /* The support's law of the inputs into d (k0 of hardening from its moduli). */
 void tui_coupled_support(const tui_model *m, rw_track_def *d);
-/* Puts the current vehicle's masses and irregularities on the running
- * solver (m->coupled) or its constant loads back; false with the core's
- * refusal in note, the solver unchanged. */
-bool tui_coupled_apply(tui_model *m, tui_note *note);
+/* Asks for the current inputs of the coupled vehicle (m->coupled, irr,
+ * vehicle, axle load) to be put on the solver at the next commit. */
+void tui_coupled_request(tui_model *m);
 /* After each batch of steps: the wheels' states and their maxima. */
 void tui_coupled_read(tui_model *m);
 /* Once a frame: the vehicle's bounce and pitch, the modes. */

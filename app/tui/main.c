@@ -243,6 +243,8 @@ static void tui_run(tui_app *app)
 			ui->wall = t;
 			was_paused = ui->clock.paused;
 			note.text[0] = '\0';
+			/* the keys' requests of the coupled vehicle, in one rebuild */
+			tui_model_commit(m, &note);
 			const double dt = rw_fe_dt(m->fe);
 			const bool one = (flags & TUI_STEP) != 0;
 			long want = one ? 1 : tui_clock_owed(&ui->clock, wall_dt, dt);

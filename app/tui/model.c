@@ -391,11 +391,8 @@ bool tui_model_axle_step(tui_model *m, int dir, tui_note *note)
 	}
 	double old = m->axle_load;
 	m->axle_load = rw_kn_to_n(kn);
-	if (m->coupled) { /* the body's mass scaled to the axle load */
-		if (!tui_coupled_apply(m, note)) {
-			m->axle_load = old;
-			return false;
-		}
+	if (m->coupled) { /* the body's mass scaled to the axle load, at the commit */
+		tui_coupled_request(m);
 		return true;
 	}
 	rw_loads v;
@@ -423,15 +420,15 @@ bool tui_model_vehicle_next(tui_model *m, tui_note *note)
 		m->vehicle = (m->vehicle + 1) % m->vehicle_count;
 	m->axle_load = vehicle_axle_load(&m->vehicles[m->vehicle].loads);
 	if (m->coupled) {
-		if (m->vehicle == old || !tui_coupled_apply(m, note)) {
-			if (m->vehicle == old)
-				tui_note_set(note, true,
-				             "no other vehicle has masses for the coupled "
-				             "model (m: constant loads)");
-			m->vehicle = old;
+		if (m->vehicle == old) {
+			tui_note_set(
+			    note, true,
+			    "no other vehicle has masses for the coupled model (m: constant "
+			    "loads)");
 			m->axle_load = old_load;
 			return false;
 		}
+		tui_coupled_request(m);
 		tui_note_set(note, false, "coupled vehicle %s at its own axle load, %.0f kN: %s",
 		             m->vehicle_names[m->vehicle], rw_n_to_kn(m->axle_load),
 		             m->vehicles[m->vehicle].description);
@@ -487,12 +484,8 @@ bool tui_model_joints_toggle(tui_model *m, tui_note *note)
 		return false;
 	}
 	/* the dips sit on the joints: the coupled vehicle starts again on them */
-	if (m->coupled && m->irr.dip_mrad > 0.0 && !tui_coupled_apply(m, note)) {
-		m->joints = !m->joints;
-		tui_note_set(note, true, "joints refused with the joint dip; unchanged");
-		model_apply_track(m, note); /* the track it had, which ran */
-		return false;
-	}
+	if (m->coupled && m->irr.dip_mrad > 0.0)
+		tui_coupled_request(m);
 	if (m->joints)
 		tui_note_set(note, false,
 		             "rail joints every %.1f m (zone %.2f m, k x %.2f at the "

@@ -76,7 +76,7 @@ typedef struct tui_config {
 typedef struct tui_series {
 	bool used;
 	tui_config config;
-	char label[96];
+	char label[192];
 	double vmax;                 /* m/s, right end of the bins: 1.5 v_cr */
 	float fe[TUI_SPEED_BINS];    /* m, latest FE max deflection per bin; NAN: none */
 	float exact[TUI_SPEED_BINS]; /* m, exact steady state; NAN: not yet */
@@ -133,6 +133,16 @@ typedef struct tui_modes {
 	double radius; /* m, the wheel's */
 } tui_modes;
 
+/* What the coupled vehicle runs with: the keys' requests are applied once
+ * a frame (tui_model_commit), so a burst of them rebuilds once, and a
+ * refusal puts the inputs back to this. */
+typedef struct tui_applied {
+	bool coupled;
+	tui_irregular irr;
+	int vehicle;
+	double axle_load; /* N */
+} tui_applied;
+
 typedef struct tui_model {
 	tui_start start;
 	/* inputs */
@@ -150,6 +160,8 @@ typedef struct tui_model {
 	rw_support_law support;
 	tui_irregular irr;
 	rw_vehicle_def vdef; /* coupled: the current vehicle's masses at axle_load */
+	bool pending;        /* the keys asked the coupled vehicle for a change */
+	tui_applied applied;
 	/* solver */
 	rw_track track;
 	rw_loads veh; /* the vehicle with the current loads */
@@ -221,6 +233,10 @@ bool tui_model_flat_length(tui_model *m, int dir, tui_note *note);
 bool tui_model_dip_step(tui_model *m, int dir, tui_note *note);
 bool tui_model_fra_step(tui_model *m, int dir, tui_note *note);
 bool tui_model_support_next(tui_model *m, tui_note *note);
+/* Applies what the keys asked of the coupled vehicle since the last call,
+ * once (call it every frame before stepping); returns true when it changed
+ * something. A refusal is told in note and puts the inputs back. */
+bool tui_model_commit(tui_model *m, tui_note *note);
 /* "constant loads" or "coupled vehicle (Hertz contact)": what runs. */
 const char *tui_model_name(const tui_model *m);
 

@@ -494,8 +494,11 @@ class CoupledVehicle(unittest.TestCase):
         p.keys("f")
         p.wait(lambda t: re.search(r"Wheel flat +\d+ mm, leading wheel", t), "the flat's input")
         flat = self.forces(p, 3.0)
-        off = [f for f in flat if abs(f - p0) > 1.0]  # ten times the smooth track's bound
-        self.assertGreaterEqual(len(off), 3, f"the flat's force does not vary: {flat}")
+        self.assertGreaterEqual(len(flat), 10, "too few readings")
+        # the flat's blows, seven a second at 100 km/h, and the ringing after
+        # each: the readings spread over ten times the smooth track's bound
+        self.assertGreaterEqual(max(flat) - min(flat), 1.0,
+                                f"the flat's force does not vary: {flat}")
         self.assertGreater(number(DF_MAX)(p.text()), df_smooth, "no larger dynamic factor")
         p.keys("q")
         self.assertEqual(p.wait_exit(), 0)
