@@ -401,6 +401,14 @@ class Explorer(unittest.TestCase):
         p = self.start(80, 24, env={"LC_ALL": "C"})
         text = p.wait(lambda t: "Max deflection" in t and t, "the screen")
         self.assertFalse(any(ord(c) > 127 for c in text), "non-ASCII on a C locale:\n" + text)
+        # the coupled vehicle's panels and every view, with an irregularity
+        p.resize(160, 48)
+        p.keys("b", "b", "m", "f")
+        for what in ("Wheel forces", "irregularity under it", "nearest coincidences"):
+            text = p.wait(lambda t: what in t and "coupled vehicle" in title(t) and t, what)
+            self.assertFalse(any(ord(c) > 127 for c in text),
+                             "non-ASCII on a C locale:\n" + text)
+            p.keys("v")
         p.keys("q")
         self.assertEqual(p.wait_exit(), 0)
 
