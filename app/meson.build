@@ -95,6 +95,7 @@ if have_tui
     'tui/keys.c',
     'tui/view.c',
     'tui/plot.c',
+    'tui/resonance.c',
     'tui/canvas.c',
     'tui/term.c',
     'tui/record.c',

@@ -1,6 +1,8 @@
 /* railwave explorer: the charts. The deflection field with the train above
- * it and the track below, and the second view's two histories. Everything
+ * it and the track below, and the second view's two histories (the third,
+ * the resonance view, is resonance.c's). Everything
  * plotted comes from the model; here it is only mapped to cells. */
+#include "tui/plot.h"
 #include "tui/view.h"
 #include "ticks.h"
 
@@ -56,7 +58,7 @@ static int layer_attr(const tui_view *v, int layer)
 
 /* The canvas into its cells at (y0, plot_x); `track` colours every cell as
  * the track. */
-static void blit(const tui_view *v, int y0, bool track)
+void tui_blit(const tui_view *v, int y0, bool track)
 {
 	const tui_canvas *c = &v->canvas;
 	const int track_attr = tui_attr(v->term, TUI_PAIR_TRACK);
@@ -73,7 +75,7 @@ static void blit(const tui_view *v, int y0, bool track)
 
 /* Value to pixel row: lo at the top when top_is_lo (w positive downward),
  * else at the bottom. */
-static int map_y(double val, double lo, double hi, int px_h, bool top_is_lo)
+int tui_map_y(double val, double lo, double hi, int px_h, bool top_is_lo)
 {
 	double f = (val - lo) / (hi - lo);
 	if (!top_is_lo)
@@ -86,7 +88,7 @@ static int map_y(double val, double lo, double hi, int px_h, bool top_is_lo)
 	return (int)lround(y);
 }
 
-static int map_x(double val, double lo, double hi, int px_w)
+int tui_map_x(double val, double lo, double hi, int px_w)
 {
 	double x = (val - lo) / (hi - lo) * (px_w - 1);
 	if (!(x > -1e6))
@@ -107,7 +109,7 @@ static void y_axis(const tui_view *v, int y0, int rows, double lo, double hi, bo
 	int d = ticks_decimals(step, 4);
 	bool used[TUI_CANVAS_MAX_ROWS] = {false};
 	for (double t = ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
-		int r = map_y(t, lo, hi, 4 * rows, top_is_lo) / 4;
+		int r = tui_map_y(t, lo, hi, 4 * rows, top_is_lo) / 4;
 		if (r < 0 || r >= rows || r >= TUI_CANVAS_MAX_ROWS || used[r])
 			continue;
 		used[r] = true;
@@ -118,7 +120,7 @@ static void y_axis(const tui_view *v, int y0, int rows, double lo, double hi, bo
 }
 
 /* Tick labels along a row: lo..hi over the plot's width. */
-static void x_axis(const tui_view *v, int y, double lo, double hi, double scale, const char *unit)
+void tui_x_axis(const tui_view *v, int y, double lo, double hi, double scale, const char *unit)
 {
 	const tui_layout *l = &v->lay;
 	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
@@ -131,7 +133,7 @@ static void x_axis(const tui_view *v, int y, double lo, double hi, double scale,
 		char s[32];
 		snprintf(s, sizeof s, "%.*f", d, fabs(t) < 1e-9 * step ? 0.0 : t);
 		int n = (int)strlen(s);
-		int c = l->plot_x + map_x(t / scale, lo, hi, 2 * l->plot_w) / 2 - n / 2;
+		int c = l->plot_x + tui_map_x(t / scale, lo, hi, 2 * l->plot_w) / 2 - n / 2;
 		if (c + n > l->plot_x + l->plot_w) /* the last label: inside the plot */
 			c = l->plot_x + l->plot_w - n;
 		if (c <= end)
@@ -143,7 +145,7 @@ static void x_axis(const tui_view *v, int y, double lo, double hi, double scale,
 
 /* Text over the plot, clipped to it, starting at plot column `col` or, when
  * it would not fit, ending there. */
-static void plot_label(const tui_view *v, int y, int col, int attr, const char *text)
+void tui_plot_label(const tui_view *v, int y, int col, int attr, const char *text)
 {
 	const tui_layout *l = &v->lay;
 	int n = tui_text_width(text);
@@ -169,7 +171,7 @@ static bool plot_marker(const tui_view *v, int y, int col, int attr, const char 
 		snprintf(s, sizeof s, "%s %s", text, glyph);
 	else
 		return false;
-	plot_label(v, y, col, attr, s);
+	tui_plot_label(v, y, col, attr, s);
 	return true;
 }
 
@@ -199,8 +201,8 @@ static void draw_train(const tui_view *v, const tui_model *m, double lo, double 
 				last++;
 		if (last >= veh->wheel_count)
 			last = veh->wheel_count - 1;
-		int c0 = map_x(veh->wheels[first].offset, lo, hi, pw) / 2;
-		int c1 = map_x(veh->wheels[last].offset, lo, hi, pw) / 2;
+		int c0 = tui_map_x(veh->wheels[first].offset, lo, hi, pw) / 2;
+		int c1 = tui_map_x(veh->wheels[last].offset, lo, hi, pw) / 2;
 		for (int c = c1; c <= c0; c++)
 			if (c >= 0 && c < l->plot_w)
 				tui_put(v, l->train_y + 1, l->plot_x + c, 1, train, "%s",
@@ -210,22 +212,22 @@ static void draw_train(const tui_view *v, const tui_model *m, double lo, double 
 	for (int s0 = 0; s0 < veh->wheel_count; s0 += per_section) {
 		int s1 = s0 + per_section - 1 < veh->wheel_count ? s0 + per_section - 1
 		                                                 : veh->wheel_count - 1;
-		int c0 = map_x(veh->wheels[s0].offset + 1.5, lo, hi, pw) / 2;
-		int c1 = map_x(veh->wheels[s1].offset - 1.5, lo, hi, pw) / 2;
+		int c0 = tui_map_x(veh->wheels[s0].offset + 1.5, lo, hi, pw) / 2;
+		int c1 = tui_map_x(veh->wheels[s1].offset - 1.5, lo, hi, pw) / 2;
 		for (int c = c1; c <= c0; c++)
 			if (c >= 0 && c < l->plot_w)
 				tui_put(v, l->train_y, l->plot_x + c, 1,
 				        tui_attr(v->term, TUI_PAIR_REF), "%s", v->g.body);
 	}
 	for (int i = 0; i < veh->wheel_count; i++) {
-		int c = map_x(veh->wheels[i].offset, lo, hi, pw) / 2;
+		int c = tui_map_x(veh->wheels[i].offset, lo, hi, pw) / 2;
 		int a = i == m->wheel && v->which ? tui_attr(v->term, TUI_PAIR_MARK) : train;
 		if (c >= 0 && c < l->plot_w)
 			tui_put(v, l->train_y + 1, l->plot_x + c, 1, a, "%s", v->g.wheel);
 	}
 	char travel[32];
 	snprintf(travel, sizeof travel, "travel %s", v->g.arrow);
-	plot_label(v, l->train_y, l->plot_w - 1, label, travel);
+	tui_plot_label(v, l->train_y, l->plot_w - 1, label, travel);
 }
 
 /* Sleepers and joints scrolling past, and the modulus k(x) under them. */
@@ -242,18 +244,18 @@ static void draw_track(tui_view *v, const tui_model *m, double lo, double hi)
 	tui_canvas *c = &v->canvas;
 	tui_canvas_clear(c, l->plot_w, 1);
 	for (double x = ceil((lead + lo) / s) * s; x <= lead + hi; x += s) {
-		int px = map_x(x - lead, lo, hi, pw);
+		int px = tui_map_x(x - lead, lo, hi, pw);
 		tui_canvas_dot(c, px, 2, TUI_LAYER_MAIN);
 		tui_canvas_dot(c, px, 3, TUI_LAYER_MAIN);
 	}
-	blit(v, l->track_y, true);
+	tui_blit(v, l->track_y, true);
 	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
 	tui_put(v, l->track_y, 0, l->axis_w, label, "track");
 	const rw_joints *j = &m->track_def.joints;
 	if (j->spacing > 0.0)
 		for (double x = j->offset + ceil((lead + lo - j->offset) / j->spacing) * j->spacing;
 		     x <= lead + hi; x += j->spacing) {
-			int col = map_x(x - lead, lo, hi, pw) / 2;
+			int col = tui_map_x(x - lead, lo, hi, pw) / 2;
 			if (col >= 0 && col < l->plot_w)
 				tui_put(v, l->track_y, l->plot_x + col, 1,
 				        tui_attr(v->term, TUI_PAIR_MARK), "%s", v->g.joint);
@@ -270,12 +272,12 @@ static void draw_track(tui_view *v, const tui_model *m, double lo, double hi)
 	bool flat = kmax - kmin < 1e-3 * kmax;
 	int prev = -1;
 	for (int px = 0; px < pw; px++) {
-		int py = flat ? 2 : map_y(v->k_x[px], kmin, kmax, 4, false);
+		int py = flat ? 2 : tui_map_y(v->k_x[px], kmin, kmax, 4, false);
 		if (prev >= 0)
 			tui_canvas_line(c, px - 1, prev, px, py, TUI_LAYER_MAIN);
 		prev = py;
 	}
-	blit(v, l->k_y, true);
+	tui_blit(v, l->k_y, true);
 	tui_put(v, l->k_y, 0, l->axis_w, label, "k(x)");
 	char ks[64];
 	if (flat)
@@ -283,7 +285,7 @@ static void draw_track(tui_view *v, const tui_model *m, double lo, double hi)
 	else
 		snprintf(ks, sizeof ks, " k %.0f%s%.0f MPa ", rw_pa_to_mpa(kmin), v->g.dash,
 		         rw_pa_to_mpa(kmax));
-	plot_label(v, l->k_y, l->plot_w - 1, label, ks);
+	tui_plot_label(v, l->k_y, l->plot_w - 1, label, ks);
 }
 
 void tui_plot_field(tui_view *v, const tui_model *m, double wall)
@@ -329,10 +331,10 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 
 	tui_canvas *c = &v->canvas;
 	tui_canvas_clear(c, l->plot_w, l->chart_h);
-	tui_canvas_dotted_row(c, map_y(0.0, wlo, whi, ph, true), TUI_LAYER_GRID);
+	tui_canvas_dotted_row(c, tui_map_y(0.0, wlo, whi, ph, true), TUI_LAYER_GRID);
 	/* a sparse guide down from each wheel, so the lag behind it shows */
 	for (int j = 0; j < m->veh.wheel_count; j++) {
-		int wx = map_x(m->veh.wheels[j].offset, lo, hi, pw);
+		int wx = tui_map_x(m->veh.wheels[j].offset, lo, hi, pw);
 		for (int y = 3; y<ph; y += ph> 64 ? 8 : 4)
 			tui_canvas_dot(c, wx, y, TUI_LAYER_GRID);
 	}
@@ -340,11 +342,11 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 	for (int px = 0; px < pw; px += 2) { /* the reference: every other dot, faint */
 		if (isnan(v->ref_w[px]))
 			continue;
-		int py = map_y(v->ref_w[px], wlo, whi, ph, true);
+		int py = tui_map_y(v->ref_w[px], wlo, whi, ph, true);
 		tui_canvas_dot(c, px, py, TUI_LAYER_REF);
 	}
 	for (int px = 0; px < pw; px++) {
-		int py = map_y(v->fe_w[px], wlo, whi, ph, true);
+		int py = tui_map_y(v->fe_w[px], wlo, whi, ph, true);
 		if (prev > -1e5 && px > 0)
 			tui_canvas_line(c, px - 1, prev, px, py, TUI_LAYER_MAIN);
 		prev = py;
@@ -353,18 +355,18 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 	const rw_metrics *mt = &m->metrics;
 	int dpx = -1, upx = -1;
 	if (m->metrics_ok) {
-		dpx = map_x(mt->max_deflection_xi, lo, hi, pw);
-		int dpy = map_y(mt->max_deflection, wlo, whi, ph, true);
+		dpx = tui_map_x(mt->max_deflection_xi, lo, hi, pw);
+		int dpy = tui_map_y(mt->max_deflection, wlo, whi, ph, true);
 		for (int y = dpy + 2; y < ph - 4; y += 2)
 			tui_canvas_dot(c, dpx, y, TUI_LAYER_MARK);
 		if (mt->max_uplift > 1e-7) {
-			upx = map_x(mt->max_uplift_xi, lo, hi, pw);
-			int upy = map_y(-mt->max_uplift, wlo, whi, ph, true);
+			upx = tui_map_x(mt->max_uplift_xi, lo, hi, pw);
+			int upy = tui_map_y(-mt->max_uplift, wlo, whi, ph, true);
 			for (int y = 4; y < upy - 1; y += 2)
 				tui_canvas_dot(c, upx, y, TUI_LAYER_MARK);
 		}
 	}
-	blit(v, l->chart_y, false);
+	tui_blit(v, l->chart_y, false);
 	y_axis(v, l->chart_y, l->chart_h, v->w_scale.lo, v->w_scale.hi, true);
 
 	char s[128];
@@ -396,11 +398,11 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 	}
 	draw_train(v, m, lo, hi);
 	draw_track(v, m, lo, hi);
-	x_axis(v, l->xaxis_y, lo, hi, 1.0, "xi, m");
+	tui_x_axis(v, l->xaxis_y, lo, hi, 1.0, "xi, m");
 }
 
 /* The title row of a history chart. */
-static void chart_title(const tui_view *v, int y, const char *text)
+void tui_chart_title(const tui_view *v, int y, const char *text)
 {
 	const tui_layout *l = &v->lay;
 	tui_put(v, y, l->plot_x - l->axis_w, l->axis_w + l->plot_w + 1,
@@ -411,8 +413,8 @@ static void chart_title(const tui_view *v, int y, const char *text)
  * per set of inputs with the exact steady curve of the current one; or
  * (force) the largest contact force per speed bin of the coupled curves,
  * with the current static wheel load as the reference. */
-static void plot_speed_in(tui_view *v, const tui_model *m, double wall, int y0, int rows,
-                          bool force, tui_scale *scale, double vtop)
+void tui_plot_speed(tui_view *v, const tui_model *m, double wall, int y0, int rows, bool force,
+                    tui_scale *scale, double vtop)
 {
 	const tui_layout *l = &v->lay;
 	const int pw = 2 * l->plot_w, ph = 4 * rows;
@@ -443,12 +445,12 @@ static void plot_speed_in(tui_view *v, const tui_model *m, double wall, int y0, 
 	const double yhi = scale->hi / unit;
 	tui_canvas *c = &v->canvas;
 	tui_canvas_clear(c, l->plot_w, rows);
-	int vcr_px = map_x(tui_model_vcr(m), 0.0, vmax, pw);
+	int vcr_px = tui_map_x(tui_model_vcr(m), 0.0, vmax, pw);
 	for (int y = 0; y < ph; y += 2)
 		tui_canvas_dot(c, vcr_px, y, TUI_LAYER_GRID);
 	if (force && p0 > 0.0)
 		for (int px = 0; px < pw; px += 2)
-			tui_canvas_dot(c, px, map_y(p0, 0.0, yhi, ph, false), TUI_LAYER_REF);
+			tui_canvas_dot(c, px, tui_map_y(p0, 0.0, yhi, ph, false), TUI_LAYER_REF);
 	for (int i = 0; i < TUI_SERIES; i++) {
 		const tui_series *s = &m->series[i];
 		if (!s->used || (force && !s->config.coupled))
@@ -460,20 +462,20 @@ static void plot_speed_in(tui_view *v, const tui_model *m, double wall, int y0, 
 			double sp = (b + 0.5) / TUI_SPEED_BINS * s->vmax;
 			if (sp > vmax)
 				break;
-			int px = map_x(sp, 0.0, vmax, pw);
+			int px = tui_map_x(sp, 0.0, vmax, pw);
 			if (!force && now && !isnan(s->exact[b]) && b % 2 == 0)
 				tui_canvas_dot(c, px,
-				               map_y((double)s->exact[b], 0.0, yhi, ph, false),
+				               tui_map_y((double)s->exact[b], 0.0, yhi, ph, false),
 				               TUI_LAYER_REF);
 			if (isnan(val[b]))
 				continue;
-			int py = map_y((double)val[b], 0.0, yhi, ph, false);
+			int py = tui_map_y((double)val[b], 0.0, yhi, ph, false);
 			int layer = now ? TUI_LAYER_MAIN : TUI_LAYER_ALT;
 			if (b - prev_b <= 3)
-				tui_canvas_line(
-				    c,
-				    map_x((prev_b + 0.5) / TUI_SPEED_BINS * s->vmax, 0.0, vmax, pw),
-				    prev_y, px, py, layer);
+				tui_canvas_line(c,
+				                tui_map_x((prev_b + 0.5) / TUI_SPEED_BINS * s->vmax,
+				                          0.0, vmax, pw),
+				                prev_y, px, py, layer);
 			else
 				tui_canvas_dot(c, px, py, layer);
 			prev_b = b;
@@ -486,12 +488,12 @@ static void plot_speed_in(tui_view *v, const tui_model *m, double wall, int y0, 
 	if (!force)
 		now_val = m->metrics.max_deflection;
 	if (m->metrics_ok && (!force || m->coupled)) {
-		int px = map_x(rw_fe_speed(m->fe), 0.0, vmax, pw);
-		int py = map_y(now_val, 0.0, yhi, ph, false);
+		int px = tui_map_x(rw_fe_speed(m->fe), 0.0, vmax, pw);
+		int py = tui_map_y(now_val, 0.0, yhi, ph, false);
 		tui_canvas_line(c, px - 1, py, px + 1, py, TUI_LAYER_MARK);
 		tui_canvas_line(c, px, py - 1, px, py + 1, TUI_LAYER_MARK);
 	}
-	blit(v, y0, false);
+	tui_blit(v, y0, false);
 	y_axis(v, y0, rows, 0.0, scale->hi, false);
 	char t[200];
 	const bool wide = l->plot_w >= 120;
@@ -509,7 +511,7 @@ static void plot_speed_in(tui_view *v, const tui_model *m, double wall, int y0, 
 		         v->g.hline, v->g.dot, v->g.dot,
 		         wide ? " steady state, uniform beam, constant loads" : "", v->g.bar,
 		         rw_ms_to_kmh(tui_model_vcr(m)));
-	chart_title(v, y0 - 1, t);
+	tui_chart_title(v, y0 - 1, t);
 	int row = 0;
 	for (int i = 0; i < TUI_SERIES && row < rows; i++) {
 		const tui_series *s = &m->series[i];
@@ -518,9 +520,9 @@ static void plot_speed_in(tui_view *v, const tui_model *m, double wall, int y0, 
 		int a = tui_attr(v->term, i == m->series_now ? TUI_PAIR_FE : TUI_PAIR_ALT);
 		char lab[sizeof s->label + 10]; /* the label, " (now)" and two blanks */
 		snprintf(lab, sizeof lab, " %s%s ", s->label, i == m->series_now ? " (now)" : "");
-		plot_label(v, y0 + row++, l->plot_w - 1, a, lab);
+		tui_plot_label(v, y0 + row++, l->plot_w - 1, a, lab);
 	}
-	x_axis(v, y0 + rows, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
+	tui_x_axis(v, y0 + rows, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
 }
 
 /* The scale of the samples of the ring after t0 (user units: val x unit),
@@ -556,8 +558,8 @@ static void time_line(tui_view *v, const tui_model *m, const float *val, double 
 		int i = (m->time_head - 1 - k + TUI_TIME_SAMPLES) % TUI_TIME_SAMPLES;
 		if ((double)m->samp_t[i] < t0)
 			continue;
-		int px = map_x((double)m->samp_t[i], t0, tnow, pw);
-		int py = map_y((double)val[i] * unit, lo, hi, ph, top_is_lo);
+		int px = tui_map_x((double)m->samp_t[i], t0, tnow, pw);
+		int py = tui_map_y((double)val[i] * unit, lo, hi, ph, top_is_lo);
 		if (prev_x >= 0)
 			tui_canvas_line(c, prev_x, prev_y, px, py, layer);
 		else
@@ -588,10 +590,10 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 	tui_canvas *c = &v->canvas;
 	tui_canvas_clear(c, l->plot_w, l->h2_h);
 	if (ylo < 0.0 && yhi > 0.0)
-		tui_canvas_dotted_row(c, map_y(0.0, ylo, yhi, ph, true), TUI_LAYER_GRID);
+		tui_canvas_dotted_row(c, tui_map_y(0.0, ylo, yhi, ph, true), TUI_LAYER_GRID);
 	if (m->steady_ok)
 		for (int px = 0; px < pw; px += 2)
-			tui_canvas_dot(c, px, map_y(ref.w, ylo, yhi, ph, true), TUI_LAYER_REF);
+			tui_canvas_dot(c, px, tui_map_y(ref.w, ylo, yhi, ph, true), TUI_LAYER_REF);
 	const bool coupled = m->coupled && l->h3_h > 0;
 	if (coupled) { /* the force first, so that w stays on top */
 		double p0 = rw_n_to_kn(m->wstate[m->wheel].static_load);
@@ -600,7 +602,7 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 		          TUI_LAYER_ALT);
 	}
 	time_line(v, m, m->samp_w, t0, 1.0, ylo, yhi, true, TUI_LAYER_MAIN);
-	blit(v, l->h2_y, false);
+	tui_blit(v, l->h2_y, false);
 	y_axis(v, l->h2_y, l->h2_h, v->time_scale.lo, v->time_scale.hi, true);
 	char t[240];
 	char where[48];
@@ -613,9 +615,9 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 		const int alt = tui_attr(v->term, TUI_PAIR_ALT);
 		char f[48];
 		snprintf(f, sizeof f, " F %.1f kN ", v->force_scale.hi);
-		plot_label(v, l->h2_y, l->plot_w - 1, alt, f);
+		tui_plot_label(v, l->h2_y, l->plot_w - 1, alt, f);
 		snprintf(f, sizeof f, " F %.1f kN ", v->force_scale.lo);
-		plot_label(v, l->h2_y + l->h2_h - 1, l->plot_w - 1, alt, f);
+		tui_plot_label(v, l->h2_y + l->h2_h - 1, l->plot_w - 1, alt, f);
 		snprintf(t, sizeof t,
 		         "w, mm, under %s (w: wheel)  %s%s w  %s%s its contact force, kN (scale "
 		         "at the right, up)  %s%s exact steady",
@@ -625,8 +627,8 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 		         "w, mm, under %s, last %.0f s (w: wheel)  %s%s FE  %s%s exact steady",
 		         where, TUI_TIME_SPAN, v->g.hline, v->g.hline, v->g.dot, v->g.dot);
 	}
-	chart_title(v, l->h2_y - 1, t);
-	x_axis(v, l->h2_y + l->h2_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
+	tui_chart_title(v, l->h2_y - 1, t);
+	tui_x_axis(v, l->h2_y + l->h2_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
 	if (!coupled)
 		return;
 	/* the irregularity under the wheel: r(x) + eta(s), mm, up = pressing */
@@ -634,295 +636,23 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 	tui_canvas_clear(c, l->plot_w, l->h3_h);
 	const int ph3 = 4 * l->h3_h;
 	if (v->irr_scale.lo < 0.0 && v->irr_scale.hi > 0.0)
-		tui_canvas_dotted_row(c, map_y(0.0, v->irr_scale.lo, v->irr_scale.hi, ph3, false),
+		tui_canvas_dotted_row(c,
+		                      tui_map_y(0.0, v->irr_scale.lo, v->irr_scale.hi, ph3, false),
 		                      TUI_LAYER_GRID);
 	time_line(v, m, m->samp_r, t0, 1e3, v->irr_scale.lo, v->irr_scale.hi, false,
 	          TUI_LAYER_MAIN);
-	blit(v, l->h3_y, false);
+	tui_blit(v, l->h3_y, false);
 	y_axis(v, l->h3_y, l->h3_h, v->irr_scale.lo, v->irr_scale.hi, false);
 	snprintf(t, sizeof t,
 	         "irregularity under it, mm: rail r(x) + wheel eta(s), + presses wheel and rail "
 	         "together");
-	chart_title(v, l->h3_y - 1, t);
-	x_axis(v, l->h3_y + l->h3_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
+	tui_chart_title(v, l->h3_y - 1, t);
+	tui_x_axis(v, l->h3_y + l->h3_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
 }
 
 void tui_plot_history(tui_view *v, const tui_model *m, double wall)
 {
 	tui_put(v, 1, 0, v->lay.cols, A_NORMAL, "%s", "");
-	plot_speed_in(v, m, wall, v->lay.h1_y, v->lay.h1_h, false, &v->hist_scale, 0.0);
+	tui_plot_speed(v, m, wall, v->lay.h1_y, v->lay.h1_h, false, &v->hist_scale, 0.0);
 	plot_time(v, m, wall);
-}
-
-/* ------------------------------------------------------- resonance view */
-
-/* A log frequency axis, lo..hi Hz over rows cells: 1, 2, 5 x 10^n. */
-#define RES_F_LO 0.5
-#define RES_F_HI 500.0
-
-static int map_log(double f, int px_h)
-{
-	return map_y(log10(f), log10(RES_F_LO), log10(RES_F_HI), px_h, false);
-}
-
-static void log_axis(const tui_view *v, int y0, int rows)
-{
-	const int w = v->lay.axis_w, label = tui_attr(v->term, TUI_PAIR_LABEL);
-	const int x0 = v->lay.plot_x - w;
-	for (int r = 0; r < rows; r++)
-		tui_put(v, y0 + r, x0, w, A_NORMAL, "%s", "");
-	int last = -2;
-	for (double dec = 0.1; dec < RES_F_HI * 1.001; dec *= 10.0)
-		for (int k = 0; k < 3; k++) {
-			double f = dec * (k == 0 ? 1.0 : k == 1 ? 2.0 : 5.0);
-			if (f < RES_F_LO * 0.999 || f > RES_F_HI * 1.001)
-				continue;
-			int r = map_log(f, 4 * rows) / 4;
-			if (r < 0 || r >= rows || r == last || (k > 0 && rows < 12))
-				continue;
-			last = r;
-			tui_put(v, y0 + r, x0, w - 1, label, "%*g", w - 1, f);
-			tui_put(v, y0 + r, x0 + w - 1, 1, label, "%s", v->g.tick);
-		}
-}
-
-/* The periodic excitations of the explorer's run, as wavelengths (m):
- * the wheel harmonics k = 1..TUI_MODES_HARMONICS (2 pi R / k), joint
- * passing (when there are joints), sleeper passing. */
-typedef struct res_line {
-	double wavelength;
-	char name[16];
-	bool live; /* what this run has: the harmonic set, the joints */
-} res_line;
-
-static int res_lines(const tui_model *m, res_line *out)
-{
-	int n = 0;
-	/* the wheel's radius comes with its masses: without them, no harmonics */
-	const double turn = 2.0 * M_PI * m->modes.radius;
-	for (int k = 1; m->modes.ok && k <= TUI_MODES_HARMONICS; k++) {
-		out[n].wavelength = turn / k;
-		snprintf(out[n].name, sizeof out[n].name, "k%d", k);
-		out[n++].live = m->coupled && m->irr.harmonic && m->irr.order == k;
-	}
-	if (m->modes.ok && m->irr.harmonic && m->irr.order > TUI_MODES_HARMONICS) {
-		out[n].wavelength = turn / m->irr.order;
-		snprintf(out[n].name, sizeof out[n].name, "k%d", m->irr.order);
-		out[n++].live = m->coupled;
-	}
-	if (m->joints) {
-		out[n].wavelength = m->track_def.joints.spacing;
-		snprintf(out[n].name, sizeof out[n].name, "joints");
-		out[n++].live = true;
-	}
-	out[n].wavelength = m->track_def.sleeper_spacing;
-	snprintf(out[n].name, sizeof out[n].name, "sleepers");
-	out[n++].live = true;
-	return n;
-}
-
-/* What an excitation can meet: the body and bogie modes (the rigid
- * track's wheelset modes become P2 on the rail, as in `railwave modes`),
- * one per frequency, and P2. */
-typedef struct res_target {
-	double f, zeta; /* Hz; zeta 0: P2, no damping of its own here */
-	char name[48];
-	int count;
-} res_target;
-
-static int res_targets(const tui_model *m, res_target *out, int cap)
-{
-	int n = 0;
-	for (int i = 0; m->modes.ok && i < m->modes.count && n < cap - 1; i++) {
-		const rw_mode *md = &m->modes.mode[i];
-		if (strncmp(md->name, "wheelset", 8) == 0)
-			continue;
-		if (n > 0 && fabs(out[n - 1].f - md->frequency) <= 1e-6 * md->frequency) {
-			/* identical parts: "body 1 pitch" stands for "bodies pitch" */
-			char part[16];
-			int num, len;
-			if (out[n - 1].count++ == 1 &&
-			    sscanf(out[n - 1].name, "%15[a-z] %d %n", part, &num, &len) == 2) {
-				char motion[sizeof out[0].name];
-				snprintf(motion, sizeof motion, "%s", out[n - 1].name + len);
-				snprintf(out[n - 1].name, sizeof out[0].name, "%s %.40s",
-				         strcmp(part, "body") == 0 ? "bodies" : "bogies", motion);
-			}
-			continue;
-		}
-		out[n].f = md->frequency;
-		out[n].zeta = md->damping_ratio;
-		out[n].count = 1;
-		snprintf(out[n++].name, sizeof out[0].name, "%s", md->name);
-	}
-	if (m->modes.ok && n < cap) {
-		out[n].f = m->modes.p2;
-		out[n].zeta = 0.0;
-		out[n].count = 1;
-		snprintf(out[n++].name, sizeof out[0].name, "P2");
-	}
-	return n;
-}
-
-/* The speed range of the chart, m/s: to 160 km/h, or past the set speed
- * in steps of 50 km/h so that it does not move with every key. */
-static double res_vmax(const tui_model *m)
-{
-	/* (less a hair: 120 km/h is 33.33 m/s and back 120.0000001) */
-	double kmh = fmax(160.0, 50.0 * ceil(1.25 * rw_ms_to_kmh(m->target) / 50.0 - 1e-6));
-	return fmin(rw_kmh_to_ms(kmh), tui_model_vmax(m));
-}
-
-/* The `modes` table as a picture: excitation frequency against speed (one
- * line per excitation, f = v / wavelength), the modes as bands of their
- * half-power width f (1 -/+ zeta) and P2 as a line, the current speed as a
- * cursor, the coincidences marked and the nearest ones listed. */
-static void plot_modes(tui_view *v, const tui_model *m)
-{
-	const tui_layout *l = &v->lay;
-	const int pw = 2 * l->plot_w, ph = 4 * l->res_h;
-	const double vmax = res_vmax(m);
-	res_line lines[TUI_MODES_HARMONICS + 3];
-	const int nl = res_lines(m, lines);
-	res_target tg[RW_MAX_VEHICLE_DOFS + 1];
-	const int nt = res_targets(m, tg, RW_MAX_VEHICLE_DOFS + 1);
-	tui_canvas *c = &v->canvas;
-	tui_canvas_clear(c, l->plot_w, l->res_h);
-	for (int i = 0; i < nt; i++) {
-		int y = map_log(tg[i].f, ph);
-		if (tg[i].zeta > 0.0) {
-			int y1 = map_log(tg[i].f * (1.0 + tg[i].zeta), ph);
-			int y2 = map_log(fmax(tg[i].f * (1.0 - tg[i].zeta), RES_F_LO), ph);
-			for (int yy = y1; yy <= y2; yy += 2)
-				for (int px = yy % 4 * 2; px < pw; px += 16)
-					tui_canvas_dot(c, px, yy, TUI_LAYER_GRID);
-		}
-		tui_canvas_dotted_row(c, y, tg[i].zeta > 0.0 ? TUI_LAYER_REF : TUI_LAYER_MARK);
-	}
-	for (int e = 0; e < nl; e++) {
-		int prev = 0;
-		for (int px = 0; px < pw; px++) {
-			double sp = vmax * px / (pw - 1);
-			double f = fmax(sp / lines[e].wavelength, RES_F_LO * 0.5);
-			int py = map_log(f, ph);
-			if (px > 0)
-				tui_canvas_line(c, px - 1, prev, px, py,
-				                lines[e].live ? TUI_LAYER_MAIN : TUI_LAYER_ALT);
-			prev = py;
-		}
-	}
-	/* the coincidences: a small cross where a line meets a mode or P2 */
-	const double vnow = rw_fe_speed(m->fe);
-	int best[3] = {-1, -1, -1};
-	double best_d[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
-	for (int e = 0; e < nl; e++)
-		for (int i = 0; i < nt; i++) {
-			double sp = tg[i].f * lines[e].wavelength;
-			if (!(sp > 0.0 && sp <= vmax))
-				continue;
-			int px = map_x(sp, 0.0, vmax, pw), py = map_log(tg[i].f, ph);
-			tui_canvas_line(c, px - 1, py - 1, px + 1, py + 1, TUI_LAYER_MARK);
-			tui_canvas_line(c, px - 1, py + 1, px + 1, py - 1, TUI_LAYER_MARK);
-			double d = fabs(sp - vnow);
-			for (int b = 0; b < 3; b++)
-				if (d < best_d[b]) {
-					for (int k = 2; k > b; k--) {
-						best_d[k] = best_d[k - 1];
-						best[k] = best[k - 1];
-					}
-					best_d[b] = d;
-					best[b] = e * (RW_MAX_VEHICLE_DOFS + 1) + i;
-					break;
-				}
-		}
-	/* the cursor: the current speed */
-	const int cur = map_x(vnow, 0.0, vmax, pw);
-	for (int y = 0; y < ph; y += 2)
-		tui_canvas_dot(c, cur, y, TUI_LAYER_MARK);
-	blit(v, l->res_y, false);
-	log_axis(v, l->res_y, l->res_h);
-	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
-	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
-	/* the cursor's label above the chart, its glyph in the cursor's column */
-	tui_put(v, l->res_y - 1, l->plot_x - l->axis_w, l->axis_w + l->plot_w + 1, A_NORMAL, "%s",
-	        "");
-	char s[160];
-	snprintf(s, sizeof s, "%.0f km/h", rw_ms_to_kmh(vnow));
-	const int col = cur / 2, n = tui_text_width(s);
-	if (col >= 0 && col < l->plot_w) {
-		tui_put(v, l->res_y - 1, l->plot_x + col, 1, mark, "%s", v->g.down);
-		if (col + 2 + n <= l->plot_w)
-			tui_put(v, l->res_y - 1, l->plot_x + col + 2, n, mark, "%s", s);
-		else if (col - 1 - n >= 0)
-			tui_put(v, l->res_y - 1, l->plot_x + col - 1 - n, n, mark, "%s", s);
-	}
-	/* the modes' names at the left (one a row), the lines' at their top end */
-	int used_row = -1;
-	for (int i = nt - 1; i >= 0; i--) { /* P2 first */
-		int r = map_log(tg[i].f, ph) / 4;
-		if (r < 0 || r >= l->res_h || r == used_row)
-			continue;
-		used_row = r;
-		if (tg[i].count > 1)
-			snprintf(s, sizeof s, " %s (x%d) %.1f Hz ", tg[i].name, tg[i].count,
-			         tg[i].f);
-		else
-			snprintf(s, sizeof s, " %s %.1f Hz ", tg[i].name, tg[i].f);
-		plot_label(v, l->res_y + r, 0, tg[i].zeta > 0.0 ? label : mark, s);
-	}
-	for (int e = 0; e < nl; e++) {
-		if (e >= 3 && e < TUI_MODES_HARMONICS - 1 && !lines[e].live)
-			continue; /* k1-k3, k10 and the live ones: enough to read the fan */
-		double ftop = vmax / lines[e].wavelength; /* at the right edge */
-		int r, colx;
-		if (ftop > RES_F_HI) { /* leaves through the top */
-			r = 0;
-			colx = map_x(RES_F_HI * lines[e].wavelength, 0.0, vmax, pw) / 2;
-		} else {
-			r = map_log(ftop, ph) / 4;
-			colx = l->plot_w - 1;
-		}
-		plot_label(v, l->res_y + r, colx,
-		           tui_attr(v->term, lines[e].live ? TUI_PAIR_FE : TUI_PAIR_ALT),
-		           lines[e].name);
-	}
-	/* the nearest coincidences, in the bottom row */
-	int len = snprintf(s, sizeof s, " nearest coincidences:");
-	for (int b = 0; b < 3 && best[b] >= 0 && len > 0 && (size_t)len < sizeof s; b++) {
-		int e = best[b] / (RW_MAX_VEHICLE_DOFS + 1),
-		    i = best[b] % (RW_MAX_VEHICLE_DOFS + 1);
-		len += snprintf(s + len, sizeof s - (size_t)len, "%s %s %s %s at %.0f km/h",
-		                b ? "," : "", lines[e].name, v->g.times, tg[i].name,
-		                rw_ms_to_kmh(tg[i].f * lines[e].wavelength));
-	}
-	if (best[0] < 0)
-		snprintf(s, sizeof s, " no coincidence below %.0f km/h", rw_ms_to_kmh(vmax));
-	plot_label(v, l->res_y + l->res_h - 1, 0, mark, s);
-	if (!m->modes.ok) {
-		snprintf(s, sizeof s, " no modes: %.120s ", m->modes.why);
-		plot_label(v, l->res_y + l->res_h / 2, 0, tui_attr(v->term, TUI_PAIR_WARN), s);
-	}
-	snprintf(s, sizeof s,
-	         "Resonance: excitation frequency, Hz, vs speed  %s%s k v/2%sR, joints, sleepers  "
-	         "%s%s modes (rigid track), P2",
-	         v->g.hline, v->g.hline, v->term->utf8 ? "π" : "pi", v->g.dot, v->g.dot);
-	chart_title(v, l->res_y - 2, s);
-	x_axis(v, l->res_y + l->res_h, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
-}
-
-void tui_plot_resonance(tui_view *v, const tui_model *m, double wall)
-{
-	tui_layout *l = &v->lay;
-	const int px = l->plot_x, pw = l->plot_w;
-	l->plot_x = l->res_x;
-	l->plot_w = l->res_w;
-	plot_modes(v, m);
-	if (l->fig_w >= 20) {
-		l->plot_x = l->fig_x;
-		l->plot_w = l->fig_w;
-		plot_speed_in(v, m, wall, l->f1_y, l->f1_h, true, &v->fig_scale, res_vmax(m));
-		plot_speed_in(v, m, wall, l->f2_y, l->f2_h, false, &v->hist_scale, res_vmax(m));
-	}
-	l->plot_x = px;
-	l->plot_w = pw;
 }

@@ -4,10 +4,10 @@
  * the live solver, readings, histories), coupled.c (the coupled vehicle:
  * its switch, irregularities, support, wheel and body readings, modes),
  * ui.c (the user interface's state beside it: view, help, hints, clock),
- * keys.c (keys into model and ui), view.c and plot.c (layout, panels,
- * charts), canvas.c (braille dots), term.c (the terminal, colours,
- * signals, restoration), record.c (`r`: recording to PNG frames with the
- * renderer module).
+ * keys.c (keys into model and ui), view.c, plot.c and resonance.c
+ * (layout, panels, charts), canvas.c (braille dots), term.c (the
+ * terminal, colours, signals, restoration), record.c (`r`: recording to
+ * PNG frames with the renderer module).
  *
  * May depend on: the core's public headers, config/ and cli/ (options,
  * diagnostics, scenarios), ncursesw; the renderer only in record.c,

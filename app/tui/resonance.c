@@ -1,0 +1,283 @@
+/* railwave explorer: the resonance view, `railwave modes` as a picture.
+ * The excitation frequencies of the run against speed, the vehicle's modes
+ * on rigid track and P2 as bands, the current speed as a cursor, the
+ * coincidences marked; beside it Fig. 4 live over the same speeds. */
+#include "tui/plot.h"
+
+#include "railwave/units.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* A log frequency axis, lo..hi Hz over rows cells: 1, 2, 5 x 10^n. */
+#define RES_F_LO 0.5
+#define RES_F_HI 500.0
+
+static int map_log(double f, int px_h)
+{
+	return tui_map_y(log10(f), log10(RES_F_LO), log10(RES_F_HI), px_h, false);
+}
+
+static void log_axis(const tui_view *v, int y0, int rows)
+{
+	const int w = v->lay.axis_w, label = tui_attr(v->term, TUI_PAIR_LABEL);
+	const int x0 = v->lay.plot_x - w;
+	for (int r = 0; r < rows; r++)
+		tui_put(v, y0 + r, x0, w, A_NORMAL, "%s", "");
+	int last = -2;
+	for (double dec = 0.1; dec < RES_F_HI * 1.001; dec *= 10.0)
+		for (int k = 0; k < 3; k++) {
+			double f = dec * (k == 0 ? 1.0 : k == 1 ? 2.0 : 5.0);
+			if (f < RES_F_LO * 0.999 || f > RES_F_HI * 1.001)
+				continue;
+			int r = map_log(f, 4 * rows) / 4;
+			if (r < 0 || r >= rows || r == last || (k > 0 && rows < 12))
+				continue;
+			last = r;
+			tui_put(v, y0 + r, x0, w - 1, label, "%*g", w - 1, f);
+			tui_put(v, y0 + r, x0 + w - 1, 1, label, "%s", v->g.tick);
+		}
+}
+
+/* The periodic excitations of the explorer's run, as wavelengths (m):
+ * the wheel harmonics k = 1..TUI_MODES_HARMONICS (2 pi R / k), joint
+ * passing (when there are joints), sleeper passing. */
+typedef struct res_line {
+	double wavelength;
+	char name[16];
+	bool live; /* what this run has: the harmonic set, the joints */
+} res_line;
+
+static int res_lines(const tui_model *m, res_line *out)
+{
+	int n = 0;
+	/* the wheel's radius comes with its masses: without them, no harmonics */
+	const double turn = 2.0 * M_PI * m->modes.radius;
+	for (int k = 1; m->modes.ok && k <= TUI_MODES_HARMONICS; k++) {
+		out[n].wavelength = turn / k;
+		snprintf(out[n].name, sizeof out[n].name, "k%d", k);
+		out[n++].live = m->coupled && m->irr.harmonic && m->irr.order == k;
+	}
+	if (m->modes.ok && m->irr.harmonic && m->irr.order > TUI_MODES_HARMONICS) {
+		out[n].wavelength = turn / m->irr.order;
+		snprintf(out[n].name, sizeof out[n].name, "k%d", m->irr.order);
+		out[n++].live = m->coupled;
+	}
+	if (m->joints) {
+		out[n].wavelength = m->track_def.joints.spacing;
+		snprintf(out[n].name, sizeof out[n].name, "joints");
+		out[n++].live = true;
+	}
+	out[n].wavelength = m->track_def.sleeper_spacing;
+	snprintf(out[n].name, sizeof out[n].name, "sleepers");
+	out[n++].live = true;
+	return n;
+}
+
+/* What an excitation can meet: the body and bogie modes (the rigid
+ * track's wheelset modes become P2 on the rail, as in `railwave modes`),
+ * one per frequency, and P2. */
+typedef struct res_target {
+	double f, zeta; /* Hz; zeta 0: P2, no damping of its own here */
+	char name[48];
+	int count;
+} res_target;
+
+static int res_targets(const tui_model *m, res_target *out, int cap)
+{
+	int n = 0;
+	for (int i = 0; m->modes.ok && i < m->modes.count && n < cap - 1; i++) {
+		const rw_mode *md = &m->modes.mode[i];
+		if (strncmp(md->name, "wheelset", 8) == 0)
+			continue;
+		if (n > 0 && fabs(out[n - 1].f - md->frequency) <= 1e-6 * md->frequency) {
+			/* identical parts: "body 1 pitch" stands for "bodies pitch" */
+			char part[16];
+			int num, len;
+			if (out[n - 1].count++ == 1 &&
+			    sscanf(out[n - 1].name, "%15[a-z] %d %n", part, &num, &len) == 2) {
+				char motion[sizeof out[0].name];
+				snprintf(motion, sizeof motion, "%s", out[n - 1].name + len);
+				snprintf(out[n - 1].name, sizeof out[0].name, "%s %.40s",
+				         strcmp(part, "body") == 0 ? "bodies" : "bogies", motion);
+			}
+			continue;
+		}
+		out[n].f = md->frequency;
+		out[n].zeta = md->damping_ratio;
+		out[n].count = 1;
+		snprintf(out[n++].name, sizeof out[0].name, "%s", md->name);
+	}
+	if (m->modes.ok && n < cap) {
+		out[n].f = m->modes.p2;
+		out[n].zeta = 0.0;
+		out[n].count = 1;
+		snprintf(out[n++].name, sizeof out[0].name, "P2");
+	}
+	return n;
+}
+
+/* The speed range of the chart, m/s: to 160 km/h, or past the set speed
+ * in steps of 50 km/h so that it does not move with every key. */
+static double res_vmax(const tui_model *m)
+{
+	/* (less a hair: 120 km/h is 33.33 m/s and back 120.0000001) */
+	double kmh = fmax(160.0, 50.0 * ceil(1.25 * rw_ms_to_kmh(m->target) / 50.0 - 1e-6));
+	return fmin(rw_kmh_to_ms(kmh), tui_model_vmax(m));
+}
+
+/* The `modes` table as a picture: excitation frequency against speed (one
+ * line per excitation, f = v / wavelength), the modes as bands of their
+ * half-power width f (1 -/+ zeta) and P2 as a line, the current speed as a
+ * cursor, the coincidences marked and the nearest ones listed. */
+static void plot_modes(tui_view *v, const tui_model *m)
+{
+	const tui_layout *l = &v->lay;
+	const int pw = 2 * l->plot_w, ph = 4 * l->res_h;
+	const double vmax = res_vmax(m);
+	res_line lines[TUI_MODES_HARMONICS + 3];
+	const int nl = res_lines(m, lines);
+	res_target tg[RW_MAX_VEHICLE_DOFS + 1];
+	const int nt = res_targets(m, tg, RW_MAX_VEHICLE_DOFS + 1);
+	tui_canvas *c = &v->canvas;
+	tui_canvas_clear(c, l->plot_w, l->res_h);
+	for (int i = 0; i < nt; i++) {
+		int y = map_log(tg[i].f, ph);
+		if (tg[i].zeta > 0.0) {
+			int y1 = map_log(tg[i].f * (1.0 + tg[i].zeta), ph);
+			int y2 = map_log(fmax(tg[i].f * (1.0 - tg[i].zeta), RES_F_LO), ph);
+			for (int yy = y1; yy <= y2; yy += 2)
+				for (int px = yy % 4 * 2; px < pw; px += 16)
+					tui_canvas_dot(c, px, yy, TUI_LAYER_GRID);
+		}
+		tui_canvas_dotted_row(c, y, tg[i].zeta > 0.0 ? TUI_LAYER_REF : TUI_LAYER_MARK);
+	}
+	for (int e = 0; e < nl; e++) {
+		int prev = 0;
+		for (int px = 0; px < pw; px++) {
+			double sp = vmax * px / (pw - 1);
+			double f = fmax(sp / lines[e].wavelength, RES_F_LO * 0.5);
+			int py = map_log(f, ph);
+			if (px > 0)
+				tui_canvas_line(c, px - 1, prev, px, py,
+				                lines[e].live ? TUI_LAYER_MAIN : TUI_LAYER_ALT);
+			prev = py;
+		}
+	}
+	/* the coincidences: a small cross where a line meets a mode or P2 */
+	const double vnow = rw_fe_speed(m->fe);
+	int best[3] = {-1, -1, -1};
+	double best_d[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+	for (int e = 0; e < nl; e++)
+		for (int i = 0; i < nt; i++) {
+			double sp = tg[i].f * lines[e].wavelength;
+			if (!(sp > 0.0 && sp <= vmax))
+				continue;
+			int px = tui_map_x(sp, 0.0, vmax, pw), py = map_log(tg[i].f, ph);
+			tui_canvas_line(c, px - 1, py - 1, px + 1, py + 1, TUI_LAYER_MARK);
+			tui_canvas_line(c, px - 1, py + 1, px + 1, py - 1, TUI_LAYER_MARK);
+			double d = fabs(sp - vnow);
+			for (int b = 0; b < 3; b++)
+				if (d < best_d[b]) {
+					for (int k = 2; k > b; k--) {
+						best_d[k] = best_d[k - 1];
+						best[k] = best[k - 1];
+					}
+					best_d[b] = d;
+					best[b] = e * (RW_MAX_VEHICLE_DOFS + 1) + i;
+					break;
+				}
+		}
+	/* the cursor: the current speed */
+	const int cur = tui_map_x(vnow, 0.0, vmax, pw);
+	for (int y = 0; y < ph; y += 2)
+		tui_canvas_dot(c, cur, y, TUI_LAYER_MARK);
+	tui_blit(v, l->res_y, false);
+	log_axis(v, l->res_y, l->res_h);
+	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
+	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
+	/* the cursor's label above the chart, its glyph in the cursor's column */
+	tui_put(v, l->res_y - 1, l->plot_x - l->axis_w, l->axis_w + l->plot_w + 1, A_NORMAL, "%s",
+	        "");
+	char s[160];
+	snprintf(s, sizeof s, "%.0f km/h", rw_ms_to_kmh(vnow));
+	const int col = cur / 2, n = tui_text_width(s);
+	if (col >= 0 && col < l->plot_w) {
+		tui_put(v, l->res_y - 1, l->plot_x + col, 1, mark, "%s", v->g.down);
+		if (col + 2 + n <= l->plot_w)
+			tui_put(v, l->res_y - 1, l->plot_x + col + 2, n, mark, "%s", s);
+		else if (col - 1 - n >= 0)
+			tui_put(v, l->res_y - 1, l->plot_x + col - 1 - n, n, mark, "%s", s);
+	}
+	/* the modes' names at the left (one a row), the lines' at their top end */
+	int used_row = -1;
+	for (int i = nt - 1; i >= 0; i--) { /* P2 first */
+		int r = map_log(tg[i].f, ph) / 4;
+		if (r < 0 || r >= l->res_h || r == used_row)
+			continue;
+		used_row = r;
+		if (tg[i].count > 1)
+			snprintf(s, sizeof s, " %s (x%d) %.1f Hz ", tg[i].name, tg[i].count,
+			         tg[i].f);
+		else
+			snprintf(s, sizeof s, " %s %.1f Hz ", tg[i].name, tg[i].f);
+		tui_plot_label(v, l->res_y + r, 0, tg[i].zeta > 0.0 ? label : mark, s);
+	}
+	for (int e = 0; e < nl; e++) {
+		if (e >= 3 && e < TUI_MODES_HARMONICS - 1 && !lines[e].live)
+			continue; /* k1-k3, k10 and the live ones: enough to read the fan */
+		double ftop = vmax / lines[e].wavelength; /* at the right edge */
+		int r, colx;
+		if (ftop > RES_F_HI) { /* leaves through the top */
+			r = 0;
+			colx = tui_map_x(RES_F_HI * lines[e].wavelength, 0.0, vmax, pw) / 2;
+		} else {
+			r = map_log(ftop, ph) / 4;
+			colx = l->plot_w - 1;
+		}
+		tui_plot_label(v, l->res_y + r, colx,
+		               tui_attr(v->term, lines[e].live ? TUI_PAIR_FE : TUI_PAIR_ALT),
+		               lines[e].name);
+	}
+	/* the nearest coincidences, in the bottom row */
+	int len = snprintf(s, sizeof s, " nearest coincidences:");
+	for (int b = 0; b < 3 && best[b] >= 0 && len > 0 && (size_t)len < sizeof s; b++) {
+		int e = best[b] / (RW_MAX_VEHICLE_DOFS + 1),
+		    i = best[b] % (RW_MAX_VEHICLE_DOFS + 1);
+		len += snprintf(s + len, sizeof s - (size_t)len, "%s %s %s %s at %.0f km/h",
+		                b ? "," : "", lines[e].name, v->g.times, tg[i].name,
+		                rw_ms_to_kmh(tg[i].f * lines[e].wavelength));
+	}
+	if (best[0] < 0)
+		snprintf(s, sizeof s, " no coincidence below %.0f km/h", rw_ms_to_kmh(vmax));
+	tui_plot_label(v, l->res_y + l->res_h - 1, 0, mark, s);
+	if (!m->modes.ok) {
+		snprintf(s, sizeof s, " no modes: %.120s ", m->modes.why);
+		tui_plot_label(v, l->res_y + l->res_h / 2, 0, tui_attr(v->term, TUI_PAIR_WARN), s);
+	}
+	snprintf(s, sizeof s,
+	         "Resonance: excitation frequency, Hz, vs speed  %s%s k v/2%sR, joints, sleepers  "
+	         "%s%s modes (rigid track), P2",
+	         v->g.hline, v->g.hline, v->term->utf8 ? "π" : "pi", v->g.dot, v->g.dot);
+	tui_chart_title(v, l->res_y - 2, s);
+	tui_x_axis(v, l->res_y + l->res_h, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
+}
+
+void tui_plot_resonance(tui_view *v, const tui_model *m, double wall)
+{
+	tui_layout *l = &v->lay;
+	const int px = l->plot_x, pw = l->plot_w;
+	l->plot_x = l->res_x;
+	l->plot_w = l->res_w;
+	plot_modes(v, m);
+	if (l->fig_w >= 20) {
+		l->plot_x = l->fig_x;
+		l->plot_w = l->fig_w;
+		tui_plot_speed(v, m, wall, l->f1_y, l->f1_h, true, &v->fig_scale, res_vmax(m));
+		tui_plot_speed(v, m, wall, l->f2_y, l->f2_h, false, &v->hist_scale, res_vmax(m));
+	}
+	l->plot_x = px;
+	l->plot_w = pw;
+}
