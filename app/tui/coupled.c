@@ -119,10 +119,15 @@ static bool coupled_apply(tui_model *m, tui_note *note)
 		rw_vehicle_def vd;
 		char why[160];
 		if (!vehicle_def(m, &vd, why, sizeof why)) {
-			tui_note_set(note, true,
-			             "vehicle %s cannot be coupled: %s (b: A, C, D, quarter have "
-			             "masses)",
-			             m->vehicle_names[m->vehicle], why);
+			if (m->vehicles[m->vehicle].has_masses) /* the axle load is too light */
+				tui_note_set(note, true, "axle load refused for the coupled %s: %s",
+				             m->vehicle_names[m->vehicle], why);
+			else
+				tui_note_set(
+				    note, true,
+				    "vehicle %s cannot be coupled: %s (b: A, C, D, quarter "
+				    "have masses)",
+				    m->vehicle_names[m->vehicle], why);
 			return false;
 		}
 		rw_coupling_def c = coupling_def(m);

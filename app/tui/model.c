@@ -389,6 +389,19 @@ bool tui_model_axle_step(tui_model *m, int dir, tui_note *note)
 		             rw_n_to_kn(m->axle_load), TUI_AXLE_LOAD_MIN_KN, TUI_AXLE_LOAD_MAX_KN);
 		return false;
 	}
+	if (m->coupled && dir < 0) { /* the body's mass scales: it cannot go below none */
+		rw_vehicle_def bare = m->vehicles[m->vehicle].body_def;
+		bare.body_mass = 0.0;
+		double lo = rw_vehicle_def_axle_load(&bare);
+		if (rw_kn_to_n(kn) <= lo) {
+			tui_note_set(note, true,
+			             "axle load stops at %.0f kN: the bogies and wheelsets of %s "
+			             "alone put %.1f kN on an axle",
+			             rw_n_to_kn(m->axle_load), m->vehicle_names[m->vehicle],
+			             rw_n_to_kn(lo));
+			return false;
+		}
+	}
 	double old = m->axle_load;
 	m->axle_load = rw_kn_to_n(kn);
 	if (m->coupled) { /* the body's mass scaled to the axle load, at the commit */
