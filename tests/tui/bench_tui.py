@@ -10,12 +10,14 @@ about speed.
 """
 import os
 import re
+import secrets
 import shutil
 import subprocess
 import sys
 import time
 
-SOCKET = "railwave-bench"
+# one per run: kill-server at the end must not end another run's server
+SOCKET = f"railwave-bench-{os.getpid()}-{secrets.token_hex(4)}"
 
 
 def tmux(*args):

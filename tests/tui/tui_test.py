@@ -3,7 +3,7 @@
 
     python3 tests/tui/tui_test.py /path/to/railwave
 
-Drives the real program in tmux (a private server, `tmux -L railwave-test-PID`)
+Drives the real program in tmux (a private server, `tmux -L railwave-test-PID-RANDOM`)
 at 80x24 and 160x48: sends keys, captures the pane and checks that the
 screen changed as each key says; resizes it while it runs; sends 2,000
 random keys; quits with q and kills it with SIGTERM, checking each time
@@ -16,6 +16,7 @@ only; skips (with the reason) only when tmux is not installed.
 import os
 import random
 import re
+import secrets
 import struct
 import shlex
 import shutil
@@ -27,7 +28,9 @@ import time
 import unittest
 
 RAILWAVE = None  # set from argv in main
-SOCKET = f"railwave-test-{os.getpid()}"  # private, and one per run
+# private, and one per run: the pid alone is not enough on a machine where
+# other runs leave servers behind under names of pids since reused
+SOCKET = f"railwave-test-{os.getpid()}-{secrets.token_hex(4)}"
 TMUX = shutil.which("tmux")
 # A sanitizer build: Mesa's OSMesa keeps its framebuffers for the life of the
 # process, which LeakSanitizer would report at exit (as in render_test.py)
