@@ -95,9 +95,11 @@ if have_tui
   tui_src = files(
     'tui/main.c',
     'tui/model.c',
+    'tui/coupled.c',
     'tui/keys.c',
     'tui/view.c',
     'tui/plot.c',
+    'tui/resonance.c',
     'tui/canvas.c',
     'tui/term.c',
     'tui/record.c',

@@ -79,8 +79,12 @@ static void tui_help(FILE *f)
 	      "The terminal explorer: the rail's deflection under the moving locomotive,\n"
 	      "computed live by the finite-element solver, with the exact steady state of\n"
 	      "the local uniform beam as a faint reference. Change speed, season, axle\n"
-	      "load, vehicle, damping, joints and random stiffness while it runs; ? shows\n"
-	      "the keys. `railwave` with no subcommand opens it on a terminal.\n"
+	      "load, vehicle, damping, joints and random stiffness while it runs; m puts\n"
+	      "the vehicle's masses and springs on the rail (the coupled model) and other\n"
+	      "keys add its irregularities (a wheel harmonic, a flat, joint dips, an FRA\n"
+	      "profile) and change the support's law; v shows Fig. 4 live, w(t) under a\n"
+	      "wheel and the resonance view; ? shows the keys. `railwave` with no\n"
+	      "subcommand opens it on a terminal.\n"
 	      "On the default track the critical speed is about 2300 km/h: try --track soft\n"
 	      "(about 234 km/h) to see the lag and the wave ahead grow.\n\n"
 	      "  --scenario FILE        starting state from an INI file: a [scenario]\n"
@@ -225,7 +229,7 @@ static void tui_run(tui_app *app)
 		            rw_ms_to_kmh(tui_model_vcr(m)));
 	while (!tui_quit_signal) {
 		if (flags & TUI_RELAYOUT)
-			tui_view_layout(v, COLS, LINES, ui->view);
+			tui_view_layout(v, COLS, LINES, ui->view, m->coupled);
 		double t = now_s();
 		ui->wall = t;
 		if (tui_record_poll(ui->record, t, ui->hint[0] ? ui->hint_until : 0.0,
@@ -239,12 +243,15 @@ static void tui_run(tui_app *app)
 			ui->wall = t;
 			was_paused = ui->clock.paused;
 			note.text[0] = '\0';
+			/* the keys' requests of the coupled vehicle, in one rebuild */
+			tui_model_commit(m, &note);
 			const double dt = rw_fe_dt(m->fe);
 			const bool one = (flags & TUI_STEP) != 0;
 			long want = one ? 1 : tui_clock_owed(&ui->clock, wall_dt, dt);
 			bool capped;
-			long done = tui_model_advance(m, want, t + (one ? 1.0 : TUI_STEP_SHARE) * period,
-			                              now_s, &watch, &capped, &note);
+			long done =
+			    tui_model_advance(m, want, t + (one ? 1.0 : TUI_STEP_SHARE) * period,
+			                      now_s, &watch, &capped, &note);
 			if (done < 0)
 				ui->clock.paused = true; /* the solver stopped: 0 resets */
 			else if (!one)
