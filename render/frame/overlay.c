@@ -388,14 +388,14 @@ static void draw_colorbar(render_renderer *r, const render_snapshot *snap, rende
 		    INK_SOFT);
 }
 
-/* The inset chart of w(xi): the FE field, the exact steady state on the
- * local uniform beam, the wheels, the deepest point and the uplift. */
-static void draw_inset(render_renderer *r, const render_snapshot *snap, render_image *img,
-                       double x0, double y0, double x1, double y1)
+/* An inset's paper and frame, and its chart's style and plot area inside
+ * it (room on the left for the tick labels and the y title, below for the
+ * x ones, above for the title row). */
+static chart inset_chart(const render_renderer *r, render_image *img, double x0, double y0,
+                         double x1, double y1)
 {
 	const text_font *f = r->font;
 	double la = text_ascent(f, FONT_LABEL), ta = text_ascent(f, FONT_TICK);
-	double H = img->height;
 	cv_rect(img, x0, y0, x1, y1, PAPER);
 	cv_frame(img, x0, y0, x1, y1, 1.0, rgba_make(150, 156, 166, 255));
 	chart c;
@@ -403,7 +403,7 @@ static void draw_inset(render_renderer *r, const render_snapshot *snap, render_i
 	c.font = f;
 	c.tick_size = FONT_TICK;
 	c.label_size = FONT_SMALL;
-	c.lw = fmax(1.0, 0.0011 * H);
+	c.lw = fmax(1.0, 0.0011 * img->height);
 	c.axis = INK_SOFT;
 	c.grid = rgba_make(220, 224, 230, 255);
 	c.text = INK;
@@ -411,6 +411,18 @@ static void draw_inset(render_renderer *r, const render_snapshot *snap, render_i
 	c.x1 = x1 - 1.0 * la;
 	c.y0 = y0 + 2.4 * la;
 	c.y1 = y1 - 2.2 * ta - 2.4 * la;
+	return c;
+}
+
+/* The inset chart of w(xi): the FE field, the exact steady state on the
+ * local uniform beam, the wheels, the deepest point and the uplift. */
+static void draw_inset(render_renderer *r, const render_snapshot *snap, render_image *img,
+                       double x0, double y0, double x1, double y1)
+{
+	const text_font *f = r->font;
+	double la = text_ascent(f, FONT_LABEL);
+	double H = img->height;
+	chart c = inset_chart(r, img, x0, y0, x1, y1);
 	double step, lo, hi;
 	ticks_range(snap->from, snap->to, snap->vehicle.coupled ? 6 : 9, &lo, &hi, &step);
 	c.xmin = snap->from;
@@ -475,23 +487,9 @@ static void draw_force_inset(render_renderer *r, const render_snapshot *snap, re
 {
 	const text_font *f = r->font;
 	const render_vehicle *v = &snap->vehicle;
-	double la = text_ascent(f, FONT_LABEL), ta = text_ascent(f, FONT_TICK);
+	double la = text_ascent(f, FONT_LABEL);
 	double H = img->height;
-	cv_rect(img, x0, y0, x1, y1, PAPER);
-	cv_frame(img, x0, y0, x1, y1, 1.0, rgba_make(150, 156, 166, 255));
-	chart c;
-	memset(&c, 0, sizeof c);
-	c.font = f;
-	c.tick_size = FONT_TICK;
-	c.label_size = FONT_SMALL;
-	c.lw = fmax(1.0, 0.0011 * H);
-	c.axis = INK_SOFT;
-	c.grid = rgba_make(220, 224, 230, 255);
-	c.text = INK;
-	c.x0 = x0 + 4.2 * la + 3.0 * ta;
-	c.x1 = x1 - 1.0 * la;
-	c.y0 = y0 + 2.4 * la;
-	c.y1 = y1 - 2.2 * ta - 2.4 * la;
+	chart c = inset_chart(r, img, x0, y0, x1, y1);
 	/* the last second, or all of it while the run is younger */
 	double now = snap->time, lo, hi, step, oldest = now;
 	if (r->hist_count > 0)
