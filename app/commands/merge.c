@@ -11,6 +11,7 @@
 #include "cli/diag.h"
 #include "cli/output.h"
 #include "commands/commands.h"
+#include "commands/sweep.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -45,6 +46,8 @@ static void merge_help(FILE *f)
 	      "--png), and a shard with rows missing, extra or of another shape.\n\n"
 	      "  --out FILE             write to FILE (whole or not at all) instead of\n"
 	      "                         standard output\n"
+	      "  --stats FILE           a Monte Carlo sweep's (--realisations) statistics\n"
+	      "                         per case, as sweep --stats writes them\n"
 	      "  -h, --help             this help\n",
 	      f);
 }
@@ -191,14 +194,75 @@ static int check_set(shard_file *s, int n, shard_file **by_index, diag *d)
 	return EXIT_OK;
 }
 
+/* --stats: the merged rows of a Monte Carlo sweep, case by case: its
+ * realisations are the rows whose realisation column counts 0, 1, ... R-1. */
+static int merge_stats(const char *path, const shard_file *a, shard_file **by_index, diag *d)
+{
+	char header[8192];
+	if (a->header_len >= sizeof header)
+		return diag_usage(d, "merge --stats: the header of '%s' is too long", a->path);
+	memcpy(header, a->header, a->header_len - 1);
+	header[a->header_len - 1] = '\0';
+	const char *keys[96];
+	int n = 0;
+	for (char *p = header, *save = NULL; n < 96 && (p = strtok_r(p, ",", &save)); p = NULL)
+		keys[n++] = p;
+	if (n < 7 || strcmp(keys[4], "realisation") != 0 || strcmp(keys[5], "seed") != 0)
+		return diag_usage(d,
+		                  "merge --stats: '%s' is not a Monte Carlo sweep (no realisation "
+		                  "and seed columns: sweep --realisations N)",
+		                  a->path);
+	const long units = a->units;
+	char **rows = calloc((size_t)units + 1, sizeof *rows);
+	int rc = rows ? EXIT_OK : diag_fail(d, "merge: out of memory");
+	long R = 0;
+	for (long u = 0; !rc && u < units; u++) {
+		const char *row = by_index[u % a->count]->rows[u / a->count];
+		rows[u] = strndup(row, (size_t)(strchr(row, '\n') - row));
+		if (!rows[u]) {
+			rc = diag_fail(d, "merge: out of memory");
+			break;
+		}
+		/* the fifth field: the realisation */
+		const char *p = rows[u];
+		bool quoted = false;
+		for (int field = 0; *p && field < 4; p++) {
+			if (*p == '"')
+				quoted = !quoted;
+			else if (*p == ',' && !quoted)
+				field++;
+		}
+		long r = strtol(p, NULL, 10);
+		if (u > 0 && r == 0 && R == 0)
+			R = u;
+		if ((R > 0 && r != u % R) || (R == 0 && r != u))
+			rc = diag_usage(d,
+			                "merge --stats: row %ld of the sweep has realisation %ld, "
+			                "expected %ld",
+			                u + 1, r, R > 0 ? u % R : u);
+	}
+	if (!rc && R == 0)
+		R = units;
+	if (!rc && (R < 2 || units % R != 0))
+		rc = diag_usage(
+		    d, "merge --stats: %ld realisations a case: --stats needs 2 or more", R);
+	if (!rc)
+		rc = sweep_stats_write(path, rows, units / R, R, keys + 6, n - 6, d);
+	for (long u = 0; rows && u < units; u++)
+		free(rows[u]);
+	free(rows);
+	return rc;
+}
+
 int cmd_merge(int argc, char **argv, diag *d)
 {
 	static const struct option opts[] = {
 	    {"out", required_argument, NULL, 'o'},
+	    {"stats", required_argument, NULL, 's'},
 	    {"help", no_argument, NULL, 'h'},
 	    {NULL, 0, NULL, 0},
 	};
-	const char *out = NULL;
+	const char *out = NULL, *stats = NULL;
 	opterr = 0;
 	optind = 0;
 	int c;
@@ -207,10 +271,11 @@ int cmd_merge(int argc, char **argv, diag *d)
 			merge_help(stdout);
 			return EXIT_OK;
 		}
-		if (c == 'o') {
-			out = optarg;
-			if (!out[0])
-				return diag_usage(d, "merge: --out '': empty file name");
+		if (c == 'o' || c == 's') {
+			*(c == 'o' ? &out : &stats) = optarg;
+			if (!optarg[0])
+				return diag_usage(d, "merge: --%s '': empty file name",
+				                  c == 'o' ? "out" : "stats");
 			continue;
 		}
 		return diag_usage(d, "merge: %s option '%s' (see railwave merge --help)",
@@ -244,7 +309,10 @@ int cmd_merge(int argc, char **argv, diag *d)
 			const char *e = strchr(row, '\n');
 			textbuf_printf(&tb, "%.*s", (int)(e - row + 1), row);
 		}
-		rc = out ? output_file(&tb, out, "--out", d) : output_stdout(&tb, d);
+		if (stats)
+			rc = merge_stats(stats, &s[0], by_index, d);
+		if (!rc)
+			rc = out ? output_file(&tb, out, "--out", d) : output_stdout(&tb, d);
 		textbuf_free(&tb);
 	}
 	for (int i = 0; s && i < n; i++) {

@@ -324,7 +324,7 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 	if (o->stats && o->has_shard)
 		return diag_usage(d,
 		                  "--stats '%s' with --shard %ld/%ld: a shard holds part of each "
-		                  "case's realisations (run the statistics on the merged sweep)",
+		                  "case's realisations (railwave merge --stats FILE does them)",
 		                  o->stats, o->shard, o->shards);
 	if (o->var.random && (o->seasons || o->moduli || o->phys.season || o->phys.has_modulus))
 		return diag_usage(d,
@@ -1081,18 +1081,12 @@ static void sweep_case_from_row(const sweep_grid *g, long u)
  * (so a recomputation from the CSV gives the same): the mean, the sample
  * standard deviation, the extremes and the design value mean + 2.5 std,
  * the probable maximum of the Russian strength method. */
-static int sweep_stats(const sweep_grid *g, const char *path, diag *d)
+int sweep_stats_write(const char *path, char *const *rows, long cases, long R,
+                      const char *const *keys, int m, diag *d)
 {
-	const bool vehicle = g->base->model == MODEL_VEHICLE;
-	const char *keys[SWEEP_MAX_VALUES];
-	int m = 0;
-	for (int i = 0; i < report_metric_count(); i++)
-		keys[m++] = report_metric_key(i);
-	static const char *const extra[4] = {"max_force_kN", "min_force_kN", "dynamic_factor",
-	                                     "contact_loss_s"};
-	for (int i = 0; vehicle && i < 4; i++)
-		keys[m++] = extra[i];
 	static const char *const stat[5] = {"mean", "std", "min", "max", "design"};
+	if (m > SWEEP_MAX_VALUES)
+		return diag_usage(d, "--stats: %d values a row, more than %d", m, SWEEP_MAX_VALUES);
 	textbuf tb;
 	textbuf_init(&tb);
 	textbuf_printf(&tb, "vehicle,season,modulus_MPa,speed_kmh,realisations");
@@ -1100,14 +1094,13 @@ static int sweep_stats(const sweep_grid *g, const char *path, diag *d)
 		for (int q = 0; q < 5; q++)
 			textbuf_printf(&tb, ",%s_%s", keys[j], stat[q]);
 	textbuf_putc(&tb, '\n');
-	const long R = g->realisations;
-	for (long k = 0; k < g->case_count; k++) {
+	for (long k = 0; k < cases; k++) {
 		double sum[SWEEP_MAX_VALUES] = {0}, lo[SWEEP_MAX_VALUES], hi[SWEEP_MAX_VALUES];
 		double v[SWEEP_MAX_VALUES], all[SWEEP_MAX_VALUES];
 		size_t words = 0;
 		for (long r = 0; r < R; r++) {
 			int n =
-			    sweep_row_numbers(g->row[k * R + r], SWEEP_CASE_FIELDS + 2, v, m, NULL);
+			    sweep_row_numbers(rows[k * R + r], SWEEP_CASE_FIELDS + 2, v, m, NULL);
 			for (int j = 0; j < m; j++) {
 				double x = j < n ? v[j] : (double)NAN;
 				sum[j] += x;
@@ -1121,13 +1114,13 @@ static int sweep_stats(const sweep_grid *g, const char *path, diag *d)
 			all[j] = sum[j] / (double)R;
 		for (long r = 0; r < R; r++) {
 			int n =
-			    sweep_row_numbers(g->row[k * R + r], SWEEP_CASE_FIELDS + 2, v, m, NULL);
+			    sweep_row_numbers(rows[k * R + r], SWEEP_CASE_FIELDS + 2, v, m, NULL);
 			for (int j = 0; j < m && j < n; j++)
 				ss[j] += (v[j] - all[j]) * (v[j] - all[j]);
 		}
 		/* the case's words as its rows have them, less the trailing comma */
-		sweep_row_numbers(g->row[k * R], SWEEP_CASE_FIELDS, v, 0, &words);
-		textbuf_printf(&tb, "%.*s,%ld", (int)(words > 0 ? words - 1 : 0), g->row[k * R], R);
+		sweep_row_numbers(rows[k * R], SWEEP_CASE_FIELDS, v, 0, &words);
+		textbuf_printf(&tb, "%.*s,%ld", (int)(words > 0 ? words - 1 : 0), rows[k * R], R);
 		for (int j = 0; j < m; j++) {
 			double sd = sqrt(ss[j] / (double)(R - 1));
 			const double out[5] = {all[j], sd, lo[j], hi[j], all[j] + 2.5 * sd};
@@ -1141,6 +1134,20 @@ static int sweep_stats(const sweep_grid *g, const char *path, diag *d)
 	int rc = output_file(&tb, path, "--stats", d);
 	textbuf_free(&tb);
 	return rc;
+}
+
+/* --stats of a whole sweep: the metric keys (and the coupled vehicle's). */
+static int sweep_stats(const sweep_grid *g, const char *path, diag *d)
+{
+	const char *keys[SWEEP_MAX_VALUES];
+	int m = 0;
+	for (int i = 0; i < report_metric_count(); i++)
+		keys[m++] = report_metric_key(i);
+	static const char *const extra[4] = {"max_force_kN", "min_force_kN", "dynamic_factor",
+	                                     "contact_loss_s"};
+	for (int i = 0; g->base->model == MODEL_VEHICLE && i < 4; i++)
+		keys[m++] = extra[i];
+	return sweep_stats_write(path, g->row, g->case_count, g->realisations, keys, m, d);
 }
 
 /* The subtitle of the sweep plot: the model and what all cases share. */

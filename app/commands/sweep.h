@@ -156,6 +156,13 @@ extern const sweep_parallel *sweep_parallel_runner; /* NULL: threads only */
 /* commands/sweep_mpi.c, in a program built with -Dmpi=enabled */
 extern const sweep_parallel sweep_mpi_runner;
 
+/* --stats from the rows of a Monte Carlo sweep (no line breaks; case k's
+ * realisation r is rows[k R + r], realisation and seed after the case's
+ * four words, then the m values named by keys): per case the mean, the
+ * sample standard deviation, the extremes and mean + 2.5 std of each,
+ * written to path whole. */
+int sweep_stats_write(const char *path, char *const *rows, long cases, long R,
+                      const char *const *keys, int m, diag *d);
 /* The seed of realisation r of a Monte Carlo sweep of seed `seed`. */
 uint64_t sweep_realisation_seed(uint64_t seed, long r);
 /* The sweep's fingerprint: 16 hex digits of a hash of railwave's version

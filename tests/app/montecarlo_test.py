@@ -94,6 +94,25 @@ class MonteCarlo(unittest.TestCase):
                     f.write(out)
             rc, out, err = rw("merge", *files)
             self.assertEqual((rc, out), (0, whole), err)
+            # the statistics of the merged shards are the whole sweep's
+            mine, theirs = os.path.join(d, "m.csv"), os.path.join(d, "w.csv")
+            rc, out, err = rw("merge", *files, "--stats", mine)
+            self.assertEqual((rc, out), (0, whole), err)
+            rc, _, err = rw("sweep", *args, "--stats", theirs)
+            self.assertEqual(rc, 0, err)
+            with open(mine) as f, open(theirs) as g:
+                self.assertEqual(f.read(), g.read())
+            # shards of a sweep without realisations have none to summarise
+            plain = []
+            for i in range(2):
+                rc, out, err = rw("sweep", "--speeds", "60", "--shard", "%d/2" % i)
+                plain.append(os.path.join(d, "p%d.csv" % i))
+                with open(plain[-1], "w") as f:
+                    f.write(out)
+            rc, out, err = rw("merge", *plain, "--stats", os.path.join(d, "no.csv"))
+            self.assertEqual((rc, out), (2, ""), err)
+            self.assertIn("not a Monte Carlo sweep", err)
+            self.assertFalse(os.path.exists(os.path.join(d, "no.csv")))
 
     def test_stats_are_those_of_the_rows(self):
         with tempfile.TemporaryDirectory() as d:
