@@ -169,7 +169,7 @@ _railwave_values()
         fi
         ;;
     --record-dir) _railwave_dirs ;;
-    --apng | --png | --font | --gif | --mp4) _railwave_files ;;
+    --apng | --png | --font | --gif | --mp4 | --stats) _railwave_files ;;
     --snapshot) (($3 == 2)) && _railwave_files ;;
     esac
 }

@@ -168,6 +168,8 @@ class Completion(unittest.TestCase):
         self.assertCompletes("railwave merge ", ["run.csv", "frames"])
         self.assertCompletes("railwave merge run.csv --o", ["--out"])
         self.assertCompletes("railwave sweep --out ", everything)
+        self.assertCompletes("railwave sweep --stats ", everything)
+        self.assertCompletes("railwave merge a.csv --stats ", everything)
 
     def test_values_are_counted(self):
         # --snapshot T FILE: nothing for the time, files for the file
