@@ -1589,6 +1589,13 @@ int cmd_sweep(int argc, char **argv, diag *d)
 	if (!par || !par->begin(&rank, &ranks))
 		return sweep_main(argc, argv, 0, 1, d);
 	int rc = sweep_main(argc, argv, rank, ranks, d);
+	/* rank 0 speaks before any rank leaves: mpirun ends the job as soon as
+	 * one exits with a failure, which would cut rank 0's line off */
+	if (rank == 0) {
+		diag_print(d, stderr);
+		fflush(stderr);
+		d->msg[0] = d->note[0] = '\0';
+	}
 	par->end();
 	return rc;
 }

@@ -48,7 +48,13 @@ static bool mpi_begin(int *rank, int *size)
 	return true;
 }
 
-static void mpi_end(void) { MPI_Finalize(); }
+static void mpi_end(void)
+{
+	/* every rank is past what it had to say (see cmd_sweep) before any
+	 * leaves: mpirun ends the job at the first that exits with a failure */
+	MPI_Barrier(MPI_COMM_WORLD);
+	MPI_Finalize();
+}
 
 typedef struct agreement {
 	int32_t rc;

@@ -86,10 +86,12 @@ class Mpi(unittest.TestCase):
         self.assertEqual(p.stdout, "")
         self.assertIn("railwave: rank 2: --speeds '7x'", p.stderr)
         self.assertIn("rank 2 of 3 could not start", p.stderr)
-        # bad input on every rank: rank 0's one line, and only it
-        rc, out, err = mpirun(3, "sweep", "--speeds", "60:x")
-        self.assertEqual((rc, out), (2, b""), err)
-        self.assertEqual(err.count("railwave:"), 1, err)
+        # bad input on every rank: rank 0's one line, and only it, however
+        # fast the others leave (mpirun ends the job at the first failure)
+        for _ in range(5):
+            rc, out, err = mpirun(4, "sweep", "--speeds", "60:x")
+            self.assertEqual((rc, out), (2, b""), err)
+            self.assertEqual(err.count("railwave:"), 1, err)
 
     def test_a_worker_killed_mid_run_ends_the_job_and_the_journal_resumes(self):
         with tempfile.TemporaryDirectory() as d:
