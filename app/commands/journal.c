@@ -8,15 +8,30 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
-static double journal_now(void)
+/* Syncs the journal once a second while lines wait: a finished unit is on
+ * disk within JOURNAL_SYNC_S whenever the next one comes. */
+static void *journal_syncer(void *arg)
 {
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+	journal *j = arg;
+	pthread_mutex_lock(&j->lock);
+	while (!j->closing) {
+		struct timespec until;
+		clock_gettime(CLOCK_REALTIME, &until);
+		until.tv_sec += (time_t)JOURNAL_SYNC_S;
+		pthread_cond_timedwait(&j->wake, &j->lock, &until);
+		if (j->dirty && !j->error) {
+			j->dirty = false;
+			if (fdatasync(j->fd) != 0)
+				j->error = errno;
+		}
+	}
+	pthread_mutex_unlock(&j->lock);
+	return NULL;
 }
 
 static int write_all(int fd, const char *p, size_t n)
@@ -122,6 +137,11 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 	if (fd < 0 && errno != ENOENT)
 		return diag_fail(d, "--out '%s': cannot open its journal '%s': %s", out, j->path,
 		                 strerror(errno));
+	/* one sweep at a time: two writers would overwrite each other's lines */
+	if (fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) != 0) {
+		close(fd);
+		return diag_usage(d, "--out '%s': '%s' is in use by another sweep", out, j->path);
+	}
 	if (fd >= 0 && !resume) {
 		close(fd);
 		return diag_usage(d,
@@ -141,7 +161,21 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 			close(fd);
 			return diag_fail(d, "--resume: cannot read '%s': %s", j->path, strerror(e));
 		}
-		if (len < header_len || memcmp(buf, header, header_len) != 0) {
+		/* a header cut short (or zeros) by a crash as the journal was
+		 * made holds no unit: start it again */
+		bool torn = len < header_len &&
+		            (memcmp(buf, header, len) == 0 || memchr(buf, '\0', len) != NULL);
+		if (torn) {
+			if (ftruncate(fd, 0) != 0 || lseek(fd, 0, SEEK_SET) < 0 ||
+			    write_all(fd, header, header_len) != 0 || fsync(fd) != 0) {
+				int e2 = errno;
+				free(buf);
+				close(fd);
+				return diag_fail(d, "--resume: cannot start '%s' again: %s",
+				                 j->path, strerror(e2));
+			}
+			len = 0; /* nothing to replay */
+		} else if (len < header_len || memcmp(buf, header, header_len) != 0) {
 			char first[160];
 			const char *nl = memchr(buf, '\n', len);
 			size_t k = nl ? (size_t)(nl - buf) : len;
@@ -157,10 +191,12 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 			    "remove it",
 			    j->path, first, (int)header_len - 1, header);
 		}
-		size_t good = journal_replay(buf, len, header_len, fn, ctx, restored);
+		size_t good =
+		    torn ? header_len : journal_replay(buf, len, header_len, fn, ctx, restored);
 		free(buf);
+		j->existed = true;
 		/* what does not hold is cut off, so new lines follow a whole one */
-		if ((good < len && ftruncate(fd, (off_t)good) != 0) ||
+		if ((!torn && good < len && ftruncate(fd, (off_t)good) != 0) ||
 		    lseek(fd, (off_t)good, SEEK_SET) < 0) {
 			int e2 = errno;
 			close(fd);
@@ -169,7 +205,9 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 		}
 	} else {
 		fd = open(j->path, O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-		int e = fd < 0 ? errno : write_all(fd, header, header_len);
+		int e = fd < 0 ? errno : flock(fd, LOCK_EX | LOCK_NB) != 0 ? errno : 0;
+		if (!e)
+			e = write_all(fd, header, header_len);
 		if (!e && fsync(fd) != 0)
 			e = errno;
 		if (e) {
@@ -183,8 +221,9 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 		sync_dir(j->path);
 	}
 	j->fd = fd;
-	j->last_sync = journal_now();
 	pthread_mutex_init(&j->lock, NULL);
+	pthread_cond_init(&j->wake, NULL);
+	j->has_syncer = pthread_create(&j->syncer, NULL, journal_syncer, j) == 0;
 	return 0;
 }
 
@@ -210,13 +249,8 @@ void journal_add(journal *j, long unit, const char *row)
 				j->error = write_all(j->fd, "\n", 1);
 		}
 		j->dirty = true;
-		double now = journal_now();
-		if (!j->error && now - j->last_sync >= JOURNAL_SYNC_S) {
-			if (fdatasync(j->fd) != 0)
-				j->error = errno;
-			j->last_sync = now;
-			j->dirty = false;
-		}
+		if (!j->has_syncer && fdatasync(j->fd) != 0) /* no thread: at once */
+			j->error = errno;
 	}
 	pthread_mutex_unlock(&j->lock);
 }
@@ -225,11 +259,19 @@ int journal_close(journal *j, bool remove)
 {
 	if (j->fd < 0)
 		return j->error;
+	if (j->has_syncer) {
+		pthread_mutex_lock(&j->lock);
+		j->closing = true;
+		pthread_cond_signal(&j->wake);
+		pthread_mutex_unlock(&j->lock);
+		pthread_join(j->syncer, NULL);
+	}
 	if (!j->error && j->dirty && fdatasync(j->fd) != 0)
 		j->error = errno;
 	close(j->fd);
 	j->fd = -1;
 	pthread_mutex_destroy(&j->lock);
+	pthread_cond_destroy(&j->wake);
 	if (remove) {
 		unlink(j->path);
 		sync_dir(j->path);

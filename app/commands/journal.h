@@ -23,10 +23,14 @@
 typedef struct journal {
 	int fd;
 	char path[4200];
-	double last_sync; /* s, CLOCK_MONOTONIC */
-	bool dirty;       /* lines written since the last sync */
-	int error;        /* the first errno of a write or sync; 0: none */
+	bool existed; /* it was there before (and resumed) */
+	bool dirty;   /* lines written since the last sync */
+	bool closing;
+	int error; /* the first errno of a write or sync; 0: none */
 	pthread_mutex_t lock;
+	pthread_cond_t wake;
+	pthread_t syncer; /* syncs a dirty journal within JOURNAL_SYNC_S */
+	bool has_syncer;
 } journal;
 
 /* A restored line: unit u's row (len bytes, no line break, not
@@ -35,16 +39,18 @@ typedef struct journal {
  * journal is then read no further, as after a torn last line. */
 typedef bool (*journal_fn)(void *ctx, long unit, const char *row, size_t len);
 
-/* The journal of `out` (out + ".journal"). Without resume an existing one
- * is refused (exit 2: an interrupted sweep's, to continue with --resume or
- * remove); with resume an existing one must start with `header` (exit 2
- * naming both when it is another sweep's) and its whole lines are handed
- * to fn, the rest cut off; a missing one is started afresh. `what` names
- * the option in messages. 0, EXIT_USAGE or EXIT_RUNTIME with d filled. */
+/* The journal of `out` (out + ".journal"), locked against a second sweep
+ * writing it (exit 2 while another holds it). Without resume an existing
+ * one is refused (exit 2: an interrupted sweep's, to continue with
+ * --resume or remove); with resume an existing one must start with
+ * `header` (exit 2 naming both when it is another sweep's; one cut short
+ * in its header, by a crash as it was made, counts as empty) and its whole
+ * lines are handed to fn, the rest cut off; a missing one is started
+ * afresh. 0, EXIT_USAGE or EXIT_RUNTIME with d filled. */
 int journal_open(journal *j, const char *out, const char *header, bool resume, journal_fn fn,
                  void *ctx, long *restored, diag *d);
-/* Appends "UNIT,ROW\n" (thread-safe); syncs when the last sync is
- * JOURNAL_SYNC_S old. A failure is kept for journal_close. */
+/* Appends "UNIT,ROW\n" (thread-safe); a thread of the journal's syncs it
+ * within JOURNAL_SYNC_S. A failure is kept for journal_close. */
 void journal_add(journal *j, long unit, const char *row);
 /* Syncs and closes; with remove (the output is in place) deletes it.
  * Returns the first errno met (0: none). */

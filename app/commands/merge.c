@@ -20,7 +20,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MERGE_MAX_FILES 100000
+#define MERGE_MAX_FILES 1000000           /* sweep --shard's largest N */
+#define MERGE_MAX_UNITS 200000L           /* sweep's most units (SWEEP_MAX_CASES) */
 #define MERGE_MAX_BYTES ((size_t)4 << 30) /* a shard file, read whole */
 
 typedef struct shard_file {
@@ -122,6 +123,12 @@ static int parse_shard(shard_file *s, diag *d)
 		                  "merge: '%s' does not start with '# railwave sweep shard I/N of "
 		                  "FINGERPRINT; units U' (written by railwave sweep --shard)",
 		                  s->path);
+	/* the sweep's own limits: a file claiming more is not one of its shards */
+	if (s->units > MERGE_MAX_UNITS || s->count > MERGE_MAX_FILES)
+		return diag_usage(d,
+		                  "merge: '%s' claims %ld units in %ld shards (a sweep has at most "
+		                  "%ld units and %d shards)",
+		                  s->path, s->units, s->count, MERGE_MAX_UNITS, MERGE_MAX_FILES);
 	memcpy(s->fingerprint, fp, sizeof fp);
 	s->header = s->data + used;
 	const char *nl = strchr(s->header, '\n');
@@ -129,7 +136,11 @@ static int parse_shard(shard_file *s, diag *d)
 		return diag_usage(d, "merge: '%s' has no CSV header line", s->path);
 	s->header_len = (size_t)(nl - s->header) + 1;
 	long expected = s->index < s->units ? (s->units - 1 - s->index) / s->count + 1 : 0;
-	s->rows = malloc(sizeof *s->rows * (size_t)(expected + 1));
+	/* room for the rows the file has, not for what it claims */
+	long lines = 0;
+	for (const char *p = nl + 1; (p = memchr(p, '\n', (size_t)(s->data + s->len - p))); p++)
+		lines++;
+	s->rows = malloc(sizeof *s->rows * (size_t)((lines < expected ? lines : expected) + 1));
 	if (!s->rows)
 		return diag_fail(d, "merge: out of memory");
 	long fields = csv_fields(s->header, nl);
@@ -141,7 +152,7 @@ static int parse_shard(shard_file *s, diag *d)
 			                  "merge: '%s': its last line is cut off (a shard that did "
 			                  "not finish?)",
 			                  s->path);
-		if (s->row_count == expected)
+		if (s->row_count == expected || s->row_count == lines)
 			return diag_usage(d,
 			                  "merge: '%s' (shard %ld/%ld) has more than its %ld rows: "
 			                  "duplicated or foreign rows",

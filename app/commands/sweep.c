@@ -169,7 +169,7 @@ static void sweep_skip(sweep_opts *o, const char *arg, char **argv)
 {
 	int last = optind - 1;
 	if (o->skip_count + 2 > (int)(sizeof o->skip / sizeof o->skip[0]) || last < 1)
-		return; /* more than the table holds: given twice over, refused below */
+		return; /* an output option given dozens of times: its words then count */
 	if (arg && argv[last] == arg && last > 1)
 		o->skip[o->skip_count++] = last - 1; /* "--out FILE": two words */
 	o->skip[o->skip_count++] = last;
@@ -229,7 +229,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 	case OPT_THREADS: {
 		/* how the work is spread, not what it computes: not fingerprinted */
 		sweep_skip(o, arg, argv);
-		double n;
+		double n = 1.0;
 		int rc = opt_number("--threads", arg, &NUM_THREADS, &n, d);
 		if (!rc && n != floor(n))
 			rc = diag_usage(d, "--threads %s: expected a whole number, 1 to 256", arg);
@@ -237,7 +237,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 		return rc;
 	}
 	case OPT_REALISATIONS: {
-		double n;
+		double n = 1.0;
 		int rc = opt_number("--realisations", arg, &NUM_REALISATIONS, &n, d);
 		if (!rc && n != floor(n))
 			rc = diag_usage(
@@ -588,7 +588,7 @@ static double sweep_settle_time(const rw_fe *fe)
 
 /* Set by SIGINT, SIGTERM and SIGHUP (cmd_sweep): the workers stop within a
  * step, the unit in progress abandoned. */
-static volatile sig_atomic_t sweep_stop;
+static atomic_int sweep_stop; /* lock-free: safe in the handler and across threads */
 
 static void sweep_on_signal(int sig)
 {
@@ -783,6 +783,12 @@ void sweep_compute_unit(sweep_grid *g, long u)
 		return; /* abandoned part-way */
 	if (c->status == RW_OK && !report_metrics_finite(&c->metrics))
 		c->status = RW_ERR_NONFINITE;
+	/* a run beyond its measured profile is refused (sweep_check says so)
+	 * and so never journalled as done */
+	if (c->status == RW_OK && g->profile_hi > g->profile_lo &&
+	    (-rw_loads_length(&g->vehicles[c->vehicle].loads) < g->profile_lo ||
+	     c->x_end > g->profile_hi))
+		c->status = RW_ERR_RANGE;
 	if (c->status == RW_OK) /* a failure is reported in row order once all have run */
 		c->status = (g->row[u] = sweep_format_row(g, u)) ? RW_OK : RW_ERR_NOMEM;
 }
@@ -805,10 +811,10 @@ void *sweep_worker(void *arg)
 	long u;
 	while ((u = sweep_claim(g)) >= 0) {
 		sweep_compute_unit(g, u);
+		if (g->row[u])
+			sweep_record(g, u); /* finished, even as a signal comes: kept */
 		if (sweep_stop)
 			return NULL;
-		if (g->row[u])
-			sweep_record(g, u);
 	}
 	return NULL;
 }
@@ -852,15 +858,15 @@ static int sweep_check_cases(const sweep_grid *g, diag *d);
 static int sweep_check(const sweep_grid *g, const irregularity_opts *o, const irregularity_def *irr,
                        diag *d)
 {
-	int rc = sweep_check_cases(g, d);
+	int rc = EXIT_OK;
 	for (long k = g->shard; !rc && o->profile && k < g->unit_count; k += g->shards) {
 		const sweep_case *c = &g->cases[k];
-		if (g->restored[k] == 1)
-			continue; /* checked by the run that computed it */
+		if (g->restored[k] == 1 || (c->status != RW_OK && c->status != RW_ERR_RANGE))
+			continue; /* checked by the run that computed it, or failed otherwise */
 		double from = -rw_loads_length(&g->vehicles[c->vehicle].loads);
 		rc = irregularity_check_range(o, irr, from, c->x_end, d);
 	}
-	return rc;
+	return rc ? rc : sweep_check_cases(g, d);
 }
 
 static int sweep_check_cases(const sweep_grid *g, diag *d)
@@ -1393,6 +1399,12 @@ int sweep_prepare(const sweep_opts *o, sweep_result *res, diag *d)
 		rc = scenario_apply_model(res->base, &o->phys, &o->model, &res->irr, d);
 	if (!rc)
 		rc = sweep_build_grid(o, res->base, res->grid, d);
+	/* where a measured profile ends: every run must stay on it */
+	res->grid->profile_lo = res->grid->profile_hi = 0.0;
+	if (!rc && o->model.irr.profile && res->irr.def.profile_count >= 2) {
+		res->grid->profile_lo = res->irr.profile_x[0];
+		res->grid->profile_hi = res->irr.profile_x[res->irr.def.profile_count - 1];
+	}
 	return rc;
 }
 
@@ -1454,8 +1466,13 @@ static bool sweep_out_is_file(const char *path)
 	return stat(path, &st) != 0 ? errno == ENOENT : S_ISREG(st.st_mode);
 }
 
-static int sweep_start_journal(const sweep_opts *o, sweep_grid *g, journal *j, diag *d)
+static int sweep_start_journal(const sweep_opts *o, sweep_grid *g, journal *j, bool *created,
+                               diag *d)
 {
+	struct stat st;
+	if (o->out && stat(o->out, &st) == 0 && S_ISDIR(st.st_mode))
+		return diag_usage(d, "--out '%s': a directory (expected the name of a file)",
+		                  o->out);
 	if (!o->out || !sweep_out_is_file(o->out)) {
 		if (o->resume)
 			return diag_usage(d,
@@ -1471,6 +1488,7 @@ static int sweep_start_journal(const sweep_opts *o, sweep_grid *g, journal *j, d
 	         g->shards, g->unit_count);
 	long restored = 0;
 	int rc = journal_open(j, o->out, header, o->resume, sweep_restore, g, &restored, d);
+	*created = !rc && restored == 0 && !j->existed;
 	if (!rc)
 		g->journal = j;
 	return rc;
@@ -1489,6 +1507,13 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 		sweep_help(stdout);
 	else if (!rc && !help)
 		rc = sweep_prepare(&o, &res, d);
+	/* rank 0's own checks come before the ranks agree, so that a refusal
+	 * here (a journal to resume, no renderer) leaves no worker waiting */
+	bool journal_new = false;
+	if (!rc && !help && rank == 0 && o.png && !renderer_open("--png", d))
+		rc = EXIT_RUNTIME;
+	if (!rc && !help && rank == 0)
+		rc = sweep_start_journal(&o, res.grid, &j, &journal_new, d);
 	if (ranks > 1) {
 		/* every rank must run this very sweep (an MPMD launch, or another
 		 * railwave on some node, would mix sweeps), and none may be left
@@ -1507,6 +1532,8 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 			rc = diag_set(d, job, "%s", why);
 		if (res.grid)
 			res.grid->ranks = ranks;
+		if (rc && res.grid && res.grid->journal)
+			journal_close(res.grid->journal, journal_new); /* refused: as it was */
 	}
 	if (rc || help || rank > 0) {
 		/* a worker computes the units rank 0 hands out, and says nothing:
@@ -1516,14 +1543,6 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 		sweep_result_free(&res);
 		if (rank > 0)
 			d->msg[0] = '\0';
-		return rc;
-	}
-	if (!rc && o.png && !renderer_open("--png", d))
-		rc = EXIT_RUNTIME;
-	if (!rc)
-		rc = sweep_start_journal(&o, res.grid, &j, d);
-	if (rc) {
-		sweep_result_free(&res);
 		return rc;
 	}
 	sweep_grid *g = res.grid;
@@ -1551,18 +1570,28 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 		for (long u = g->shard; u < g->unit_count; u += g->shards)
 			kept += g->row[u] != NULL;
 		int e = g->journal ? journal_close(g->journal, false) : 0;
-		rc = g->journal && !e
-		         ? diag_fail(d,
-		                     "interrupted: %ld of %ld units are done and kept in '%s'; "
-		                     "the same command with --resume goes on from there",
-		                     kept, (g->unit_count - g->shard + g->shards - 1) / g->shards,
-		                     j.path)
-		         : diag_fail(d, "interrupted; nothing was written");
+		if (e)
+			rc = diag_fail(
+			    d,
+			    "interrupted; the journal '%s' could not be written whole (%s): "
+			    "its whole lines still count for --resume",
+			    j.path, strerror(e));
+		else
+			rc = g->journal
+			         ? diag_fail(
+			               d,
+			               "interrupted: %ld of %ld units are done and kept in '%s'; "
+			               "the same command with --resume goes on from there",
+			               kept, (g->unit_count - g->shard + g->shards - 1) / g->shards,
+			               j.path)
+			         : diag_fail(d, "interrupted; nothing was written");
 		sweep_result_free(&res);
 		return rc;
 	}
+	/* the plot from the rows, as printed: an interrupted, resumed or MPI
+	 * sweep draws the very numbers an uninterrupted one does */
 	for (long u = 0; !rc && o.png && u < g->unit_count; u++)
-		if (g->restored[u])
+		if (g->row[u])
 			sweep_case_from_row(g, u);
 	if (!rc && o.png)
 		rc = sweep_plot(o.png, g, d);

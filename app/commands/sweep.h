@@ -42,7 +42,7 @@ typedef struct sweep_opts {
 	 * options that only say where the output goes (skip[] indices) */
 	int argc;
 	char **argv;
-	int skip[16];
+	int skip[64];
 	int skip_count;
 } sweep_opts;
 
@@ -94,6 +94,7 @@ typedef struct sweep_grid {
 	struct sweep_progress *progress;
 	int ranks;   /* processes the units are spread over (MPI); 1: this one */
 	int threads; /* --threads; 0: one per core the process may use */
+	double profile_lo, profile_hi; /* m, a measured profile's extent; equal: none */
 	atomic_long next;
 } sweep_grid;
 
@@ -166,7 +167,10 @@ int sweep_stats_write(const char *path, char *const *rows, long cases, long R,
 /* The seed of realisation r of a Monte Carlo sweep of seed `seed`. */
 uint64_t sweep_realisation_seed(uint64_t seed, long r);
 /* The sweep's fingerprint: 16 hex digits of a hash of railwave's version
- * and the command line less --out, --shard, --resume, --progress, --png. */
+ * and the command line less --out, --shard, --resume, --progress, --png,
+ * --stats and --threads (where the output goes and how the work is
+ * spread). The words, not what they name: a file edited in between is
+ * not seen. */
 void sweep_fingerprint(const sweep_opts *o, char out[17]);
 /* --png: max deflection against speed (needs the renderer module). */
 int sweep_plot(const char *path, const sweep_grid *g, diag *d);

@@ -115,11 +115,11 @@ static void nap(void)
 
 static void serve(sweep_grid *g, int size)
 {
-	char *buf = malloc(RESULT_CAP);
+	static char buf[RESULT_CAP]; /* no allocation that could fail with ranks waiting */
 	pthread_t local;
 	bool threaded = pthread_create(&local, NULL, local_worker, g) == 0;
 	int active = size - 1;
-	while (buf && active > 0) {
+	while (active > 0) {
 		MPI_Request req;
 		MPI_Status st;
 		int done = 0;
@@ -152,22 +152,18 @@ static void serve(sweep_grid *g, int size)
 		sweep_worker(g); /* no thread: rank 0 computes what is left itself */
 	else
 		pthread_join(local, NULL);
-	free(buf);
 }
 
 static void work(sweep_grid *g)
 {
-	char *buf = malloc(RESULT_CAP);
+	static char buf[RESULT_CAP];
 	result_head h = {-1, RW_OK, 0, 0.0};
 	for (;;) {
-		size_t n = sizeof h;
-		if (buf) {
-			memcpy(buf, &h, sizeof h);
-			if (h.len > 0)
-				memcpy(buf + sizeof h, g->row[h.unit], (size_t)h.len);
-			n += (size_t)h.len;
-		}
-		MPI_Send(buf ? buf : (char *)&h, (int)n, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
+		memcpy(buf, &h, sizeof h);
+		if (h.len > 0)
+			memcpy(buf + sizeof h, g->row[h.unit], (size_t)h.len);
+		MPI_Send(buf, (int)(sizeof h + (size_t)h.len), MPI_BYTE, 0, TAG_RESULT,
+		         MPI_COMM_WORLD);
 		int64_t next;
 		MPI_Recv(&next, 1, MPI_INT64_T, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
 		if (next < 0 || next >= g->unit_count)
@@ -176,12 +172,11 @@ static void work(sweep_grid *g)
 		sweep_compute_unit(g, u);
 		size_t len = g->row[u] ? strlen(g->row[u]) : 0;
 		h = (result_head){next, (int32_t)g->cases[u].status,
-		                  buf && len <= RESULT_CAP - sizeof h ? (int32_t)len : 0,
+		                  len <= RESULT_CAP - sizeof h ? (int32_t)len : 0,
 		                  g->cases[u].x_end};
 		if (g->cases[u].status == RW_OK && h.len == 0)
 			h.status = RW_ERR_NOMEM;
 	}
-	free(buf);
 }
 
 static void mpi_run(sweep_grid *g, int rank, int size)

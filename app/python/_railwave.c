@@ -457,11 +457,12 @@ static PyObject *py_sweep(PyObject *self, PyObject *args)
 	int rc = sweep_parse(c.w.argc, c.w.argv, &o, &help, &c.d);
 	/* the result is the returned dict: files, journals and shards are the
 	 * command line's */
-	if (!rc && !help && (o.out || o.resume || o.has_shard || o.progress))
+	if (!rc && !help && (o.out || o.resume || o.has_shard || o.progress || o.stats))
 		rc = diag_usage(&c.d,
 		                "sweep: %s is the command line's (railwave sweep), not the "
 		                "Python module's, which returns the table",
 		                o.out         ? "out"
+		                : o.stats     ? "stats"
 		                : o.resume    ? "resume"
 		                : o.has_shard ? "shard"
 		                              : "progress");

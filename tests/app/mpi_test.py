@@ -93,6 +93,20 @@ class Mpi(unittest.TestCase):
             self.assertEqual((rc, out), (2, b""), err)
             self.assertEqual(err.count("railwave:"), 1, err)
 
+    def test_a_refusal_of_rank_0_alone_ends_the_job(self):
+        # rank 0's own checks (a journal to resume) come before the ranks
+        # agree: no worker is left waiting for units
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "j.csv")
+            with open(path + ".journal", "w") as f:
+                f.write("# an interrupted sweep\n")
+            rc, out, err = mpirun(3, "sweep", *QUICK, "--out", path, timeout=60)
+            self.assertEqual((rc, out), (2, b""), err)
+            self.assertIn("--resume", err)
+            rc, out, err = mpirun(3, "sweep", *QUICK, "--out", path, "--resume", timeout=60)
+            self.assertEqual((rc, out), (2, b""), err)
+            self.assertIn("another sweep", err)
+
     def test_a_worker_killed_mid_run_ends_the_job_and_the_journal_resumes(self):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "k.csv")

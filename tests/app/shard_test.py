@@ -13,6 +13,7 @@ or twice, another sweep's file, a cut or padded shard, another sweep's
 journal, bad --shard values) is refused with exit 2, one line, and nothing
 written. Standard library only.
 """
+import fcntl
 import os
 import signal
 import subprocess
@@ -121,6 +122,13 @@ class Shards(unittest.TestCase):
             self.assertEqual(out, b"", name)
             self.assertFalse(os.path.exists(self.path("m.csv")), name)
         self.refused(*rw("merge")[0::2])
+        # a header claiming more than a sweep can have: refused, not allocated
+        for units in ("2305843009213693952", "9223372036854775807", "1000000000"):
+            self.write("huge.csv", b"# railwave sweep shard 0/1 of 0123456789abcdef; units "
+                       + units.encode() + b"\nh\n1\n2\n")
+            rc, out, err = rw("merge", self.path("huge.csv"))
+            self.refused(rc, err)
+            self.assertIn("claims", err)
 
     def test_bad_shard_and_resume_options_are_refused_before_any_case_runs(self):
         for bad in ("3/3", "-1/3", "1/0", "1", "a/3", "1/3x", "0x1/3", "1/1000001", " 1/3"):
@@ -132,7 +140,12 @@ class Shards(unittest.TestCase):
         self.refused(rc, err)
         rc, _, err = rw("sweep", *QUICK, "--resume", "--out", "/dev/null")
         self.refused(rc, err)
-        self.assertEqual(os.listdir(self.dir), [])
+        # a directory: refused before the work, not after it
+        os.mkdir(self.path("d"))
+        rc, _, err = rw("sweep", *QUICK, "--out", self.path("d"))
+        self.refused(rc, err)
+        self.assertIn("a directory", err)
+        self.assertEqual(os.listdir(self.dir), ["d"])
 
     def start_and_kill(self, sig, out):
         """Starts the slow sweep to `out`, waits for 3 units in its journal,
@@ -170,6 +183,54 @@ class Shards(unittest.TestCase):
         self.assertFalse(os.path.exists(out + ".journal"))
         # it did only what was left: its progress counts the units left
         self.assertIn("%d/%d units" % (16 - done, 16 - done), err)
+
+    def test_a_resumed_sweep_draws_the_same_plot(self):
+        whole_png, out = self.path("whole.png"), self.path("p.csv")
+        rc, _, err = rw("sweep", *SLOW, "--png", whole_png)
+        if rc == 1 and "renderer" in err:
+            self.skipTest("built without the renderer")
+        self.assertEqual(rc, 0, err)
+        rc, err, _ = self.start_and_kill(signal.SIGKILL, out)
+        png = self.path("resumed.png")
+        rc, _, err = rw("sweep", *SLOW, "--out", out, "--resume", "--png", png)
+        self.assertEqual(rc, 0, err)
+        self.assertEqual(self.read("resumed.png"), self.read("whole.png"))
+
+    def test_a_journal_in_use_or_cut_in_its_header(self):
+        out = self.path("h.csv")
+        rc, _, err = self.start_and_kill(signal.SIGKILL, out)
+        journal = out + ".journal"
+        # another sweep holds it: refused, not written by two
+        with open(journal, "rb") as f:
+            fcntl.flock(f, fcntl.LOCK_EX)
+            rc, _, err = rw("sweep", *SLOW, "--out", out, "--resume")
+            self.refused(rc, err)
+            self.assertIn("in use", err)
+        # cut in its header (a crash as it was made): it holds no unit
+        with open(journal, "rb") as f:
+            head = f.readline()
+        with open(journal, "wb") as f:
+            f.write(head[:20])
+        rc, _, err = rw("sweep", *SLOW, "--out", out, "--resume")
+        self.assertEqual(rc, 0, err)
+        self.assertEqual(self.read("h.csv"), self.slow_whole)
+
+    def test_a_run_beyond_its_profile_is_refused_also_on_resume(self):
+        prof = self.path("prof.csv")
+        with open(prof, "w") as f:
+            f.write("x_m,z_mm\n")
+            for i in range(-30, 41):
+                f.write("%d,0\n" % i)
+        args = ["--model", "vehicle", "--vehicles", "A", "--seasons", "summer", "--speeds",
+                "20:100:80", "--distance", "20", "--irregularity", prof]
+        out = self.path("r.csv")
+        rc, _, err = rw("sweep", *args, "--out", out)
+        self.refused(rc, err)
+        self.assertIn("--irregularity", err)
+        rc, _, err = rw("sweep", *args, "--out", out, "--resume")
+        self.refused(rc, err)
+        self.assertIn("--irregularity", err)
+        self.assertFalse(os.path.exists(out))
 
     def test_sigint_stops_within_a_second_and_keeps_the_finished_units(self):
         out = self.path("i.csv")
