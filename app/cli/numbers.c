@@ -1,6 +1,7 @@
 /* railwave app: strict number parsing and the allowed ranges. */
 #include "cli/numbers.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -27,9 +28,13 @@ const num_spec NUM_FACTOR = {"a factor", 0.0, 100.0, true};
 
 num_result num_parse(const char *text, const num_spec *spec, double *out)
 {
-	/* strtod skips leading blanks and accepts "nan" and "inf": reject the
-	 * first by hand and the second with isfinite. */
-	if (text[0] == '\0' || text[0] == ' ' || text[0] == '\t')
+	/* strtod skips leading blanks, reads hexadecimal ("0x1p4") and accepts
+	 * "nan" and "inf": reject the first two by hand (a decimal number is
+	 * what every option documents) and the last with isfinite. */
+	if (text[0] == '\0' || isspace((unsigned char)text[0]))
+		return NUM_NOT_A_NUMBER;
+	const char *digits = text + (text[0] == '+' || text[0] == '-');
+	if (digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X'))
 		return NUM_NOT_A_NUMBER;
 	char *end = NULL;
 	errno = 0;
@@ -38,8 +43,8 @@ num_result num_parse(const char *text, const num_spec *spec, double *out)
 		return NUM_NOT_A_NUMBER;
 	if (!isfinite(v))
 		return NUM_NOT_FINITE;
-	if (errno == ERANGE && fabs(v) > 1.0)
-		return NUM_NOT_FINITE;
+	if (errno == ERANGE)
+		return fabs(v) > 1.0 ? NUM_NOT_FINITE : NUM_TOO_SMALL;
 	if (spec) {
 		if (v < spec->lo || v > spec->hi || (spec->lo_open && v <= spec->lo))
 			return NUM_OUT_OF_RANGE;
@@ -52,6 +57,7 @@ void num_explain(num_result r, const num_spec *spec, char *buf, size_t cap)
 {
 	const char *why = r == NUM_NOT_A_NUMBER   ? "not a number"
 	                  : r == NUM_NOT_FINITE   ? "not a finite number"
+	                  : r == NUM_TOO_SMALL    ? "too close to 0 to be represented (write 0)"
 	                  : r == NUM_OUT_OF_RANGE ? "out of range"
 	                                          : "ok";
 	if (!spec) {

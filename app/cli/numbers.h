@@ -25,7 +25,15 @@ extern const num_spec NUM_EI, NUM_RAIL_MASS, NUM_SECTION_MODULUS, NUM_ADDED_MASS
     NUM_DAMPING, NUM_SLEEPER, NUM_AXLE_LOAD, NUM_WHEEL_LOAD, NUM_OFFSET, NUM_SPEED, NUM_ELEMENT,
     NUM_DT, NUM_POSITION, NUM_JOINT_SPACING, NUM_CORR, NUM_FACTOR;
 
-typedef enum num_result { NUM_OK, NUM_NOT_A_NUMBER, NUM_NOT_FINITE, NUM_OUT_OF_RANGE } num_result;
+/* NUM_TOO_SMALL: a number so close to 0 that a double cannot hold it
+ * (1e-400), which strtod would silently make 0 or a denormal. */
+typedef enum num_result {
+	NUM_OK,
+	NUM_NOT_A_NUMBER,
+	NUM_NOT_FINITE,
+	NUM_TOO_SMALL,
+	NUM_OUT_OF_RANGE
+} num_result;
 
 /* Parses the whole of text as a finite number inside spec (no spaces
  * around it, no trailing characters). */

@@ -159,11 +159,14 @@ int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out
 	va_end(ap);
 	char *where = n >= 0 ? malloc((size_t)n + 1) : NULL;
 	if (!where)
-		return diag_usage(d, "'%s': %s", text, why);
+		return diag_usage(d, "'%.40s': %s", text, why);
 	va_start(ap, fmt);
 	vsnprintf(where, (size_t)n + 1, fmt, ap);
 	va_end(ap);
-	int rc = diag_usage(d, "%s '%s': %s", where, text, why);
+	/* a value of hundreds of digits is shown by its start: one line */
+	int shown = strlen(text) > 40 ? 40 : (int)strlen(text);
+	int rc = diag_usage(d, "%s '%.*s%s': %s", where, shown, text,
+	                    shown < (int)strlen(text) ? "..." : "", why);
 	free(where);
 	return rc;
 }
@@ -225,7 +228,8 @@ int options_parse(const char *command, int argc, char **argv, phys_opts *phys,
 		phys_opts_init(phys);
 	*help = false;
 	opterr = 0; /* errors are reported here, as one line */
-	optind = 0; /* 0, not 1: glibc then starts afresh on a new argv (the Python module parses many) */
+	optind = 0; /* 0, not 1: glibc then starts afresh on a new argv (the Python module parses
+	               many) */
 	int c, idx = 0;
 	while ((c = getopt_long(argc, argv, ":h", longopts, &idx)) != -1) {
 		int rc;

@@ -12,6 +12,7 @@
 #include "config/scenario.h"
 #include "railwave/units.h"
 
+#include <ctype.h>
 #include <dirent.h>
 #include <errno.h>
 #include <fnmatch.h>
@@ -157,8 +158,10 @@ static int render_size_option(const char *arg, render_opts *o, diag *d)
 {
 	char *end;
 	errno = 0;
-	long w = strtol(arg, &end, 10);
-	if (end == arg || (*end != 'x' && *end != 'X') || errno)
+	/* digits only: strtol would also take blanks and signs before them */
+	long w = isdigit((unsigned char)arg[0]) ? strtol(arg, &end, 10) : 0;
+	if (!isdigit((unsigned char)arg[0]) || (*end != 'x' && *end != 'X') || errno ||
+	    !isdigit((unsigned char)end[1]))
 		return diag_usage(d, "--size '%s': expected WIDTHxHEIGHT in pixels, e.g. 1280x720",
 		                  arg);
 	const char *hs = end + 1;

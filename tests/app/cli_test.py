@@ -128,6 +128,15 @@ class BadInputTest(unittest.TestCase):
         self.check_bad(["profile", "--speed", ""], "--speed", "''")
         self.check_bad(["profile", "--speed", " 5"], "' 5'")
         self.check_bad(["profile", "--axle-load", "1,5"], "'1,5'")
+        # hexadecimal, other blanks, underflow: refused, not read as 16, 5 or 0
+        self.check_bad(["profile", "--speed", "0x1p4"], "'0x1p4'", "not a number")
+        self.check_bad(["profile", "--speed", "-0X10"], "'-0X10'")
+        self.check_bad(["profile", "--speed", "\n5"], "not a number")
+        self.check_bad(["profile", "--speed", "1e-400"], "'1e-400'", "too close to 0")
+        self.check_bad(["profile", "--damping", "4e-320"], "too close to 0")
+        # a value of hundreds of digits is shown by its first 40
+        line = self.check_bad(["profile", "--speed", "1" + "0" * 300], "--speed", "...'")
+        self.assertLess(len(line), 200, line)
 
     def test_nan_and_infinity(self):
         for v in ["nan", "NaN", "inf", "-inf", "infinity", "1e999"]:

@@ -388,7 +388,9 @@ class RenderTest(unittest.TestCase):
     def test_bad_options_give_exit_2_and_one_line(self):
         out = self.path("bad")
         for args in (["--size", "0x100"], ["--size", "100"], ["--size", "99999x100"],
-                     ["--size", "320x-5"], ["--fps", "0"], ["--fps", "abc"],
+                     ["--size", "320x-5"], ["--size", " 320x180"], ["--size", "+320x180"],
+                     ["--size", "320x 180"], ["--size", "320x+180"], ["--fps", "0"],
+                     ["--fps", "abc"],
                      ["--frames", "0"], ["--frames", "2.5"], ["--frames", "1e9"],
                      ["--camera", "top"], ["--exaggeration", "-1"],
                      ["--duration", "1", "--frames", "3"]):
