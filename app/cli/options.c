@@ -145,6 +145,12 @@ int opt_number(const char *what, const char *text, const num_spec *spec, double 
 	return opt_item_number(d, text, spec, out, "%s", what);
 }
 
+int opt_file(const char *what, const char *arg, const char **out, diag *d)
+{
+	*out = arg;
+	return arg[0] ? EXIT_OK : diag_usage(d, "%s '': empty file name", what);
+}
+
 int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out, const char *fmt,
                     ...)
 {

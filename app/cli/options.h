@@ -78,6 +78,9 @@ void phys_help(FILE *f);
 /* Parses an option's number; on failure records
  * "--what 'text': REASON" and returns EXIT_USAGE. */
 int opt_number(const char *what, const char *text, const num_spec *spec, double *out, diag *d);
+/* A file name option's value: stored in *out; an empty one refused (exit
+ * 2, "WHAT '': empty file name"). */
+int opt_file(const char *what, const char *arg, const char **out, diag *d);
 /* The same for a value inside a list option, the text before the value
  * formatted from fmt: "railwave: --speeds '60:x:10': TO 'x': REASON". */
 int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out, const char *fmt,

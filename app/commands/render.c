@@ -203,14 +203,11 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 		return EXIT_OK;
 	}
 	case OPT_APNG:
-		o->apng = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--apng '': empty file name");
+		return opt_file("--apng", arg, &o->apng, d);
 	case OPT_GIF:
-		o->gif = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--gif '': empty file name");
+		return opt_file("--gif", arg, &o->gif, d);
 	case OPT_MP4:
-		o->mp4 = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--mp4 '': empty file name");
+		return opt_file("--mp4", arg, &o->mp4, d);
 	case OPT_DURATION:
 		o->has_duration = true;
 		return opt_number("--duration", arg, &NUM_RDURATION, &o->duration, d);

@@ -140,16 +140,13 @@ static int run_option(void *ctx, int c, const char *arg, int argc, char **argv, 
 	case OPT_INTERVAL:
 		return opt_number("--interval", arg, &NUM_INTERVAL, &o->interval, d);
 	case OPT_OUT:
-		o->out = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--out '': empty file name");
+		return opt_file("--out", arg, &o->out, d);
 	case OPT_SNAPSHOT:
 		return run_snapshot_option(arg, argc, argv, o, d);
 	case OPT_SUMMARY:
-		o->summary = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--summary '': empty file name");
+		return opt_file("--summary", arg, &o->summary, d);
 	case OPT_PNG:
-		o->png = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--png '': empty file name");
+		return opt_file("--png", arg, &o->png, d);
 	default:
 		return diag_usage(d, "internal error: option %d", c);
 	}

@@ -204,8 +204,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 	switch (c) {
 	case OPT_OUT:
 		sweep_skip(o, arg, argv);
-		o->out = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--out '': empty file name");
+		return opt_file("--out", arg, &o->out, d);
 	case OPT_RESUME:
 		sweep_skip(o, NULL, argv);
 		o->resume = true;
@@ -222,8 +221,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 		break;
 	case OPT_STATS:
 		sweep_skip(o, arg, argv);
-		o->stats = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--stats '': empty file name");
+		return opt_file("--stats", arg, &o->stats, d);
 	case OPT_RANDOM:
 		return variation_option(&o->var, OPT_VAR_RANDOM, arg, d);
 	case OPT_THREADS: {
@@ -258,8 +256,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 		return opt_number("--distance", arg, &NUM_SWEEP_DISTANCE, &o->distance, d);
 	}
 	if (c == OPT_PNG) {
-		o->png = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--png '': empty file name");
+		return opt_file("--png", arg, &o->png, d);
 	}
 	if (c == OPT_METHOD) {
 		o->has_method = true;

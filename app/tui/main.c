@@ -112,8 +112,7 @@ static int tui_option(void *ctx, int c, const char *arg, int argc, char **argv, 
 	tui_opts *o = ctx;
 	switch (c) {
 	case OPT_SCENARIO:
-		o->scenario = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--scenario '': empty file name");
+		return opt_file("--scenario", arg, &o->scenario, d);
 	case OPT_ACCEL:
 		return opt_number("--accel", arg, &NUM_ACCEL, &o->accel, d);
 	case OPT_RECORD_SECONDS:

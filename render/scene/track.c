@@ -24,7 +24,9 @@ static const col3 C_WIRE = {0.16, 0.17, 0.18};
 
 /* The scene and the overlay read w between the samples the same way, so a
  * marker sits on the rail as drawn. */
-double scene_w_at(const render_snapshot *snap, double xi)
+/* Samples v (the snapshot's count, from `from` to `to`) linearly at xi;
+ * 0 outside the span. */
+static double sample_at(const render_snapshot *snap, const double *v, double xi)
 {
 	double dx = (snap->to - snap->from) / (snap->count - 1);
 	double u = (xi - snap->from) / dx;
@@ -32,10 +34,12 @@ double scene_w_at(const render_snapshot *snap, double xi)
 		return 0.0;
 	int i = (int)u;
 	if (i >= snap->count - 1)
-		return snap->w[snap->count - 1];
+		return v[snap->count - 1];
 	double t = u - i;
-	return (1.0 - t) * snap->w[i] + t * snap->w[i + 1];
+	return (1.0 - t) * v[i] + t * v[i + 1];
 }
+
+double scene_w_at(const render_snapshot *snap, double xi) { return sample_at(snap, snap->w, xi); }
 
 /* Everything on the track moves with it by this much: w is positive
  * downward, the world's y upward. */
@@ -54,17 +58,7 @@ double scene_track_disp(const builder *b, double xi) { return track_disp(b->scal
 double scene_r_at(const render_snapshot *snap, double xi)
 {
 	const render_vehicle *v = &snap->vehicle;
-	if (!v->coupled || !v->has_rail_irregularity)
-		return 0.0;
-	double dx = (snap->to - snap->from) / (snap->count - 1);
-	double u = (xi - snap->from) / dx;
-	if (u < 0.0 || u > snap->count - 1)
-		return 0.0;
-	int i = (int)u;
-	if (i >= snap->count - 1)
-		return v->r[snap->count - 1];
-	double t = u - i;
-	return (1.0 - t) * v->r[i] + t * v->r[i + 1];
+	return v->coupled && v->has_rail_irregularity ? sample_at(snap, v->r, xi) : 0.0;
 }
 
 /* Where the overlay's markers meet the rail. */
