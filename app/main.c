@@ -11,6 +11,7 @@
 #include "railwave/railwave.h"
 #include "tui/tui.h"
 
+#include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
@@ -107,6 +108,14 @@ int main(int argc, char **argv)
 	diag d;
 	diag_init(&d);
 	int rc = dispatch(argc, argv, &d);
+	/* what went through stdio (help texts, the version) may still be in
+	 * its buffer: a full disk or a closed pipe shows only when flushed */
+	errno = 0;
+	if (fflush(stdout) != 0 || ferror(stdout)) {
+		int e = errno ? errno : EIO;
+		if (!rc)
+			rc = diag_fail(&d, "cannot write to standard output: %s", strerror(e));
+	}
 	diag_print(&d, stderr);
 	return rc;
 }

@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* The shared physical options; the help text below lists them in the same
  * order. */
@@ -149,6 +150,34 @@ int opt_file(const char *what, const char *arg, const char **out, diag *d)
 {
 	*out = arg;
 	return arg[0] ? EXIT_OK : diag_usage(d, "%s '': empty file name", what);
+}
+
+int opt_out_file(const char *what, const char *arg, const char **out, diag *d)
+{
+	int rc = opt_file(what, arg, out, d);
+	if (rc)
+		return rc;
+	struct stat st;
+	size_t len = strlen(arg);
+	if ((stat(arg, &st) == 0 && S_ISDIR(st.st_mode)) || arg[len - 1] == '/')
+		return diag_usage(d, "%s '%s': a directory (expected the name of a file)", what,
+		                  arg);
+	const char *slash = strrchr(arg, '/');
+	if (!slash)
+		return EXIT_OK;
+	/* "/x": the root; "a/b/x": "a/b" */
+	char dir[4096];
+	int n = slash == arg ? 1 : (int)(slash - arg);
+	if (n >= (int)sizeof dir)
+		return diag_usage(d, "%s '%.40s...': a name of more than %zu bytes", what, arg,
+		                  sizeof dir - 1);
+	memcpy(dir, arg, (size_t)n);
+	dir[n] = '\0';
+	if (stat(dir, &st) != 0)
+		return diag_usage(d, "%s '%s': its directory '%s' does not exist", what, arg, dir);
+	if (!S_ISDIR(st.st_mode))
+		return diag_usage(d, "%s '%s': '%s' is not a directory", what, arg, dir);
+	return EXIT_OK;
 }
 
 int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out, const char *fmt,

@@ -81,6 +81,11 @@ int opt_number(const char *what, const char *text, const num_spec *spec, double 
 /* A file name option's value: stored in *out; an empty one refused (exit
  * 2, "WHAT '': empty file name"). */
 int opt_file(const char *what, const char *arg, const char **out, diag *d);
+/* The same for a file the command will write: also refused, before any
+ * work, a directory and a name whose directory does not exist, which
+ * would fail only once everything is computed. Whether the file can be
+ * written is known only when it is (afile.h). */
+int opt_out_file(const char *what, const char *arg, const char **out, diag *d);
 /* The same for a value inside a list option, the text before the value
  * formatted from fmt: "railwave: --speeds '60:x:10': TO 'x': REASON". */
 int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out, const char *fmt,

@@ -3,6 +3,7 @@
 #include "cli/output.h"
 
 #include "cli/diag.h"
+#include "cli/signals.h"
 #include "afile.h"
 
 #include <errno.h>
@@ -138,13 +139,11 @@ int output_file(const textbuf *tb, const char *path, const char *what, diag *d)
 	if (tb->failed)
 		return diag_fail(d, "out of memory while building the output for %s '%s'", what,
 		                 path);
-	/* Ctrl-C or SIGTERM while the temporary file exists would leave it
+	/* A stop signal while the temporary file exists would leave it
 	 * behind: they wait until it is renamed or removed. */
 	sigset_t quit, old;
 	sigemptyset(&quit);
-	sigaddset(&quit, SIGINT);
-	sigaddset(&quit, SIGTERM);
-	sigaddset(&quit, SIGHUP);
+	stop_signals_add(&quit);
 	pthread_sigmask(SIG_BLOCK, &quit, &old);
 	int rc = output_file_blocked(tb, path, what, d);
 	pthread_sigmask(SIG_SETMASK, &old, NULL);

@@ -9,6 +9,7 @@
  * and nothing is written.
  */
 #include "cli/diag.h"
+#include "cli/options.h"
 #include "cli/output.h"
 #include "commands/commands.h"
 #include "commands/sweep.h"
@@ -284,10 +285,10 @@ int cmd_merge(int argc, char **argv, diag *d)
 			return EXIT_OK;
 		}
 		if (c == 'o' || c == 's') {
-			*(c == 'o' ? &out : &stats) = optarg;
-			if (!optarg[0])
-				return diag_usage(d, "merge: --%s '': empty file name",
-				                  c == 'o' ? "out" : "stats");
+			int rc = opt_out_file(c == 'o' ? "merge: --out" : "merge: --stats", optarg,
+			                      c == 'o' ? &out : &stats, d);
+			if (rc)
+				return rc;
 			continue;
 		}
 		return diag_usage(d, "merge: %s option '%s' (see railwave merge --help)",

@@ -178,7 +178,7 @@ static int modes_option(void *ctx, int c, const char *arg, int argc, char **argv
 			    d, "--format '%s': unknown format (expected text, csv or json)", arg);
 		return EXIT_OK;
 	case OPT_OUT:
-		return opt_file("--out", arg, &o->out, d);
+		return opt_out_file("--out", arg, &o->out, d);
 	default:
 		return diag_usage(d, "internal error: option %d", c);
 	}

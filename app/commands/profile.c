@@ -180,6 +180,23 @@ static int profile_fe(const profile_opts *o, scenario *s, const rw_track *track,
 	if (st != RW_OK)
 		return scenario_solver_error(s, beam, st, d);
 	int rc = EXIT_OK;
+	double need, steps, budget;
+	if (rw_fe_settle_need(fe, &need, &steps, &budget) != RW_OK) {
+		/* known before a step is taken: say why instead of computing
+		 * for the budget's 10 s and failing then */
+		rw_fe_view view;
+		rw_fe_view_get(fe, &view);
+		rc = diag_usage(
+		    d,
+		    "--method fe: the field settles in no less than %.3g s of travel, %.3g time "
+		    "steps of %g s%s, more than the %.3g this %d-node window may take (about 10 s "
+		    "of computing): give a larger --dt, more --damping or a lower --speed, or use "
+		    "--method exact",
+		    need, steps, rw_fe_dt(fe), s->dt > 0.0 ? "" : " (the automatic step)", budget,
+		    view.nodes);
+		rw_fe_destroy(fe);
+		return rc;
+	}
 	st = rw_fe_settle(fe);
 	if (st == RW_OK)
 		st = rw_fe_metrics(fe, &res->metrics);

@@ -6,6 +6,7 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "cli/output.h"
+#include "cli/signals.h"
 #include "cli/renderer.h"
 #include "render.h"
 #include "cli/report.h"
@@ -120,7 +121,9 @@ static void render_help(FILE *f)
 	      "  --frames N             number of frames instead of --duration\n"
 	      "  --fps FPS              frames per second of the animation; default 30 (per\n"
 	      "                         simulated second without --slow-motion)\n"
-	      "  --size WxH             frame size in pixels; default 1920x1080\n"
+	      "  --size WxH             frame size in pixels, 64 to 8192 a side; default\n"
+	      "                         1920x1080; at most 134 million pixels drawn a frame\n"
+	      "                         (W x H x supersample^2; about 2 GB of memory)\n"
 	      "  --exaggeration X       vertical scale of the deflection; default automatic\n"
 	      "                         (the first peak spans 5 % of the frame height)\n"
 	      "  --camera side|perspective|follow  side: orthographic elevation moving with\n"
@@ -195,19 +198,33 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 		return arg[0] ? EXIT_OK : diag_usage(d, "--out '': empty directory name");
 	case OPT_FONT: {
 		o->font = arg;
-		FILE *f = arg[0] ? fopen(arg, "rb") : NULL;
-		if (!f)
+		/* FreeType would say "error 2" of each of these; a FIFO would
+		 * block the open */
+		struct stat st;
+		if (!arg[0] || stat(arg, &st) != 0)
 			return diag_usage(d, "--font '%s': cannot open: %s", arg,
 			                  arg[0] ? strerror(errno) : "empty file name");
+		if (!S_ISREG(st.st_mode))
+			return diag_usage(
+			    d, "--font '%s': %s (expected a TrueType or OpenType font file)", arg,
+			    S_ISDIR(st.st_mode) ? "a directory" : "not a regular file");
+		if (st.st_size == 0)
+			return diag_usage(d,
+			                  "--font '%s': an empty file (expected a TrueType or "
+			                  "OpenType font file)",
+			                  arg);
+		FILE *f = fopen(arg, "rb");
+		if (!f)
+			return diag_usage(d, "--font '%s': cannot open: %s", arg, strerror(errno));
 		fclose(f);
 		return EXIT_OK;
 	}
 	case OPT_APNG:
-		return opt_file("--apng", arg, &o->apng, d);
+		return opt_out_file("--apng", arg, &o->apng, d);
 	case OPT_GIF:
-		return opt_file("--gif", arg, &o->gif, d);
+		return opt_out_file("--gif", arg, &o->gif, d);
 	case OPT_MP4:
-		return opt_file("--mp4", arg, &o->mp4, d);
+		return opt_out_file("--mp4", arg, &o->mp4, d);
 	case OPT_DURATION:
 		o->has_duration = true;
 		return opt_number("--duration", arg, &NUM_RDURATION, &o->duration, d);
@@ -253,6 +270,14 @@ static int render_option(void *ctx, int c, const char *arg, int argc, char **arg
 /* What the GIF and the MP4 cannot take, refused before anything is made:
  * one file named for two outputs, a GIF faster than its 0.01 s delays
  * play, an odd size in yuv420p. */
+/* Measured with /usr/bin/time -f %M at 640x360 to 3840x2160, either
+ * supersampling (within 10 %): a base, then bytes per frame pixel (the
+ * frames in flight, the encoders) and per drawn pixel (OpenGL's buffers). */
+static double render_memory_gb(int width, int height, long drawn)
+{
+	return 0.08 + (9.4 * width * height + 11.9 * (double)drawn) * 1e-9;
+}
+
 static int render_check_formats(const render_opts *o, diag *d)
 {
 	const char *names[3] = {"--apng", "--gif", "--mp4"};
@@ -264,6 +289,15 @@ static int render_check_formats(const render_opts *o, diag *d)
 				                  "%s '%s': the same file as %s; give each "
 				                  "output its own file",
 				                  names[b], files[b], names[a]);
+	const long drawn = (long)o->width * o->height * (long)(o->supersample * o->supersample);
+	if (drawn > RENDER_MAX_PIXELS)
+		return diag_usage(
+		    d,
+		    "--size %dx%d with --supersample %g: %.3g million pixels to draw a frame "
+		    "(about %.1f GB of memory); at most %.3g million (7680x4320 supersampled): "
+		    "give --supersample 1 or a smaller --size",
+		    o->width, o->height, o->supersample, (double)drawn * 1e-6,
+		    render_memory_gb(o->width, o->height, drawn), (double)RENDER_MAX_PIXELS * 1e-6);
 	if (o->gif && o->fps > RENDER_GIF_MAX_FPS)
 		return diag_usage(d,
 		                  "--gif with --fps %g: a GIF's frame delay is in hundredths of a "
@@ -279,7 +313,7 @@ static int render_check_formats(const render_opts *o, diag *d)
 	return EXIT_OK;
 }
 
-/* Ctrl-C and SIGTERM: finish the frame being written, then stop. */
+/* A stop signal (cli/signals.h): finish the frame being written, then stop. */
 static volatile sig_atomic_t render_interrupted;
 
 static void render_on_signal(int sig)
@@ -525,6 +559,7 @@ typedef struct render_job {
 	double *veh;              /* the rows' vehicle values, vehicle_values a frame */
 	int nv;                   /* vehicle_values of the first snapshot */
 	render_vehicle *vehicle0; /* the first frame's vehicle, for the sidecar */
+	bool interrupted;         /* by a stop signal, before the last frame */
 } render_job;
 
 /* The frame loop: step the solver to each frame's time, snapshot, draw
@@ -536,10 +571,11 @@ static int render_loop(render_job *j, const rw_beam *beam, progress *shown, diag
 	double dt = rw_fe_dt(j->fe);
 	long done = 0;
 	for (int i = 0; i < j->frames; i++) {
-		if (render_interrupted)
-			return diag_fail(
-			    d, "interrupted after %d frames; the frames written are whole",
-			    j->rm->encoder_done(j->enc));
+		if (render_interrupted) {
+			/* render_execute says so, once what is queued is on disk */
+			j->interrupted = true;
+			return EXIT_RUNTIME;
+		}
 		long target = lround((double)i / (j->o->fps * j->o->slow_motion) / dt);
 		if (target > done) {
 			rw_status st = scenario_fe_step(j->fe, target - done);
@@ -574,6 +610,31 @@ static int render_loop(render_job *j, const rw_beam *beam, progress *shown, diag
 	}
 	*shown = p;
 	return EXIT_OK;
+}
+
+/* After a stop signal: the frames the encoder had been given are on disk
+ * (the directory's count is taken after it finished); an animation file
+ * of fewer frames than it declares is never kept. */
+static int render_interrupted_note(const render_opts *o, int frames, int written, diag *d)
+{
+	char files[3 * 4200] = "";
+	const char *file[3] = {o->apng, o->gif, o->mp4};
+	for (int i = 0; i < 3; i++)
+		if (file[i])
+			snprintf(files + strlen(files), sizeof files - strlen(files), "%s'%s'",
+			         files[0] ? ", " : "", file[i]);
+	if (o->out && files[0])
+		return diag_fail(d,
+		                 "interrupted: %d of %d frames are in '%s', each whole (no "
+		                 "frames.json); nothing was written to %s",
+		                 written, frames, o->out, files);
+	if (o->out)
+		return diag_fail(d,
+		                 "interrupted: %d of %d frames are in '%s', each whole (no "
+		                 "frames.json)",
+		                 written, frames, o->out);
+	return diag_fail(d, "interrupted after %d of %d frames: nothing was written to %s", written,
+	                 frames, files);
 }
 
 static render_def render_make_def(const render_opts *o, const scenario *s, double duration)
@@ -650,8 +711,12 @@ static int render_execute(const render_opts *o, const scenario *s, const irregul
 	if (!rc) {
 		render_def def = render_make_def(o, s, duration);
 		rs = j.rm->renderer_create(&j.r, &def, err, sizeof err);
+		/* a font the user named that FreeType cannot read is bad input;
+		 * the default one missing is the installation's failure */
 		if (rs != RENDER_OK)
-			rc = diag_fail(d, "render: %s", err[0] ? err : j.rm->status_message(rs));
+			rc = diag_set(d,
+			              rs == RENDER_ERR_FONT && o->font ? EXIT_USAGE : EXIT_RUNTIME,
+			              "render: %s", err[0] ? err : j.rm->status_message(rs));
 	}
 	/* the directory is made (or emptied) once the run is known to be
 	 * possible and OpenGL and the font are there */
@@ -698,7 +763,9 @@ static int render_execute(const render_opts *o, const scenario *s, const irregul
 	memset(&p, 0, sizeof p);
 	rc = render_loop(&j, &beam, &p, d);
 	rs = j.rm->encoder_finish(j.enc, err, sizeof err);
-	if (!rc && rs != RENDER_OK)
+	if (j.interrupted)
+		rc = render_interrupted_note(o, frames, j.rm->encoder_done(j.enc), d);
+	else if (!rc && rs != RENDER_OK)
 		rc = diag_fail(d, "render: %s", err);
 	if (!rc)
 		progress_show(&p, frames);
@@ -782,12 +849,7 @@ int cmd_render(int argc, char **argv, diag *d)
 		rc = scenario_apply_model(s, &o.phys, &o.model, &irr, d);
 	if (!rc) {
 		/* SIGXFSZ is ignored in main: a file-size limit fails the write */
-		struct sigaction sa;
-		memset(&sa, 0, sizeof sa);
-		sa.sa_handler = render_on_signal;
-		sigemptyset(&sa.sa_mask);
-		sigaction(SIGINT, &sa, NULL);
-		sigaction(SIGTERM, &sa, NULL);
+		stop_signals_catch(render_on_signal, NULL);
 		rc = render_execute(&o, s, &irr, frames, duration, d);
 	}
 	irregularity_def_free(&irr);

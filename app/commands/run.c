@@ -102,7 +102,9 @@ int run_set_snapshot(run_opts *o, const char *time, const char *file, diag *d)
 	int rc = opt_number("--snapshot", time, &NUM_SNAP_TIME, &o->snapshot_t, d);
 	if (rc)
 		return rc;
-	o->snapshot_file = file;
+	rc = opt_out_file("--snapshot", file, &o->snapshot_file, d);
+	if (rc)
+		return rc;
 	o->has_snapshot = true;
 	return EXIT_OK;
 }
@@ -140,13 +142,13 @@ static int run_option(void *ctx, int c, const char *arg, int argc, char **argv, 
 	case OPT_INTERVAL:
 		return opt_number("--interval", arg, &NUM_INTERVAL, &o->interval, d);
 	case OPT_OUT:
-		return opt_file("--out", arg, &o->out, d);
+		return opt_out_file("--out", arg, &o->out, d);
 	case OPT_SNAPSHOT:
 		return run_snapshot_option(arg, argc, argv, o, d);
 	case OPT_SUMMARY:
-		return opt_file("--summary", arg, &o->summary, d);
+		return opt_out_file("--summary", arg, &o->summary, d);
 	case OPT_PNG:
-		return opt_file("--png", arg, &o->png, d);
+		return opt_out_file("--png", arg, &o->png, d);
 	default:
 		return diag_usage(d, "internal error: option %d", c);
 	}

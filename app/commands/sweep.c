@@ -6,6 +6,7 @@
 #include "commands/sweep.h"
 #include "cli/options.h"
 #include "cli/output.h"
+#include "cli/signals.h"
 #include "cli/report.h"
 #include "config/scenario.h"
 #include "railwave/units.h"
@@ -204,7 +205,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 	switch (c) {
 	case OPT_OUT:
 		sweep_skip(o, arg, argv);
-		return opt_file("--out", arg, &o->out, d);
+		return opt_out_file("--out", arg, &o->out, d);
 	case OPT_RESUME:
 		sweep_skip(o, NULL, argv);
 		o->resume = true;
@@ -221,7 +222,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 		break;
 	case OPT_STATS:
 		sweep_skip(o, arg, argv);
-		return opt_file("--stats", arg, &o->stats, d);
+		return opt_out_file("--stats", arg, &o->stats, d);
 	case OPT_RANDOM:
 		return variation_option(&o->var, OPT_VAR_RANDOM, arg, d);
 	case OPT_THREADS: {
@@ -256,7 +257,7 @@ static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv
 		return opt_number("--distance", arg, &NUM_SWEEP_DISTANCE, &o->distance, d);
 	}
 	if (c == OPT_PNG) {
-		return opt_file("--png", arg, &o->png, d);
+		return opt_out_file("--png", arg, &o->png, d);
 	}
 	if (c == OPT_METHOD) {
 		o->has_method = true;
@@ -583,7 +584,7 @@ static double sweep_settle_time(const rw_fe *fe)
 	return fmin(fmax(t, SWEEP_SETTLE_MIN_S), SWEEP_SETTLE_MAX_S);
 }
 
-/* Set by SIGINT, SIGTERM and SIGHUP (cmd_sweep): the workers stop within a
+/* Set by a stop signal (cli/signals.h, cmd_sweep): the workers stop within a
  * step, the unit in progress abandoned. */
 static atomic_int sweep_stop; /* lock-free: safe in the handler and across threads */
 
@@ -1550,18 +1551,12 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 	/* a sweep of a few seconds says nothing, unless asked */
 	if (o.progress || (prog.tty && prog.total > 1))
 		g->progress = &prog;
-	struct sigaction sa, old[3];
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = sweep_on_signal;
-	sigemptyset(&sa.sa_mask);
-	const int sigs[3] = {SIGINT, SIGTERM, SIGHUP};
-	for (int i = 0; i < 3; i++)
-		sigaction(sigs[i], &sa, &old[i]);
+	stop_signals saved;
+	stop_signals_catch(sweep_on_signal, &saved);
 	rc = sweep_solve(&res, d);
 	if (g->progress && prog.done > 0)
 		sweep_progress_show(&prog, true);
-	for (int i = 0; i < 3; i++)
-		sigaction(sigs[i], &old[i], NULL);
+	stop_signals_restore(&saved);
 	if (sweep_stop) {
 		long kept = 0;
 		for (long u = g->shard; u < g->unit_count; u += g->shards)

@@ -1,6 +1,8 @@
 /* railwave explorer: the terminal, its colours and its restoration. */
 #include "tui/term.h"
 
+#include "cli/signals.h"
+
 #include <curses.h>
 #include <langinfo.h>
 #include <stdlib.h>
@@ -42,10 +44,8 @@ void tui_term_prepare(void)
 	struct sigaction sa;
 	memset(&sa, 0, sizeof sa);
 	sigemptyset(&sa.sa_mask);
-	sa.sa_handler = on_quit_signal; /* no SA_RESTART: poll returns EINTR */
-	sigaction(SIGINT, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	sigaction(SIGHUP, &sa, NULL);
+	/* no SA_RESTART: poll returns EINTR */
+	stop_signals_catch(on_quit_signal, NULL);
 	sa.sa_handler = on_crash_signal;
 	sa.sa_flags = (int)SA_RESETHAND;
 	sigaction(SIGSEGV, &sa, NULL);

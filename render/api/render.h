@@ -73,6 +73,11 @@ const char *render_status_message(render_status status);
 
 #define RENDER_MAX_SIZE  8192 /* px, width or height */
 #define RENDER_MIN_SIZE  64   /* px */
+/* Pixels drawn a frame, width x height x supersample^2: 8K UHD supersampled
+ * (7680 x 4320 x 4) fits. Memory grows about 12 bytes a drawn pixel
+ * (OpenGL's colour and depth, the filtered frames in flight), so this
+ * bounds a render near 2 GB. */
+#define RENDER_MAX_PIXELS (1L << 27)
 #define RENDER_ERROR_CAP 512  /* bytes of an error text */
 
 /* ----------------------------------------------------------------- image */

@@ -42,6 +42,11 @@ render_status render_renderer_create(render_renderer **out, const render_def *de
 		         RENDER_MIN_SIZE, RENDER_MAX_SIZE);
 		return RENDER_ERR_RANGE;
 	}
+	if ((long)def->width * def->height * ss * ss > RENDER_MAX_PIXELS) {
+		snprintf(err, cap, "frame size %d x %d x supersample %d above %ld px", def->width,
+		         def->height, ss, RENDER_MAX_PIXELS);
+		return RENDER_ERR_RANGE;
+	}
 	render_renderer *r = calloc(1, sizeof *r);
 	if (!r)
 		return RENDER_ERR_NOMEM;

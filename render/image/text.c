@@ -149,7 +149,14 @@ render_status text_font_create(text_font **out, const char *path, const int *siz
 	if (fe) {
 		FT_Done_FreeType(lib);
 		free(f);
-		snprintf(err, cap, "cannot load the font '%s' (FreeType error %d%s)", path, (int)fe,
+		/* Debian's FreeType is built without FT_Error_String's texts */
+		const char *why = fe == FT_Err_Unknown_File_Format
+		                      ? "not a font file FreeType knows"
+		                  : fe == FT_Err_Cannot_Open_Resource ? "cannot be opened"
+		                  : fe == FT_Err_Invalid_File_Format  ? "a damaged font file"
+		                                                      : "FreeType cannot read it";
+		snprintf(err, cap, "cannot load the font '%s': %s (FreeType error %d)%s", path, why,
+		         (int)fe,
 		         strcmp(path, RENDER_DEFAULT_FONT) == 0 ? "; install fonts-dejavu-core"
 		                                                : "");
 		return RENDER_ERR_FONT;

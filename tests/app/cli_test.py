@@ -263,6 +263,41 @@ class BadInputTest(unittest.TestCase):
         big = self.s.file("big.ini", "[track]\nmodulus_MPa = 30\n" + ";\n" * (600 * 1024))
         self.check_bad(["profile", "--track", big], big, "1 MiB")
 
+    def test_output_files_that_cannot_be_written_are_refused_before_the_work(self):
+        """Each file a command writes: a directory, a name ending in '/', a
+        missing or non-directory parent: exit 2 at once, nothing made."""
+        here = self.s.path
+        plain = self.s.file("plain.txt", "x\n")
+        cases = [(["run", "--distance", "5", "--out"], "--out"),
+                 (["run", "--distance", "5", "--summary"], "--summary"),
+                 (["run", "--distance", "5", "--png"], "--png"),
+                 (["run", "--distance", "5", "--snapshot", "0.1"], "--snapshot"),
+                 (["sweep", "--speeds", "60", "--out"], "--out"),
+                 (["sweep", "--speeds", "60", "--stats"], "--stats"),
+                 (["sweep", "--speeds", "60", "--png"], "--png"),
+                 (["modes", "--out"], "--out"),
+                 (["render", "--frames", "2", "--apng"], "--apng"),
+                 (["merge", "x.csv", "--out"], "merge: --out")]
+        for args, name in cases:
+            self.check_bad(args + [here], name, "a directory (expected the name of a file)")
+            self.check_bad(args + [here + "/new/"], name, "a directory")
+            missing = os.path.join(here, "missing", "f")
+            self.check_bad(args + [missing], name,
+                           "its directory '%s' does not exist" % os.path.dirname(missing))
+            self.check_bad(args + [plain + "/f"], name, "'%s' is not a directory" % plain)
+        self.assertFalse(os.path.exists(os.path.join(here, "missing")))
+        self.assertFalse(os.path.exists(os.path.join(here, "new")))
+
+    def test_settling_beyond_the_step_budget_is_refused_at_once(self):
+        # 3.45e7 steps of 1 ns to the 0.0345 s the field needs: known before
+        # the first step (it used to compute for 17 s, then fail with exit 1)
+        line = self.check_bad(["profile", "--method", "fe", "--dt", "1e-9"], "--dt",
+                              "1e-09 s", "no less than 0.0345 s", "3.45e+07 time steps")
+        self.assertIn("--method exact", line)
+        # undamped near the critical speed: the gentle start alone is 50 s
+        self.check_bad(["profile", "--method", "fe", "--damping", "0", "--speed", "2300"],
+                       "the automatic step", "no less than 51.8 s")
+
     def test_joint_spacing_below_the_zone(self):
         self.check_bad(["run", "--joints", "2"], "joint spacing 2 m", "zone 2.55 m")
         zone = self.s.file("zone.ini", "[track]\nmodulus_MPa = 30\n[joints]\nspacing_m = 25\n"
@@ -308,6 +343,17 @@ class HelpTest(unittest.TestCase):
         code, out, _ = rw("--version")
         self.assertEqual(code, 0)
         self.assertRegex(out, r"^railwave \d+\.\d+")
+
+    def test_help_and_version_on_a_full_disk_fail(self):
+        # stdio's buffer reaches the disk only at exit: its error must count
+        for args in (["--help"], ["--version"], ["profile", "--help"], ["render", "--help"],
+                     ["merge", "--help"]):
+            with open("/dev/full", "w") as full:
+                p = subprocess.run([RAILWAVE, *args], stdout=full, stderr=subprocess.PIPE,
+                                   text=True, timeout=60)
+            self.assertEqual(p.returncode, 1, args)
+            self.assertEqual(p.stderr, "railwave: cannot write to standard output: %s\n"
+                             % os.strerror(28), args)  # ENOSPC
 
     def test_help_documents_the_options(self):
         _, out, _ = rw("profile", "--help")
@@ -717,11 +763,13 @@ class RunTest(unittest.TestCase):
         self.assertEqual(leftovers, [])
 
     def test_out_into_missing_directory_fails_cleanly(self):
+        # refused as bad input before the run, naming the missing directory
         out = os.path.join(self.s.path, "no", "such", "dir", "run.csv")
         code, so, err = rw("run", "--distance", "5", "--out", out)
-        self.assertEqual(code, 1)
+        self.assertEqual(code, 2, err)
         self.assertEqual(so, "")
         self.assertEqual(len(err.splitlines()), 1)
+        self.assertIn("its directory '%s' does not exist" % os.path.dirname(out), err)
         self.assertFalse(os.path.exists(out))
 
     def test_user_files(self):

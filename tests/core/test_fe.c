@@ -141,6 +141,48 @@ static void too_coarse_a_discretisation_is_refused(void **state)
 	assert_int_equal(rw_fe_create(&fe, &t, &v, &d), RW_ERR_COARSE);
 }
 
+/* rw_fe_settle_need says before a step what settling takes: no less than
+ * the shorter of 16 m/c (eight time constants of the damping) and the
+ * window's length over the speed, the steps of dt to it, and whether they
+ * fit the budget; a run that cannot fit is refused having done nothing. */
+static void settling_beyond_its_budget_is_refused_before_a_step(void **state)
+{
+	(void)state;
+	rw_loads v = locomotive_a();
+	rw_track t = uniform_track(24e6, 0.0);
+	t.def.damping = 30e3;
+	assert_int_equal(rw_track_init(&t, &t.def), RW_OK);
+	const double speed = 100 / 3.6;
+	rw_fe *fe = fe_at(&t, &v, speed, 0.0, 0.0);
+	double need, steps, budget;
+	assert_int_equal(rw_fe_settle_need(fe, &need, &steps, &budget), RW_OK);
+	rw_fe_view view;
+	rw_fe_view_get(fe, &view);
+	const double window = (view.nodes - 1) * view.h;
+	const double m = t.def.rail.mass + t.def.added_mass;
+	assert_close(need, fmin(16.0 * m / t.def.damping, window / speed), 1e-12);
+	assert_close(steps, ceil(need / rw_fe_dt(fe)), 0.0);
+	assert_int_equal(rw_fe_settle(fe), RW_OK);
+	assert_true(rw_fe_time(fe) >= need);
+	rw_fe_destroy(fe);
+	/* the same run with a step the budget cannot carry to t_min, either
+	 * side of the boundary (the window, so need and budget, stay) */
+	for (int i = 0; i < 2; i++) {
+		double dt = need / (budget * (i ? 1.001 : 0.999));
+		fe = fe_at(&t, &v, speed, 0.0, dt);
+		double need2, steps2, budget2;
+		rw_status want = i ? RW_ERR_SETTLE_BUDGET : RW_OK;
+		assert_int_equal(rw_fe_settle_need(fe, &need2, &steps2, &budget2), want);
+		assert_close(need2, need, 1e-12);
+		assert_close(budget2, budget, 0.0);
+		if (i) {
+			assert_int_equal(rw_fe_settle(fe), RW_ERR_SETTLE_BUDGET);
+			assert_true(rw_fe_time(fe) == 0.0);
+		}
+		rw_fe_destroy(fe);
+	}
+}
+
 /* The explorer runs for minutes: after 2 km the window still matches the
  * exact solution (no drift, no reflections piling up). */
 static void fe_runs_two_kilometres_without_drift(void **state)
@@ -383,6 +425,7 @@ int main(void)
 	    cmocka_unit_test(fe_matches_exact_at_three_speeds_within_1_percent),
 	    cmocka_unit_test(fe_error_falls_as_h_to_the_fourth),
 	    cmocka_unit_test(too_coarse_a_discretisation_is_refused),
+	    cmocka_unit_test(settling_beyond_its_budget_is_refused_before_a_step),
 	    cmocka_unit_test(fe_runs_two_kilometres_without_drift),
 	    cmocka_unit_test(speed_ramp_reaches_the_new_steady_state),
 	    cmocka_unit_test(transition_matches_local_exact_and_converges),

@@ -17,7 +17,9 @@ gives the documented exit status and one line, leaving no partial file.
 import base64
 import json
 import os
+import re
 import resource
+import signal
 import shutil
 import struct
 import subprocess
@@ -416,6 +418,77 @@ class RenderTest(unittest.TestCase):
         self.assertIn("at most", err)
         self.assertFalse(os.path.exists(out))
 
+    def interrupt(self, sig, *outputs, ignore=False):
+        """Starts a render of 3000 frames into outputs, sends sig once the first
+        frame is on disk; returns (exit status, stderr)."""
+        def pre():
+            if ignore:  # as nohup does for SIGHUP
+                signal.signal(sig, signal.SIG_IGN)
+        env = dict(os.environ)
+        supp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render",
+                            "lsan-osmesa.supp")
+        env.setdefault("LSAN_OPTIONS", "suppressions=%s:print_suppressions=0" % supp)
+        frames = "40" if ignore else "3000"
+        p = subprocess.Popen([RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames", frames,
+                              *outputs], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                             text=True, env=env, preexec_fn=pre)
+        first = p.stderr.readline()  # the first progress line: a frame is written
+        self.assertTrue(first.startswith("render: "), first)
+        p.send_signal(sig)
+        err = first + p.stderr.read()
+        p.stderr.close()
+        return p.wait(timeout=120), err
+
+    def test_every_stop_signal_leaves_whole_frames_and_says_how_many(self):
+        """Ctrl-C, kill, a hang-up and Ctrl-\\ alike: exit 1, the message counts
+        the frames really in the directory (numbered from 0, each a whole PNG),
+        no animation file of fewer frames than it declares, no temporary file."""
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT):
+            out, apng = self.path("sig%d" % sig), self.path("sig%d.png" % sig)
+            rc, err = self.interrupt(sig, "--out", out, "--apng", apng)
+            self.one_line_error(rc, err, 1)
+            names = sorted(os.listdir(out))
+            m = re.search(r"interrupted: (\d+) of 3000 frames are in '([^']*)', each whole "
+                          r"\(no frames.json\); nothing was written to '([^']*)'", err)
+            self.assertTrue(m, err)
+            self.assertEqual((m.group(2), m.group(3)), (out, apng))
+            n = int(m.group(1))
+            self.assertGreater(n, 0)
+            self.assertEqual(names, ["frame_%05d.png" % i for i in range(n)], err)
+            for name in names:
+                data = read(os.path.join(out, name))
+                self.assertTrue(data.startswith(PNG_SIG) and data.endswith(
+                    b"IEND\xaeB`\x82"), name)
+            self.assertFalse(os.path.exists(apng))
+            self.assertEqual([n for n in os.listdir(self.tmp) if ".part" in n], [])
+        # an animation alone: nothing on disk, and the message says so
+        apng = self.path("alone.png")
+        rc, err = self.interrupt(signal.SIGQUIT, "--apng", apng)
+        self.one_line_error(rc, err, 1)
+        self.assertRegex(err, r"interrupted after \d+ of 3000 frames: nothing was written "
+                              r"to '%s'" % re.escape(apng))
+        self.assertFalse(os.path.exists(apng))
+
+    def test_a_hang_up_ignored_at_start_stays_ignored(self):
+        # nohup railwave render ...: the closed terminal must not stop it
+        out = self.path("nohup")
+        rc, err = self.interrupt(signal.SIGHUP, "--out", out, ignore=True)
+        self.assertEqual(rc, 0, err)
+        self.assertEqual(len([n for n in os.listdir(out) if n.endswith(".png")]), 40)
+
+    def test_frame_sizes_beyond_the_pixel_bound_are_refused_before_the_work(self):
+        out = self.path("huge")
+        rc, _, err = rw("render", "--out", out, "--size", "8192x8192")
+        self.one_line_error(rc, err, 2)
+        self.assertIn("--size 8192x8192 with --supersample 2: 268 million pixels", err)
+        self.assertIn("at most 134 million", err)
+        self.assertFalse(os.path.exists(out))
+        # 8K UHD supersampled is 132.7 million: within (refused here only
+        # for its --dt, so nothing is drawn)
+        rc, _, err = rw("render", "--out", out, "--size", "7680x4320", "--dt", "1e-12")
+        self.one_line_error(rc, err, 2)
+        self.assertIn("--dt 1e-12", err)
+
     def test_font_failures_are_one_line_and_leave_nothing(self):
         # a font that is not there: bad input, exit 2, before anything is made
         out = self.path("nofont")
@@ -425,17 +498,30 @@ class RenderTest(unittest.TestCase):
         self.one_line_error(rc, err, 2)
         self.assertIn(missing, err)
         self.assertFalse(os.path.exists(out))
-        # a file FreeType cannot read as a font: a runtime failure, exit 1,
-        # and the frames directory is not made
+        # a file FreeType cannot read as a font: bad input too, exit 2, with
+        # the reason, and the frames directory is not made
         bad = self.path("notafont.ttf")
         with open(bad, "w") as f:
             f.write("this is not a TrueType font\n")
         rc, _, err = rw("render", "--out", out, "--frames", "2", "--size", "320x180",
                         "--font", bad)
-        self.one_line_error(rc, err, 1)
-        self.assertIn("cannot load the font", err)
-        self.assertIn(bad, err)
+        self.one_line_error(rc, err, 2)
+        self.assertIn("cannot load the font '%s': not a font file FreeType knows" % bad, err)
         self.assertFalse(os.path.exists(out))
+        # a directory, a device, a FIFO (whose open would block) and an
+        # empty file: refused while the options are read
+        empty = self.path("empty.ttf")
+        open(empty, "w").close()
+        fifo = self.path("font.fifo")
+        os.mkfifo(fifo)
+        for font, why in ((self.tmp, "a directory"), ("/dev/zero", "not a regular file"),
+                          (fifo, "not a regular file"), (empty, "an empty file")):
+            rc, _, err = rw("render", "--out", out, "--frames", "2", "--size", "320x180",
+                            "--font", font, timeout=20)
+            self.one_line_error(rc, err, 2)
+            self.assertIn("--font '%s': %s (expected a TrueType or OpenType font file)"
+                          % (font, why), err)
+            self.assertFalse(os.path.exists(out))
         # another real font works
         serif = "/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf"
         if os.path.exists(serif):

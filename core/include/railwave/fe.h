@@ -55,6 +55,14 @@ RW_API rw_status rw_fe_step(rw_fe *fe, int n);
  * start's transient down to e^-8); with irregularities nothing settles and
  * it stops at four times that. */
 RW_API rw_status rw_fe_settle(rw_fe *fe);
+/* What rw_fe_settle needs from the present state, known before it steps:
+ * the least simulated time t_min (s) before the field may be taken as
+ * settled, the time steps to it, and the step budget (about 10 s of
+ * computing, fewer steps for a larger window). RW_ERR_SETTLE_BUDGET when
+ * steps > budget: rw_fe_settle returns that at once, having done nothing
+ * (a larger time step or more damping is needed). */
+RW_API rw_status rw_fe_settle_need(const rw_fe *fe, double *t_min, double *steps,
+                                   double *budget);
 
 RW_API void rw_fe_set_speed(rw_fe *fe, double target); /* m/s, ramps at def.accel */
 RW_API void rw_fe_set_accel(rw_fe *fe, double accel);  /* m/s^2 */

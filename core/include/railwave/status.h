@@ -51,7 +51,9 @@ typedef enum rw_status_kind {
 	  "a time step's contact forces or nonlinear support did not converge")                    \
 	X(RW_ERR_NONLINEAR, RW_INPUT, "the exact solver needs a linear support")                    \
 	X(RW_ERR_COUPLED, RW_INPUT,                                                                \
-	  "the coupled vehicle's wheel loads follow from its motion and cannot be set")
+	  "the coupled vehicle's wheel loads follow from its motion and cannot be set")                \
+	X(RW_ERR_SETTLE_BUDGET, RW_INPUT,                                                          \
+	  "settling would take more time steps than the solver's budget")
 
 typedef enum rw_status {
 #define RW_STATUS_ENUM_(code, kind, message) code,

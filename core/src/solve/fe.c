@@ -738,47 +738,79 @@ static double vehicle_settle_time(const rw_fe *fe)
 	return rate > 0.0 ? fmin(8.0 / rate, 60.0) : 60.0;
 }
 
-rw_status rw_fe_settle(rw_fe *fe)
+/* What rw_fe_settle will do from here: the ramp from rest it starts with
+ * (0: none) and its acceleration, and the least simulated time it runs. */
+typedef struct settle_plan {
+	bool from_rest;
+	double ramp, accel, t_min;
+} settle_plan;
+
+static settle_plan settle_plan_make(const rw_fe *fe)
 {
-	if (fe->v == 0.0 && fe->target == 0.0)
-		return RW_OK; /* the static equilibrium it started from */
 	const rw_beam weak = rw_window_weakest_beam(&fe->track.def);
 	const double m = weak.mass, c = weak.damping;
 	const double window = fe->win.elems * fe->win.h;
-	const double saved_accel = fe->accel;
 	const double zeta = c / rw_beam_critical_damping(&weak);
-	double ramp = 0.0;
+	settle_plan p = {false, 0.0, fe->accel, 0.0};
 	if (zeta < 0.05 && fe->t == 0.0 && fe->accel == 0.0) {
 		/* Little damps the waves a sudden start sends out, and those
 		 * travelling with the load stay with it: start from rest instead
 		 * and accelerate gently, so the field follows the steady state.
 		 * The steady state does not depend on the way it was reached. */
 		double alpha = fmin(fe->target / rw_beam_critical_speed(&weak), 0.99);
-		ramp = 50.0 * 2.0 * M_PI * sqrt(m / weak.modulus) / (1.0 - alpha);
-		fe->accel = fe->target / ramp;
-		fe->v = 0.0;
+		p.from_rest = true;
+		p.ramp = 50.0 * 2.0 * M_PI * sqrt(m / weak.modulus) / (1.0 - alpha);
+		p.accel = fe->target / p.ramp;
 	} else if (fe->accel > 0.0) {
-		ramp = fabs(fe->target - fe->v) / fe->accel;
+		p.ramp = fabs(fe->target - fe->v) / fe->accel;
 	}
 	/* Long enough for eight time constants of the damping (e^-8 of the
 	 * start transient) or for the transient to leave the window behind. */
 	const double t_damp = c > 0.0 ? 16.0 * m / c : HUGE_VAL;
 	const double t_leave = window / fmax(fe->target, 1e-3);
-	const double t_min = fmax(fmin(t_damp, t_leave), vehicle_settle_time(fe)) + ramp;
+	p.t_min = fmax(fmin(t_damp, t_leave), vehicle_settle_time(fe)) + p.ramp;
+	return p;
+}
+
+rw_status rw_fe_settle_need(const rw_fe *fe, double *t_min, double *steps, double *budget)
+{
+	const bool at_rest = fe->v == 0.0 && fe->target == 0.0;
+	const settle_plan p = settle_plan_make(fe);
+	*t_min = at_rest ? 0.0 : p.t_min;
+	*steps = ceil(*t_min / fe->win.dt);
+	*budget = floor(RW_SETTLE_BUDGET / fe->win.n);
+	return *steps > *budget ? RW_ERR_SETTLE_BUDGET : RW_OK;
+}
+
+rw_status rw_fe_settle(rw_fe *fe)
+{
+	if (fe->v == 0.0 && fe->target == 0.0)
+		return RW_OK; /* the static equilibrium it started from */
+	/* the field is taken as settled no sooner than t_min, and the steps
+	 * to it are known now: a run that cannot reach it is not begun */
+	double need, steps, budget;
+	if (rw_fe_settle_need(fe, &need, &steps, &budget) != RW_OK)
+		return RW_ERR_SETTLE_BUDGET;
+	const settle_plan plan = settle_plan_make(fe);
+	const double saved_accel = fe->accel;
+	if (plan.from_rest)
+		fe->v = 0.0;
+	fe->accel = plan.accel;
+	const double t_min = plan.t_min;
 	const double t_max = 4.0 * t_min;
 	const double chunk = fmax(0.125 * t_min, 20.0 * fe->win.dt);
-	const double budget = RW_SETTLE_BUDGET / fe->win.n; /* steps */
 	const double t0 = fe->t;
 	double prev = (double)NAN, steps_done = 0.0;
 	rw_status st = RW_OK;
 	while (st == RW_OK && fe->t - t0 < t_max) {
-		if (steps_done > budget) {
+		/* never beyond the budget, so that t_min within it is reached */
+		if (steps_done >= budget) {
 			st = RW_ERR_NOT_SETTLED;
 			break;
 		}
-		int steps = (int)fmin(ceil(chunk / fe->win.dt), 1e6);
-		st = rw_fe_step(fe, steps);
-		steps_done += steps;
+		int n = (int)fmin(fmin(ceil(chunk / fe->win.dt), 1e6), budget - steps_done);
+		st = rw_fe_step(fe, n);
+		steps_done += n;
 		double now = peak_under_wheels(fe);
 		if (fe->t - t0 >= t_min && fabs(now - prev) <= 1e-6 * now)
 			break;
