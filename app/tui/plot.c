@@ -160,14 +160,14 @@ void tui_plot_label(const tui_view *v, int y, int col, int attr, const char *tex
 /* A marker glyph at plot column col with its text beside it, on whichever
  * side it fits; false when it fits on neither. */
 static bool plot_marker(const tui_view *v, int y, int col, int attr, const char *glyph,
-                        const char *text)
+                        const char *text, int min_col)
 {
 	const tui_layout *l = &v->lay;
 	char s[160];
 	int n = tui_text_width(text) + 1 + tui_text_width(glyph);
-	if (col + n <= l->plot_w)
+	if (col >= min_col && col + n <= l->plot_w)
 		snprintf(s, sizeof s, "%s %s", glyph, text);
-	else if (col - n + 1 >= 0)
+	else if (col - n + 1 >= min_col)
 		snprintf(s, sizeof s, "%s %s", text, glyph);
 	else
 		return false;
@@ -372,30 +372,45 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 	char s[128];
 	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
 	const bool wide = l->plot_w >= 110;
-	snprintf(s, sizeof s, "%s%s FE%s  %s%s exact steady%s", v->g.hline, v->g.hline,
-	         wide ? " time-domain, now" : " now", v->g.dot, v->g.dot,
-	         wide ? " state, uniform beam with the k and c under the leading wheel"
-	              : ", uniform beam");
-	tui_put(v, l->chart_y, l->plot_x, tui_text_width(s), tui_attr(v->term, TUI_PAIR_LABEL),
-	        "%s", s);
 	if (dpx >= 0) {
 		snprintf(s, sizeof s, "max %.3f mm, %.1f mm %s wheel %d",
 		         rw_m_to_mm(mt->max_deflection), rw_m_to_mm(fabs(mt->lag)),
 		         mt->lag >= 0.0 ? "behind" : "ahead of", mt->lag_wheel + 1);
 		const int y = l->chart_y + l->chart_h - 1;
-		if (!plot_marker(v, y, dpx / 2, mark, v->g.up, s)) {
+		if (!plot_marker(v, y, dpx / 2, mark, v->g.up, s, 0)) {
 			snprintf(s, sizeof s, "max %.3f mm", rw_m_to_mm(mt->max_deflection));
-			plot_marker(v, y, dpx / 2, mark, v->g.up, s);
+			plot_marker(v, y, dpx / 2, mark, v->g.up, s, 0);
 		}
 	}
-	if (upx >= 0) {
-		if (wide)
-			snprintf(s, sizeof s, "uplift ahead %.3f mm at %+.2f m",
-			         rw_m_to_mm(mt->max_uplift), mt->max_uplift_xi);
-		else
-			snprintf(s, sizeof s, "uplift %.3f mm", rw_m_to_mm(mt->max_uplift));
-		plot_marker(v, l->chart_y, upx / 2, mark, v->g.down, s);
-	}
+	/* The legend and the uplift's label share the top row: the first of
+	 * (long legend, long label), (short, long), (short, short) that fits
+	 * side by side, else the legend alone. */
+	char legend[2][128], uplift[2][64];
+	snprintf(legend[0], sizeof legend[0],
+	         "%s%s FE time-domain, now  %s%s exact steady state, "
+	         "uniform beam with the k and c under the leading wheel",
+	         v->g.hline, v->g.hline, v->g.dot, v->g.dot);
+	snprintf(legend[1], sizeof legend[1], "%s%s FE now  %s%s exact steady, uniform beam",
+	         v->g.hline, v->g.hline, v->g.dot, v->g.dot);
+	snprintf(uplift[0], sizeof uplift[0], "uplift ahead %.3f mm at %+.2f m",
+	         rw_m_to_mm(mt->max_uplift), mt->max_uplift_xi);
+	snprintf(uplift[1], sizeof uplift[1], "uplift %.3f mm", rw_m_to_mm(mt->max_uplift));
+	static const int tries[3][2] = {{0, 0}, {1, 0}, {1, 1}};
+	int shown = wide ? 0 : 1, i = wide ? 0 : 2;
+	if (upx >= 0)
+		for (; i < 3; i++) {
+			const char *lg = legend[tries[i][0]];
+			/* a blank between the legend and the label */
+			if (plot_marker(v, l->chart_y, upx / 2, mark, v->g.down,
+			                uplift[tries[i][1]], tui_text_width(lg) + 1)) {
+				shown = tries[i][0];
+				break;
+			}
+		}
+	if (upx >= 0 && i == 3)
+		shown = 1;
+	tui_put(v, l->chart_y, l->plot_x, tui_text_width(legend[shown]),
+	        tui_attr(v->term, TUI_PAIR_LABEL), "%s", legend[shown]);
 	draw_train(v, m, lo, hi);
 	draw_track(v, m, lo, hi);
 	tui_x_axis(v, l->xaxis_y, lo, hi, 1.0, "xi, m");

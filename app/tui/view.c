@@ -661,18 +661,32 @@ static void draw_help(tui_view *v, int page)
 static void draw_small(tui_view *v)
 {
 	const tui_layout *l = &v->lay;
-	char msg[96];
-	snprintf(msg, sizeof msg, "terminal too small (need %d%s%d)", TUI_MIN_COLS, v->g.times,
-	         TUI_MIN_ROWS);
-	char now[64];
-	snprintf(now, sizeof now, "now %d%s%d; q quits", l->cols, v->g.times, l->rows);
-	int w = tui_text_width(msg), w2 = tui_text_width(now);
-	int y = l->rows / 2 - 1;
-	tui_put(v, y < 0 ? 0 : y, (l->cols - w) / 2 < 0 ? 0 : (l->cols - w) / 2, w, A_BOLD, "%s",
-	        msg);
-	if (y + 1 < l->rows)
-		tui_put(v, y + 1, (l->cols - w2) / 2 < 0 ? 0 : (l->cols - w2) / 2, w2, A_NORMAL,
-		        "%s", now);
+	char need[64], now[64];
+	snprintf(need, sizeof need, "need %d%s%d", TUI_MIN_COLS, v->g.times, TUI_MIN_ROWS);
+	snprintf(now, sizeof now, "now %d%s%d", l->cols, v->g.times, l->rows);
+	char line[4][96];
+	int n;
+	snprintf(line[0], sizeof line[0], "terminal too small (%s)", need);
+	snprintf(line[1], sizeof line[1], "%s; q quits", now);
+	if (tui_text_width(line[0]) <= l->cols && tui_text_width(line[1]) <= l->cols) {
+		n = 2;
+	} else { /* a line each, as many as there are rows, each cut to the width */
+		snprintf(line[0], sizeof line[0], "%s",
+		         l->cols >= 18 ? "terminal too small" : "too small");
+		snprintf(line[1], sizeof line[1], "%s", need);
+		snprintf(line[2], sizeof line[2], "%s", now);
+		snprintf(line[3], sizeof line[3], "q quits");
+		n = 4;
+	}
+	if (n > l->rows)
+		n = l->rows;
+	int y = (l->rows - n) / 2;
+	for (int i = 0; i < n; i++) {
+		int w = tui_text_width(line[i]);
+		if (w > l->cols)
+			w = l->cols; /* tui_put cuts the text there: no wrap onto the next row */
+		tui_put(v, y + i, (l->cols - w) / 2, w, i == 0 ? A_BOLD : A_NORMAL, "%s", line[i]);
+	}
 }
 
 void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui)

@@ -185,7 +185,7 @@ class Explorer(unittest.TestCase):
     def start(self, cols, rows, *args, **kw):
         p = Pane(cols, rows, args, **kw)
         self.addCleanup(p.close)
-        p.wait(lambda t: "Max deflection" in t or "too small" in t, "the explorer's screen")
+        p.wait(lambda t: "Max deflection" in t or "too smal" in t, "the explorer's screen")
         return p
 
     def settled(self, p, pattern, tol=0.002, timeout=10.0):
@@ -271,6 +271,39 @@ class Explorer(unittest.TestCase):
         p.wait(lambda t: "Fig. 4" in t and "Max deflection" in t, "the second view, wide")
         p.keys("q")
         self.assertEqual(p.wait_exit(), 0)
+
+    def test_too_small_a_terminal_says_so_in_whole_lines(self):
+        """Down to 20x5 and 8x2: each line of the message whole on its own row
+        (cut at the edge, never wrapped onto the next)."""
+        for cols, rows, want in ((79, 24, ["terminal too small (need 80\u00d724)",
+                                           "now 79\u00d724; q quits"]),
+                                 (20, 5, ["terminal too small", "need 80\u00d724",
+                                          "now 20\u00d75", "q quits"]),
+                                 (8, 2, ["too smal", "need 80\u00d7"])):
+            p = self.start(cols, rows)
+            p.wait(lambda t: [l.strip() for l in t.splitlines() if l.strip()] == want,
+                   "the message in %dx%d as %r" % (cols, rows, want))
+            p.keys("q")
+            self.assertEqual(p.wait_exit(), 0)
+
+    def test_the_legend_and_the_uplift_label_never_overlap(self):
+        # at 120 columns the long legend left no room: the short one is used
+        for cols in (90, 120, 130, 200):
+            p = self.start(cols, 40)
+            p.wait(lambda t: "uplift" in t, "the uplift label at %d columns" % cols)
+            row = next(l for l in p.text().splitlines() if "FE" in l and "exact steady" in l)
+            legend = re.search(r"exact steady(?: state, uniform beam with the k and c under "
+                               r"the leading wheel|, uniform beam)", row)
+            up = row.index("uplift")
+            self.assertTrue(legend and legend.end() < up and row[legend.end()] == " ",
+                            "%d columns: %r" % (cols, row))
+            if cols >= 200:
+                self.assertIn("under the leading wheel", row)
+            p.keys("q")
+            self.assertEqual(p.wait_exit(), 0)
+
+    def test_sigquit_restores_the_terminal(self):
+        self.check_signal(signal.SIGQUIT)
 
     def test_two_thousand_random_keys(self):
         # r among them: recordings, small and short, into a directory of their own
