@@ -537,9 +537,9 @@ int modes_compute(const modes_opts *o, modes_result *res, diag *d)
 	rw_vehicle *veh = NULL;
 	rw_status st = rw_vehicle_create(&veh, &def);
 	if (st == RW_ERR_NOMEM)
-		return diag_fail(d, "%s", rw_status_message(st));
+		return diag_fail(d, "%s", rw_status_why(st));
 	if (st != RW_OK)
-		return diag_usage(d, "--vehicle '%s': %s", s->vehicle_spec, rw_status_message(st));
+		return diag_usage(d, "--vehicle '%s': %s", s->vehicle_spec, rw_status_why(st));
 	res->mode_count = rw_vehicle_modes(veh, res->modes, RW_MAX_VEHICLE_DOFS);
 	if (res->mode_count > 0)
 		modes_p2_all(res, veh, &def);

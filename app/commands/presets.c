@@ -71,7 +71,7 @@ static int presets_tracks(textbuf *tb, diag *d)
 		rw_status st = rw_track_init(&track, &t.def);
 		if (st != RW_OK)
 			return diag_fail(d, "built-in track '%s': %s", a->name,
-			                 rw_status_message(st));
+			                 rw_status_why(st));
 		rw_beam beam = rw_track_beam_at(&track, 0.0);
 		textbuf_printf(tb, "  %-11s %-6s %8g %10g %10g %9.1f %8s  %s\n", a->name,
 		               t.def.rail.name, rw_pa_to_mpa(t.def.modulus),

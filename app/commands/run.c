@@ -102,7 +102,9 @@ int run_set_snapshot(run_opts *o, const char *time, const char *file, diag *d)
 	int rc = opt_number("--snapshot", time, &NUM_SNAP_TIME, &o->snapshot_t, d);
 	if (rc)
 		return rc;
-	rc = opt_out_file("--snapshot", file, &o->snapshot_file, d);
+	/* NULL: the Python module's snapshot in memory */
+	o->snapshot_file = file;
+	rc = file ? opt_out_file("--snapshot", file, &o->snapshot_file, d) : EXIT_OK;
 	if (rc)
 		return rc;
 	o->has_snapshot = true;

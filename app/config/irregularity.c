@@ -442,7 +442,7 @@ int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *
 	if (st != RW_OK) {
 		irregularity_def_free(out);
 		return diag_set(d, st == RW_ERR_NOMEM ? EXIT_RUNTIME : EXIT_USAGE,
-		                "irregularities: %s", rw_status_message(st));
+		                "irregularities: %s", rw_status_why(st));
 	}
 	return EXIT_OK;
 }

@@ -155,7 +155,7 @@ static int scenario_loads(const char *text, vehicle_desc *out, diag *d)
 	memset(out, 0, sizeof *out);
 	rw_status st = rw_loads_from_wheels(&out->loads, "loads", wheels, n);
 	if (st != RW_OK)
-		return diag_usage(d, "--loads '%s': %s", text, rw_status_message(st));
+		return diag_usage(d, "--loads '%s': %s", text, rw_status_why(st));
 	scenario_copy(out->description, sizeof out->description, "explicit wheel loads (--loads)");
 	return EXIT_OK;
 }
@@ -384,7 +384,7 @@ int scenario_couple_vehicle(const char *spec, const phys_opts *p, const model_op
 	rw_status st = rw_vehicle_create(&veh, out);
 	if (st != RW_OK)
 		return diag_set(d, st == RW_ERR_NOMEM ? EXIT_RUNTIME : EXIT_USAGE,
-		                "--vehicle '%s': %s", spec, rw_status_message(st));
+		                "--vehicle '%s': %s", spec, rw_status_why(st));
 	rw_vehicle_static_loads(veh, &v->loads);
 	rw_vehicle_destroy(veh);
 	return irregularity_check_vehicle(&o->irr, v->loads.wheel_count, out->wheel_radius, d);
@@ -478,8 +478,8 @@ int scenario_track_init(const scenario *s, rw_track *track, diag *d)
 	if (st == RW_OK)
 		return EXIT_OK;
 	if (st == RW_ERR_NOMEM)
-		return diag_fail(d, "%s", rw_status_message(st));
-	return diag_usage(d, "track '%s': %s", s->track_name, rw_status_message(st));
+		return diag_fail(d, "%s", rw_status_why(st));
+	return diag_usage(d, "track '%s': %s", s->track_name, rw_status_why(st));
 }
 
 int scenario_undamped_error(const char *what, double speed, const char *where, const rw_beam *beam,
@@ -593,28 +593,28 @@ int scenario_solver_error(const scenario *s, const rw_beam *beam, rw_status st, 
 		    d,
 		    "%s (modulus %g MPa, EI %g MN*m^2, mass %g kg/m, damping %g kN*s/m^2, %g "
 		    "km/h): give values nearer the usual ones for track",
-		    rw_status_message(st), rw_pa_to_mpa(beam->modulus), rw_nm2_to_mnm2(beam->ei),
+		    rw_status_why(st), rw_pa_to_mpa(beam->modulus), rw_nm2_to_mnm2(beam->ei),
 		    beam->mass, rw_ns_to_kns(beam->damping), rw_ms_to_kmh(s->speed));
 	case RW_ERR_NONFINITE:
 		return diag_fail(
 		    d, "the solution became non-finite (NaN or infinite); nothing was printed");
 	case RW_ERR_NOMEM:
-		return diag_set(d, code, "%s", rw_status_message(st));
+		return diag_set(d, code, "%s", rw_status_why(st));
 	case RW_ERR_NOT_SETTLED:
 		return diag_set(d, code,
 		                "%s: damping %g kN*s/m^2 is light at %g km/h (v/v_cr %.3g); "
 		                "--method exact gives the steady state",
-		                rw_status_message(st), rw_ns_to_kns(beam->damping),
+		                rw_status_why(st), rw_ns_to_kns(beam->damping),
 		                rw_ms_to_kmh(s->speed), s->speed / rw_beam_critical_speed(beam));
 	case RW_ERR_TOO_LARGE:
 		return diag_set(d, code,
 		                "%s (damping %g kN*s/m^2, %g km/h, v/v_cr %.3g, element %g m): "
 		                "give more damping, a lower speed or a larger --element, "
 		                "or use --method exact",
-		                rw_status_message(st), rw_ns_to_kns(beam->damping),
+		                rw_status_why(st), rw_ns_to_kns(beam->damping),
 		                rw_ms_to_kmh(s->speed), s->speed / rw_beam_critical_speed(beam),
 		                s->element);
 	default:
-		return diag_set(d, code, "%s", rw_status_message(st));
+		return diag_set(d, code, "%s", rw_status_why(st));
 	}
 }

@@ -397,14 +397,14 @@ static bool vehicle_build_formula(const vehicle_parse *p, vehicle_desc *out, cha
 	}
 	rw_status st = rw_loads_from_formula(&out->loads, p->name, &f);
 	if (st != RW_OK) {
-		snprintf(err, cap, "[formula]: %s", rw_status_message(st));
+		snprintf(err, cap, "[formula]: %s", rw_status_why(st));
 		return false;
 	}
 	if (masses) {
 		def.formula = f;
 		st = rw_vehicle_def_check(&def);
 		if (st != RW_OK) {
-			snprintf(err, cap, "masses: %s", rw_status_message(st));
+			snprintf(err, cap, "masses: %s", rw_status_why(st));
 			return false;
 		}
 		out->has_masses = true;
@@ -431,7 +431,7 @@ static bool vehicle_build(const vehicle_parse *p, vehicle_desc *out, char *err, 
 	         "[body], [bogie], [wheelset], [primary], [secondary]");
 	rw_status st = rw_loads_from_wheels(&out->loads, p->name, p->wheels, p->wheel_count);
 	if (st != RW_OK) {
-		snprintf(err, cap, "[wheels]: %s", rw_status_message(st));
+		snprintf(err, cap, "[wheels]: %s", rw_status_why(st));
 		return false;
 	}
 	return true;

@@ -134,7 +134,7 @@ static bool coupled_apply(tui_model *m, tui_note *note)
 		if ((st = rw_fe_set_coupling(m->fe, &vd, &c)) != RW_OK) {
 			tui_note_set(note, true,
 			             "refused by the solver: %s; the previous model runs on",
-			             rw_status_message(st));
+			             rw_status_why(st));
 			return false;
 		}
 		m->vdef = vd;
@@ -145,7 +145,7 @@ static bool coupled_apply(tui_model *m, tui_note *note)
 		if (rw_fe_vehicle(m->fe) && (st = rw_fe_set_coupling(m->fe, NULL, NULL)) != RW_OK) {
 			tui_note_set(note, true,
 			             "refused by the solver: %s; the previous model runs on",
-			             rw_status_message(st));
+			             rw_status_why(st));
 			return false;
 		}
 		/* the vehicle's own constant loads, not its masses' static ones
@@ -155,7 +155,7 @@ static bool coupled_apply(tui_model *m, tui_note *note)
 			tui_note_set(note, true,
 			             "the vehicle's loads refused: %s; its masses' static "
 			             "loads run instead",
-			             rw_status_message(st));
+			             rw_status_why(st));
 		} else {
 			m->veh = v;
 		}
@@ -205,7 +205,7 @@ static void modes_update(tui_model *m)
 	rw_vehicle *veh = NULL;
 	rw_status st = rw_vehicle_create(&veh, &vd);
 	if (st != RW_OK) {
-		snprintf(md->why, sizeof md->why, "%s", rw_status_message(st));
+		snprintf(md->why, sizeof md->why, "%s", rw_status_why(st));
 		return;
 	}
 	md->count = rw_vehicle_modes(veh, md->mode, RW_MAX_VEHICLE_DOFS);

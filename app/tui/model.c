@@ -123,7 +123,7 @@ static bool model_apply_track(tui_model *m, tui_note *note)
 	if (st == RW_OK)
 		st = rw_fe_set_track(m->fe, &m->track);
 	if (st != RW_OK) {
-		tui_note_set(note, true, "refused: %s", rw_status_message(st));
+		tui_note_set(note, true, "refused: %s", rw_status_why(st));
 		return false;
 	}
 	m->changed_at = rw_fe_time(m->fe);
@@ -145,7 +145,7 @@ static bool model_set_target(tui_model *m, double v, tui_note *note)
 		rw_status st = rw_fe_set_max_speed(m->fe, window_speed(v));
 		if (st != RW_OK) {
 			tui_note_set(note, true, "speed %.0f km/h refused: %s", rw_ms_to_kmh(v),
-			             rw_status_message(st));
+			             rw_status_why(st));
 			return false;
 		}
 	}
@@ -287,7 +287,7 @@ bool tui_model_reset(tui_model *m, tui_note *note)
 	model_inputs_from_start(m, v < 0 ? m->vehicle_count - 1 : v);
 	rw_status st = model_build(m);
 	if (st != RW_OK) {
-		tui_note_set(note, true, "reset failed: %s", rw_status_message(st));
+		tui_note_set(note, true, "reset failed: %s", rw_status_why(st));
 		return false;
 	}
 	tui_note_set(note, false, "reset to the starting scenario (the gathered curves are kept)");
@@ -413,7 +413,7 @@ bool tui_model_axle_step(tui_model *m, int dir, tui_note *note)
 	rw_status st = rw_fe_update_loads(m->fe, &v);
 	if (st != RW_OK) {
 		m->axle_load = old;
-		tui_note_set(note, true, "axle load refused: %s", rw_status_message(st));
+		tui_note_set(note, true, "axle load refused: %s", rw_status_why(st));
 		return false;
 	}
 	m->veh = v;
@@ -453,7 +453,7 @@ bool tui_model_vehicle_next(tui_model *m, tui_note *note)
 	if (st != RW_OK) {
 		m->vehicle = old;
 		m->axle_load = old_load;
-		tui_note_set(note, true, "vehicle refused: %s", rw_status_message(st));
+		tui_note_set(note, true, "vehicle refused: %s", rw_status_why(st));
 		return false;
 	}
 	m->veh = v;
@@ -600,7 +600,7 @@ long tui_model_advance(tui_model *m, long want, double deadline, double (*now_fn
 		rw_status st = rw_fe_step(m->fe, (int)n);
 		if (st != RW_OK) {
 			tui_note_set(note, true, "the solver stopped: %s; paused (0 resets)",
-			             rw_status_message(st));
+			             rw_status_why(st));
 			return -1;
 		}
 		done += n;

@@ -547,6 +547,16 @@ class VehicleMassesTest(unittest.TestCase):
         self.check_bad(["profile", "--vehicle", path], path, f"line {line_of(text, new)}",
                        section_key, f"'{value}'", allowed)
 
+    def test_a_refusal_by_the_core_names_its_reason(self):
+        # a primary spring of 1e-300 kN/mm beside the others leaves the
+        # suspension's stiffness matrix singular: the core says so, not just
+        # "a parameter is outside its physical range"
+        path, _ = self.quarter("soft.ini", "stiffness_kN_per_mm = 2.275",
+                               "stiffness_kN_per_mm = 1e-300")
+        self.check_bad(["run", "--model", "vehicle", "--vehicle", path, "--duration", "0.1"],
+                       path, "a parameter is outside its physical range: the suspension's "
+                       "stiffness matrix is singular")
+
     def test_zero_or_negative_mass_stiffness_or_radius(self):
         cases = [
             ("mass_t = 13.4", "mass_t = 0", "[body] mass_t", "0"),

@@ -90,7 +90,9 @@ class Features(unittest.TestCase):
         if not libm:
             self.skipTest("no libm.so.6 to offer as a foreign module")
         env = dict(os.environ, RAILWAVE_RENDER_MODULE=libm)
-        rc, out, err = rw("render", "--frames", "1", "--apng", "/nonexistent/a.png", env=env)
+        target = os.path.join(tempfile.gettempdir(), "railwave-foreign-%d.png" % os.getpid())
+        rc, out, err = rw("render", "--frames", "1", "--apng", target, env=env)
+        self.assertFalse(os.path.exists(target))
         self.assertEqual((rc, out), (1, ""))
         self.assertEqual(len(err.splitlines()), 1, err)
         self.assertIn("is not a renderer module of this railwave", err)

@@ -601,10 +601,11 @@ class OutFile(unittest.TestCase):
         self.assertEqual(sorted(os.listdir(self.dir.name)),
                          ["modes.csv", "modes.json", "modes.text"])
 
-    def test_out_into_a_missing_directory_fails_and_leaves_nothing(self):
+    def test_out_into_a_missing_directory_is_refused_and_leaves_nothing(self):
         path = os.path.join(self.dir.name, "no", "such", "modes.txt")
         code, out, err = rw("modes", "--out", path)
-        self.assertEqual(code, 1)
+        self.assertEqual(code, 2)
+        self.assertIn("does not exist", err)
         self.assertEqual(out, "")
         self.assertEqual(len(err.splitlines()), 1, err)
         self.assertIn(path, err)

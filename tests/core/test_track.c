@@ -101,39 +101,61 @@ static void joint_profile_follows_the_zone(void **state)
 	assert_close(br[4], 5.0 + 1.275, 1e-12);
 }
 
+/* RW_ERR_RANGE, and rw_status_why naming the parameter, its value and
+ * what is allowed. */
+#define assert_refused(call, why)                                                                  \
+	do {                                                                                       \
+		assert_int_equal((call), RW_ERR_RANGE);                                            \
+		assert_string_equal(rw_status_why(RW_ERR_RANGE),                                   \
+		                    "a parameter is outside its physical range: " why);            \
+	} while (0)
+
 static void bad_track_inputs_are_refused(void **state)
 {
 	(void)state;
 	rw_track t;
 	rw_track_def d = rw_track_default_def();
 	d.modulus = -1.0;
-	assert_int_equal(rw_track_init(&t, &d), RW_ERR_RANGE);
+	assert_refused(rw_track_init(&t, &d),
+	               "foundation modulus, N/m^2 -1: must be positive and finite");
 	d = rw_track_default_def();
 	d.modulus = (double)NAN;
-	assert_int_equal(rw_track_init(&t, &d), RW_ERR_RANGE);
+	assert_refused(rw_track_init(&t, &d),
+	               "foundation modulus, N/m^2 nan: must be positive and finite");
 	d = rw_track_default_def();
 	d.segment_count = 2;
 	d.segments[0] = (rw_segment){10.0, 50e6, -1};
 	d.segments[1] = (rw_segment){5.0, 50e6, -1}; /* not sorted */
-	assert_int_equal(rw_track_init(&t, &d), RW_ERR_RANGE);
+	assert_refused(rw_track_init(&t, &d),
+	               "segment 2 starts at 5 m, not after segment 1's 10 m");
 	d = rw_track_default_def();
 	d.random.enabled = true;
 	d.random.lo = 100e6;
 	d.random.hi = 50e6; /* inverted */
-	assert_int_equal(rw_track_init(&t, &d), RW_ERR_RANGE);
+	assert_refused(rw_track_init(&t, &d),
+	               "random modulus high 5e+07 N/m^2: at least the low 1e+08 N/m^2");
 	d = rw_track_default_def();
 	d.joints.spacing = 2.0; /* shorter than the joint zone */
-	assert_int_equal(rw_track_init(&t, &d), RW_ERR_RANGE);
+	assert_refused(rw_track_init(&t, &d), "joint zone 2.55 m: at most the joint spacing 2 m");
 	rw_loads v;
 	assert_int_equal(rw_loads_from_wheels(&v, "none", NULL, 0), RW_ERR_NO_WHEELS);
 	rw_wheel w = {0.0, -5.0};
-	assert_int_equal(rw_loads_from_wheels(&v, "neg", &w, 1), RW_ERR_RANGE);
+	assert_refused(rw_loads_from_wheels(&v, "neg", &w, 1),
+	               "wheel 1: offset 0 m, load -5 N: the offset must be finite, the load zero "
+	               "or positive and finite");
+	/* another status says only its message: the reason belongs to the
+	 * refusal it was recorded for */
+	assert_string_equal(rw_status_why(RW_ERR_NO_WHEELS), rw_status_message(RW_ERR_NO_WHEELS));
+	rw_formula f = {1, 2, 3, 4.6, 4.0, 0.0, 230e3}; /* bogies overlap */
+	assert_refused(rw_loads_from_formula(&v, "X", &f),
+	               "bogie centres 4 m: must exceed the bogie base 4.6 m");
 	rw_fe *fe;
 	rw_track ok = uniform_track(24e6, 0.1);
 	rw_loads one = single_wheel();
 	rw_fe_def fd = rw_fe_default_def();
 	fd.element = -0.1;
-	assert_int_equal(rw_fe_create(&fe, &ok, &one, &fd), RW_ERR_RANGE);
+	assert_refused(rw_fe_create(&fe, &ok, &one, &fd),
+	               "element, m -0.1: must be zero or positive and finite");
 	assert_null(fe);
 	fd.element = 1e-4; /* 20 m of window in 200 000 elements: refused, not allocated */
 	assert_int_equal(rw_fe_create(&fe, &ok, &one, &fd), RW_ERR_TOO_LARGE);

@@ -95,12 +95,17 @@ class Plots(unittest.TestCase):
     def test_failures_are_one_line_and_write_nothing(self):
         rc, out, err = rw("run", *FLAT, "--png", "")
         self.one_line_error(rc, err, 2)
+        # a missing directory: bad input, known before the run
         rc, out, err = rw("run", *FLAT, "--png", "/nonexistent-dir/run.png")
+        self.one_line_error(rc, err, 2)
+        self.assertIn("--png '/nonexistent-dir/run.png': its directory", err)
+        # a directory no file can be made in: found when written
+        rc, out, err = rw("run", *FLAT, "--png", "/proc/run.png")
         self.one_line_error(rc, err, 1)
-        self.assertIn("--png '/nonexistent-dir/run.png'", err)
+        self.assertIn("--png '/proc/run.png'", err)
         self.assertEqual(out, "")  # the plot comes first: no CSV after a failed one
         summary = self.path("summary.json")
-        rc, out, err = rw("run", *FLAT, "--summary", summary, "--png", "/nonexistent-dir/r.png")
+        rc, out, err = rw("run", *FLAT, "--summary", summary, "--png", "/proc/r.png")
         self.one_line_error(rc, err, 1)
         self.assertFalse(os.path.exists(summary))
         # without the module: bad input is still bad input, good input exit 1

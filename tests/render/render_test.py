@@ -383,7 +383,7 @@ class RenderTest(unittest.TestCase):
         self.assertEqual((w, h), (1600, 1000))
         colours = {rows[y][x * 3:x * 3 + 3] for y in range(0, h, 7) for x in range(0, w, 7)}
         self.assertGreater(len(colours), 20)  # lines, text and legend, not a blank image
-        rc, out, err = rw("sweep", "--speeds", "60", "--png", "/proc/railwave-no/plot.png")
+        rc, out, err = rw("sweep", "--speeds", "60", "--png", "/proc/plot.png")
         self.one_line_error(rc, err, 1)
         self.assertEqual(out, "")
 

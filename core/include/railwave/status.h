@@ -68,6 +68,13 @@ RW_API const char *rw_status_message(rw_status status);
 /* True when the status means the inputs were wrong (RW_INPUT in the list),
  * false for success and for failures of the run. */
 RW_API bool rw_status_is_input(rw_status status);
+/* The status's message with, for RW_ERR_RANGE, which parameter and what
+ * is allowed ("a parameter is outside its physical range: EI -1 N*m^2:
+ * must be positive and finite"), when the calling thread's last refusal
+ * was this status; else rw_status_message. Thread-local, valid until the
+ * thread's next call into the library. */
+#define RW_STATUS_WHY_CAP 384
+RW_API const char *rw_status_why(rw_status status);
 
 #ifdef __cplusplus
 }

@@ -3,6 +3,7 @@
  * k(x) and c(x) are integrated by Gauss quadrature split at the track's
  * kinks and jumps. */
 #include "beam/window.h"
+#include "model/check.h"
 
 #include "numeric/element.h"
 
@@ -105,7 +106,11 @@ rw_status rw_window_assemble(rw_window *w, bool static_only)
 	w->keff[(n - 2) * RW_BAND_ROW + RW_BAND_HALF] = 1.0;
 	w->keff[(n - 1) * RW_BAND_ROW + RW_BAND_HALF] = 1.0;
 	w->version++;
-	return rw_twisted_factor(&w->tw, w->keff) < 0 ? RW_OK : RW_ERR_RANGE;
+	return rw_twisted_factor(&w->tw, w->keff) < 0
+	           ? RW_OK
+	           : rw_range("the window's matrix has a zero or negative pivot (element %g m, "
+	                      "time step %g s)",
+	                      w->h, w->dt);
 }
 
 rw_status rw_window_factor_tangent(rw_window *w, const rw_support_model *m, const double *u)
@@ -118,7 +123,11 @@ rw_status rw_window_factor_tangent(rw_window *w, const rw_support_model *m, cons
 	w->keff[(n - 2) * RW_BAND_ROW + RW_BAND_HALF] = 1.0;
 	w->keff[(n - 1) * RW_BAND_ROW + RW_BAND_HALF] = 1.0;
 	w->version++;
-	return rw_twisted_factor(&w->tw, w->keff) < 0 ? RW_OK : RW_ERR_RANGE;
+	return rw_twisted_factor(&w->tw, w->keff) < 0
+	           ? RW_OK
+	           : rw_range("the window's matrix has a zero or negative pivot (element %g m, "
+	                      "time step %g s)",
+	                      w->h, w->dt);
 }
 
 /* ------------------------------------------------------------ sizing */

@@ -278,14 +278,17 @@ static rw_status check_profile(const rw_irregularity_def *d)
 	if (d->profile_count == 0)
 		return RW_OK;
 	if (d->profile_count < 2 || !d->profile_x || !d->profile_z)
-		return RW_ERR_RANGE;
+		return rw_range("measured profile of %d points: at least 2", d->profile_count);
 	for (int i = 0; i < d->profile_count; i++) {
 		if (!isfinite(d->profile_x[i]) || !isfinite(d->profile_z[i]))
-			return RW_ERR_RANGE;
+			return rw_range("measured profile point %d (%g m, %g m): must be finite",
+			                i + 1, d->profile_x[i], d->profile_z[i]);
 		if (i > 0) {
 			double gap = d->profile_x[i] - d->profile_x[i - 1];
 			if (!(gap > 0.0 && gap <= PROFILE_MAX_GAP))
-				return RW_ERR_RANGE;
+				return rw_range("measured profile points %d and %d are %g m apart: "
+				                "increasing, at most %g m apart",
+				                i, i + 1, gap, PROFILE_MAX_GAP);
 		}
 	}
 	return RW_OK;
@@ -294,28 +297,39 @@ static rw_status check_profile(const rw_irregularity_def *d)
 static rw_status check_def(const rw_irregularity_def *d, const rw_joints *j)
 {
 	if (d->harmonic_count < 0 || d->harmonic_count > RW_MAX_HARMONICS)
-		return RW_ERR_RANGE;
+		return rw_range("%d wheel harmonics: 0 to %d", d->harmonic_count, RW_MAX_HARMONICS);
 	for (int i = 0; i < d->harmonic_count; i++) {
 		const rw_harmonic *h = &d->harmonics[i];
-		if (h->order < 1 || h->order > MAX_HARMONIC_ORDER || !isfinite(h->amplitude) ||
-		    !isfinite(h->phase))
+		if (h->order < 1 || h->order > MAX_HARMONIC_ORDER)
+			return rw_range("wheel harmonic %d of order %d: 1 to %d", i + 1, h->order,
+			                MAX_HARMONIC_ORDER);
+		if (rw_need_finite(h->amplitude, "wheel harmonic amplitude, m") ||
+		    rw_need_finite(h->phase, "wheel harmonic phase, rad"))
 			return RW_ERR_RANGE;
 	}
-	if (d->flat_wheel < -1 || d->flat_wheel >= RW_MAX_WHEELS || !isfinite(d->flat_length) ||
-	    (d->flat_wheel >= 0 && !(d->flat_length > 0.0)))
+	if (d->flat_wheel < -1 || d->flat_wheel >= RW_MAX_WHEELS)
+		return rw_range("flat on wheel %d: 1 to %d", d->flat_wheel + 1, RW_MAX_WHEELS);
+	if (d->flat_wheel >= 0 && rw_need_positive(d->flat_length, "flat length, m"))
 		return RW_ERR_RANGE;
-	if (!isfinite(d->rail_amplitude) || !isfinite(d->rail_wavelength) ||
-	    (d->rail_amplitude != 0.0 && !(d->rail_wavelength > 0.0)))
+	if (rw_need_finite(d->flat_length, "flat length, m") ||
+	    rw_need_finite(d->rail_amplitude, "rail irregularity amplitude, m") ||
+	    rw_need_finite(d->rail_wavelength, "rail irregularity wavelength, m"))
 		return RW_ERR_RANGE;
-	if (!rw_nonnegative(d->joint_dip))
+	if (d->rail_amplitude != 0.0 &&
+	    rw_need_positive(d->rail_wavelength, "rail irregularity wavelength, m"))
 		return RW_ERR_RANGE;
-	if (j && (!rw_nonnegative(j->spacing) || !isfinite(j->offset)))
+	if (rw_need_nonnegative(d->joint_dip, "joint dip, m"))
+		return RW_ERR_RANGE;
+	if (j && (rw_need_nonnegative(j->spacing, "joint spacing, m") ||
+	          rw_need_finite(j->offset, "joint offset, m")))
 		return RW_ERR_RANGE;
 	/* the dips of neighbouring joints must not overlap */
 	if (j && d->joint_dip > 0.0 && j->spacing > 0.0 && j->spacing < 2.0 * JOINT_HALF_LENGTH)
-		return RW_ERR_RANGE;
+		return rw_range("joint spacing %g m with joint dips: at least %g m (the dips of "
+		                "neighbouring joints would overlap)",
+		                j->spacing, 2.0 * JOINT_HALF_LENGTH);
 	if (d->track_class < 0 || d->track_class > 6)
-		return RW_ERR_RANGE;
+		return rw_range("FRA track class %d: 1 to 6, or 0 for none", d->track_class);
 	return check_profile(d);
 }
 

@@ -2,6 +2,8 @@
  * (sections x bogies x axles) or given directly. */
 #include "railwave/railwave.h"
 
+#include "model/check.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,9 +22,10 @@ rw_status rw_loads_from_wheels(rw_loads *v, const char *name, const rw_wheel *wh
 	if (count > RW_MAX_WHEELS)
 		return RW_ERR_TOO_MANY;
 	for (int i = 0; i < count; i++)
-		if (!isfinite(wheels[i].offset) || !isfinite(wheels[i].load) ||
-		    wheels[i].load < 0.0)
-			return RW_ERR_RANGE;
+		if (!isfinite(wheels[i].offset) || !rw_nonnegative(wheels[i].load))
+			return rw_range("wheel %d: offset %g m, load %g N: the offset must be "
+			                "finite, the load zero or positive and finite",
+			                i + 1, wheels[i].offset, wheels[i].load);
 	memset(v, 0, sizeof *v);
 	snprintf(v->name, sizeof v->name, "%s", name ? name : "");
 	memcpy(v->wheels, wheels, (size_t)count * sizeof *wheels);
@@ -34,19 +37,32 @@ rw_status rw_loads_from_wheels(rw_loads *v, const char *name, const rw_wheel *wh
 	return RW_OK;
 }
 
+rw_status rw_formula_geometry_check(const rw_formula *f)
+{
+	if (rw_need_nonnegative(f->bogie_base, "bogie base, m") ||
+	    rw_need_nonnegative(f->bogie_centres, "bogie centres, m") ||
+	    rw_need_nonnegative(f->section_pitch, "section pitch, m"))
+		return RW_ERR_RANGE;
+	if (f->axles > 1 && !(f->bogie_base > 0.0))
+		return rw_range("bogie base 0 m with %d axles a bogie: must be positive", f->axles);
+	if (f->bogies > 1 && !(f->bogie_centres > f->bogie_base))
+		return rw_range("bogie centres %g m: must exceed the bogie base %g m",
+		                f->bogie_centres, f->bogie_base);
+	const double length = (f->bogies - 1) * f->bogie_centres + f->bogie_base;
+	if (f->sections > 1 && !(f->section_pitch > length))
+		return rw_range("section pitch %g m: must exceed a section's wheelbase %g m",
+		                f->section_pitch, length);
+	return RW_OK;
+}
+
 rw_status rw_loads_from_formula(rw_loads *v, const char *name, const rw_formula *f)
 {
 	if (f->sections < 1 || f->bogies < 1 || f->axles < 1)
-		return RW_ERR_RANGE;
+		return rw_range("formula %d sections x %d bogies x %d axles: each at least 1",
+		                f->sections, f->bogies, f->axles);
 	if (f->sections * f->bogies * f->axles > RW_MAX_WHEELS)
 		return RW_ERR_TOO_MANY;
-	if (!isfinite(f->bogie_base) || f->bogie_base < 0.0 ||
-	    (f->axles > 1 && f->bogie_base <= 0.0) || !isfinite(f->bogie_centres) ||
-	    f->bogie_centres < 0.0 || (f->bogies > 1 && f->bogie_centres <= f->bogie_base) ||
-	    !isfinite(f->section_pitch) || f->section_pitch < 0.0 ||
-	    (f->sections > 1 &&
-	     f->section_pitch <= (f->bogies - 1) * f->bogie_centres + f->bogie_base) ||
-	    !isfinite(f->axle_load) || f->axle_load <= 0.0)
+	if (rw_formula_geometry_check(f) || rw_need_positive(f->axle_load, "axle load, N"))
 		return RW_ERR_RANGE;
 	rw_wheel w[RW_MAX_WHEELS];
 	int n = 0;

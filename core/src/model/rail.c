@@ -62,9 +62,9 @@ double rw_beam_critical_damping(const rw_beam *b) { return 2.0 * sqrt(b->modulus
 
 rw_status rw_beam_check(const rw_beam *b)
 {
-	if (!rw_positive(b->ei) || !rw_positive(b->mass) || !rw_positive(b->modulus))
-		return RW_ERR_RANGE;
-	if (!isfinite(b->damping) || b->damping < 0.0)
+	if (rw_need_positive(b->ei, "EI, N*m^2") || rw_need_positive(b->mass, "mass, kg/m") ||
+	    rw_need_positive(b->modulus, "foundation modulus, N/m^2") ||
+	    rw_need_nonnegative(b->damping, "damping, N*s/m^2"))
 		return RW_ERR_RANGE;
 	return RW_OK;
 }

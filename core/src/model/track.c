@@ -51,41 +51,71 @@ static double smallest_modulus(const rw_track_def *d)
 
 static rw_status check_def(const rw_track_def *d)
 {
-	if (!rw_positive(d->rail.ei) || !rw_positive(d->rail.mass) ||
-	    !rw_positive(d->rail.w_foot) || !rw_positive(d->rail.w_head))
+	if (rw_need_positive(d->rail.ei, "rail EI, N*m^2") ||
+	    rw_need_positive(d->rail.mass, "rail mass, kg/m") ||
+	    rw_need_positive(d->rail.w_foot, "rail foot section modulus, m^3") ||
+	    rw_need_positive(d->rail.w_head, "rail head section modulus, m^3"))
 		return RW_ERR_RANGE;
-	if (!rw_positive(d->modulus) || !rw_nonnegative(d->damping) ||
-	    !rw_nonnegative(d->added_mass) || !rw_positive(d->sleeper_spacing))
+	if (rw_need_positive(d->modulus, "foundation modulus, N/m^2") ||
+	    rw_need_nonnegative(d->damping, "damping, N*s/m^2") ||
+	    rw_need_nonnegative(d->added_mass, "added track mass, kg/m") ||
+	    rw_need_positive(d->sleeper_spacing, "sleeper spacing, m"))
 		return RW_ERR_RANGE;
 	if (d->segment_count < 0 || d->segment_count > RW_MAX_SEGMENTS)
 		return RW_ERR_TOO_MANY;
 	for (int i = 0; i < d->segment_count; i++) {
 		const rw_segment *s = &d->segments[i];
 		if (!isfinite(s->x) || !rw_positive(s->modulus) || !isfinite(s->damping))
-			return RW_ERR_RANGE;
+			return rw_range("segment %d at %g m: modulus %g N/m^2, damping %g N*s/m^2: "
+			                "a finite start, a positive modulus, a finite damping",
+			                i + 1, s->x, s->modulus, s->damping);
 		if (i > 0 && !(s->x > d->segments[i - 1].x))
-			return RW_ERR_RANGE;
+			return rw_range("segment %d starts at %g m, not after segment %d's %g m",
+			                i + 1, s->x, i, d->segments[i - 1].x);
 	}
 	const rw_joints *j = &d->joints;
-	if (!rw_nonnegative(j->spacing) || !isfinite(j->offset))
+	if (rw_need_nonnegative(j->spacing, "joint spacing, m") ||
+	    rw_need_finite(j->offset, "joint offset, m"))
 		return RW_ERR_RANGE;
-	if (j->spacing > 0.0 &&
-	    (!rw_positive(j->zone) || j->zone > j->spacing || !rw_positive(j->dip) ||
-	     !rw_positive(j->bar) || !rw_nonnegative(j->bar_length) || j->bar_length >= j->zone))
-		return RW_ERR_RANGE;
+	if (j->spacing > 0.0) {
+		if (rw_need_positive(j->zone, "joint zone, m") ||
+		    rw_need_positive(j->dip, "joint modulus factor") ||
+		    rw_need_positive(j->bar, "joint bar factor") ||
+		    rw_need_nonnegative(j->bar_length, "joint bar length, m"))
+			return RW_ERR_RANGE;
+		if (j->zone > j->spacing)
+			return rw_range("joint zone %g m: at most the joint spacing %g m", j->zone,
+			                j->spacing);
+		if (j->bar_length >= j->zone)
+			return rw_range("joint bar length %g m: less than the joint zone %g m",
+			                j->bar_length, j->zone);
+	}
 	const rw_random *r = &d->random;
-	if (r->enabled &&
-	    (!rw_positive(r->lo) || !isfinite(r->hi) || r->hi < r->lo || !rw_positive(r->corr)))
-		return RW_ERR_RANGE;
+	if (r->enabled) {
+		if (rw_need_positive(r->lo, "random modulus low, N/m^2") ||
+		    rw_need_finite(r->hi, "random modulus high, N/m^2") ||
+		    rw_need_positive(r->corr, "random correlation length, m"))
+			return RW_ERR_RANGE;
+		if (r->hi < r->lo)
+			return rw_range("random modulus high %g N/m^2: at least the low %g N/m^2",
+			                r->hi, r->lo);
+	}
 	const rw_support *s = &d->support;
 	if (s->law != RW_SUPPORT_LINEAR && s->law != RW_SUPPORT_TENSIONLESS &&
 	    s->law != RW_SUPPORT_HARDENING)
+		return rw_range("support law %d: not one of linear, tensionless, hardening",
+		                (int)s->law);
+	if (rw_need_nonnegative(s->friction, "support friction, N/m"))
 		return RW_ERR_RANGE;
-	if (!rw_nonnegative(s->friction))
-		return RW_ERR_RANGE;
-	if (s->law == RW_SUPPORT_HARDENING &&
-	    (!rw_positive(s->k0) || !rw_positive(s->w0) || !(s->k0 < smallest_modulus(d))))
-		return RW_ERR_RANGE;
+	if (s->law == RW_SUPPORT_HARDENING) {
+		if (rw_need_positive(s->k0, "hardening k0, N/m^2") ||
+		    rw_need_positive(s->w0, "hardening w0, m"))
+			return RW_ERR_RANGE;
+		if (!(s->k0 < smallest_modulus(d)))
+			return rw_range("hardening k0 %g N/m^2: must be below the smallest modulus "
+			                "%g N/m^2",
+			                s->k0, smallest_modulus(d));
+	}
 	return RW_OK;
 }
 

@@ -31,6 +31,8 @@
  */
 #include "railwave/railwave.h"
 
+#include "model/check.h"
+
 #include "solve/fe_internal.h"
 
 #include "beam/support.h"
@@ -461,7 +463,7 @@ rw_status rw_coupled_statics(rw_fe *fe)
 	const rw_vehicle *v = cp->veh;
 	const int nv = cp->nv, nw = cp->nw, n = fe->win.n;
 	if (!locate_wheels(cp, fe, fe->x))
-		return RW_ERR_RANGE;
+		return rw_range("a wheel at %g m lies outside the window's contact zone", fe->x);
 	irregularities(cp, fe, fe->x);
 	static_compliance(cp, fe);
 	for (int k = 0; k < nw; k++)
@@ -504,7 +506,9 @@ static rw_status step_matrix(struct rw_coupled *cp, double dt)
 		cp->av[i * nv + i] += 4.0 / (dt * dt) * v->mass[i];
 	memcpy(cp->av_lu, cp->av, (size_t)(nv * nv) * sizeof *cp->av);
 	if (!rw_dense_lu(nv, cp->av_lu, cp->av_piv))
-		return RW_ERR_RANGE;
+		return rw_range("the vehicle's step matrix is singular to working precision at "
+		                "time step %g s",
+		                dt);
 	for (int k = 0; k < nw; k++) {
 		double *col = cp->hcol + k * nv;
 		memset(col, 0, (size_t)nv * sizeof *col);
@@ -721,7 +725,8 @@ static rw_status copy_profile(struct rw_coupled *cp)
 		return RW_OK;
 	}
 	if (!d->profile_x || !d->profile_z)
-		return RW_ERR_RANGE;
+		return rw_range("measured profile of %d points without its points",
+		                d->profile_count);
 	const size_t n = (size_t)d->profile_count;
 	cp->prof = malloc(2 * n * sizeof *cp->prof);
 	if (!cp->prof)
@@ -752,7 +757,7 @@ rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
 {
 	*out = NULL;
 	if (cdef->contact != RW_CONTACT_HERTZ && cdef->contact != RW_CONTACT_LINEAR)
-		return RW_ERR_RANGE;
+		return rw_range("contact law %d: Hertz or linear", (int)cdef->contact);
 	struct rw_coupled *cp = calloc(1, sizeof *cp);
 	if (!cp)
 		return RW_ERR_NOMEM;
@@ -779,13 +784,20 @@ rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
 	const rw_irregularity_def *ir = &cdef->irregularity;
 	if (ir->flat_wheel >= cp->nw ||
 	    (ir->flat_wheel >= 0 && !(ir->flat_length < 2.0 * M_PI * v->wheel_radius))) {
+		rw_status why =
+		    ir->flat_wheel >= cp->nw
+		        ? rw_range("flat on wheel %d of a vehicle of %d", ir->flat_wheel + 1,
+		                   cp->nw)
+		        : rw_range("flat length %g m: shorter than the wheel's circumference %g m",
+		                   ir->flat_length, 2.0 * M_PI * v->wheel_radius);
 		rw_coupled_destroy(cp);
-		return RW_ERR_RANGE;
+		return why;
 	}
 	cp->mean_comp = rw_hertz_compression(v->hertz, cp->mean_load);
 	if (!(cp->mean_load > 0.0)) {
 		rw_coupled_destroy(cp);
-		return RW_ERR_RANGE;
+		return rw_range("the wheels' mean static load %g N: must be positive",
+		                cp->mean_load);
 	}
 	const size_t nv = (size_t)cp->nv, nw = (size_t)cp->nw, ld = nv + nw;
 	cp->mem =

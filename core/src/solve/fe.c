@@ -50,6 +50,8 @@
  */
 #include "railwave/railwave.h"
 
+#include "model/check.h"
+
 #include "solve/fe_internal.h"
 
 #include "beam/support.h"
@@ -90,9 +92,11 @@ rw_fe_def rw_fe_default_def(void)
 
 static rw_status check_def(const rw_fe_def *d)
 {
-	if (!isfinite(d->element) || d->element < 0.0 || !isfinite(d->dt) || d->dt < 0.0 ||
-	    !isfinite(d->start) || !isfinite(d->speed) || d->speed < 0.0 ||
-	    !isfinite(d->max_speed) || d->max_speed < 0.0 || !isfinite(d->accel) || d->accel < 0.0)
+	if (rw_need_nonnegative(d->element, "element, m") ||
+	    rw_need_nonnegative(d->dt, "time step, s") || rw_need_finite(d->start, "start, m") ||
+	    rw_need_nonnegative(d->speed, "speed, m/s") ||
+	    rw_need_nonnegative(d->max_speed, "max speed, m/s") ||
+	    rw_need_nonnegative(d->accel, "acceleration, m/s^2"))
 		return RW_ERR_RANGE;
 	return RW_OK;
 }
@@ -370,7 +374,8 @@ static rw_status build(rw_fe **out, const rw_track *track, const rw_loads *loads
 	 * (rw_track_init checks it too; the copy here may have been changed) */
 	if (fe->nl.law == RW_SUPPORT_HARDENING &&
 	    !(fe->nl.k0 < rw_window_weakest_beam(&track->def).modulus)) {
-		st = RW_ERR_RANGE;
+		st = rw_range("hardening k0 %g N/m^2: must be below the smallest modulus %g N/m^2",
+		              fe->nl.k0, rw_window_weakest_beam(&track->def).modulus);
 		goto fail;
 	}
 	const double vmax = fmax(def->max_speed, fmax(def->speed, fe->target));
@@ -552,7 +557,7 @@ rw_status rw_fe_set_track(rw_fe *fe, const rw_track *track)
 
 rw_status rw_fe_set_max_speed(rw_fe *fe, double max_speed)
 {
-	if (!isfinite(max_speed) || max_speed < 0.0)
+	if (rw_need_nonnegative(max_speed, "max speed, m/s"))
 		return RW_ERR_RANGE;
 	fe->def.max_speed = max_speed;
 	rw_loads l = fe->loads;
@@ -567,10 +572,13 @@ rw_status rw_fe_update_loads(rw_fe *fe, const rw_loads *loads)
 	if (fe->cp)
 		return RW_ERR_COUPLED;
 	if (loads->wheel_count != fe->loads.wheel_count)
-		return RW_ERR_RANGE;
+		return rw_range("%d wheels for new loads on a vehicle of %d (rw_fe_set_loads "
+		                "changes the vehicle)",
+		                loads->wheel_count, fe->loads.wheel_count);
 	for (int j = 0; j < loads->wheel_count; j++) {
 		if (loads->wheels[j].offset != fe->loads.wheels[j].offset)
-			return RW_ERR_RANGE;
+			return rw_range("wheel %d at %g m for new loads, not at the vehicle's %g m",
+			                j + 1, loads->wheels[j].offset, fe->loads.wheels[j].offset);
 		fe->loads.wheels[j].load = loads->wheels[j].load;
 	}
 	return RW_OK;

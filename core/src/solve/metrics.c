@@ -4,6 +4,8 @@
  * metrics carry the solver's accuracy rather than the grid's. */
 #include "railwave/railwave.h"
 
+#include "model/check.h"
+
 #include "beam/support.h"
 
 #include <math.h>
@@ -103,7 +105,9 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 	if (v->wheel_count <= 0)
 		return RW_ERR_NO_WHEELS;
 	if (!(to > from) || !(sample > 0.0) || !isfinite(from) || !isfinite(to))
-		return RW_ERR_RANGE;
+		return rw_range("metrics over %g to %g m every %g m: a finite range upward, a "
+		                "positive step",
+		                from, to, sample);
 	const long n = (long)ceil((to - from) / sample) + 1;
 	const double h = (to - from) / (double)(n - 1);
 

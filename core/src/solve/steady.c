@@ -9,6 +9,8 @@
  *   w(xi) = (4 P / (k L)) * (+-i) * sum e^(i s_r xi/L) / Q'(s_r). */
 #include "railwave/railwave.h"
 
+#include "model/check.h"
+
 #include <assert.h>
 #include <complex.h>
 #include <math.h>
@@ -63,7 +65,7 @@ static void quartic_roots(const double complex c[4], double complex z[4])
 
 rw_status rw_steady_init(rw_steady *st, const rw_beam *beam, double speed)
 {
-	if (rw_beam_check(beam) != RW_OK || !isfinite(speed) || speed < 0.0)
+	if (rw_beam_check(beam) != RW_OK || rw_need_nonnegative(speed, "speed, m/s"))
 		return RW_ERR_RANGE;
 	const double vcr = rw_beam_critical_speed(beam);
 	const double a = speed / vcr;

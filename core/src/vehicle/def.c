@@ -40,30 +40,37 @@ rw_status rw_vehicle_def_check(const rw_vehicle_def *d)
 {
 	const rw_formula *f = &d->formula;
 	if (f->sections < 1 || f->bogies < 1 || f->axles < 1 || f->sections > 8)
-		return RW_ERR_RANGE;
+		return rw_range("formula %d sections x %d bogies x %d axles: each at least 1, at "
+		                "most 8 sections",
+		                f->sections, f->bogies, f->axles);
 	if (f->sections * f->bogies * f->axles > RW_MAX_WHEELS)
 		return RW_ERR_TOO_MANY;
-	if (!rw_nonnegative(f->bogie_base) || (f->axles > 1 && !(f->bogie_base > 0.0)) ||
-	    !rw_nonnegative(f->bogie_centres) ||
-	    (f->bogies > 1 && !(f->bogie_centres > f->bogie_base)) ||
-	    !rw_nonnegative(f->section_pitch) ||
-	    (f->sections > 1 &&
-	     !(f->section_pitch > (f->bogies - 1) * f->bogie_centres + f->bogie_base)))
+	if (rw_formula_geometry_check(f))
 		return RW_ERR_RANGE;
-	if (!rw_positive(d->body_mass) || !rw_positive(d->bogie_mass) ||
-	    !rw_positive(d->wheelset_mass) || !rw_positive(d->wheel_radius) ||
-	    !rw_positive(d->primary_stiffness) || !rw_positive(d->secondary_stiffness))
+	if (rw_need_positive(d->body_mass, "body mass, kg") ||
+	    rw_need_positive(d->bogie_mass, "bogie mass, kg") ||
+	    rw_need_positive(d->wheelset_mass, "wheelset mass, kg") ||
+	    rw_need_positive(d->wheel_radius, "wheel radius, m") ||
+	    rw_need_positive(d->primary_stiffness, "primary stiffness, N/m") ||
+	    rw_need_positive(d->secondary_stiffness, "secondary stiffness, N/m"))
 		return RW_ERR_RANGE;
 	/* an inertia only where there is a pitch */
-	if ((f->bogies > 1 && !rw_positive(d->body_pitch_inertia)) ||
-	    (f->axles > 1 && !rw_positive(d->bogie_pitch_inertia)) ||
-	    !rw_nonnegative(d->body_pitch_inertia) || !rw_nonnegative(d->bogie_pitch_inertia))
+	if (rw_need_nonnegative(d->body_pitch_inertia, "body pitch inertia, kg*m^2") ||
+	    rw_need_nonnegative(d->bogie_pitch_inertia, "bogie pitch inertia, kg*m^2") ||
+	    (f->bogies > 1 &&
+	     rw_need_positive(d->body_pitch_inertia,
+	                      "body pitch inertia (two bogies or more), kg*m^2")) ||
+	    (f->axles > 1 && rw_need_positive(d->bogie_pitch_inertia,
+	                                      "bogie pitch inertia (two axles or more), kg*m^2")))
 		return RW_ERR_RANGE;
-	if (!rw_nonnegative(d->primary_damping) || !rw_nonnegative(d->secondary_damping) ||
-	    !rw_nonnegative(d->secondary_friction) || !rw_nonnegative(d->motor_mass) ||
-	    !(d->motor_axle_share >= 0.0 && d->motor_axle_share <= 1.0) ||
-	    !rw_nonnegative(d->hertz))
+	if (rw_need_nonnegative(d->primary_damping, "primary damping, N*s/m") ||
+	    rw_need_nonnegative(d->secondary_damping, "secondary damping, N*s/m") ||
+	    rw_need_nonnegative(d->secondary_friction, "secondary friction, N") ||
+	    rw_need_nonnegative(d->motor_mass, "motor mass, kg") ||
+	    rw_need_nonnegative(d->hertz, "Hertz constant, N/m^1.5"))
 		return RW_ERR_RANGE;
+	if (!(d->motor_axle_share >= 0.0 && d->motor_axle_share <= 1.0))
+		return rw_range("motor axle share %g: 0 to 1", d->motor_axle_share);
 	return RW_OK;
 }
 
@@ -83,8 +90,12 @@ rw_status rw_vehicle_def_set_axle_load(rw_vehicle_def *d, double axle_load)
 	double rest =
 	    f->sections * f->bogies * d->bogie_mass + axles * (d->wheelset_mass + d->motor_mass);
 	double body = (axle_load * axles / RW_GRAVITY - rest) / f->sections;
-	if (!rw_positive(axle_load) || !(body > 0.0))
+	if (rw_need_positive(axle_load, "axle load, N"))
 		return RW_ERR_RANGE;
+	if (!(body > 0.0))
+		return rw_range("axle load %g N: less than the bogies' and wheelsets' own weight "
+		                "shared per axle, %g N",
+		                axle_load, rest * RW_GRAVITY / axles);
 	double scale = body / d->body_mass;
 	d->body_mass = body;
 	d->body_pitch_inertia *= scale;

@@ -2,6 +2,7 @@
  * matrices from the axle formula and the masses, its statics on rigid
  * track, and its natural modes. Half of every whole-vehicle value acts on
  * one rail. */
+#include "model/check.h"
 #include "vehicle/multibody.h"
 
 #include "numeric/dense.h"
@@ -68,7 +69,8 @@ static rw_status statics(rw_vehicle *v)
 			z[i] = v->gravity[i];
 		}
 		if (!rw_dense_lu(nf, a, piv))
-			st = RW_ERR_RANGE;
+			st = rw_range("the suspension's stiffness matrix is singular to working "
+			              "precision (a spring far softer than the others?)");
 		else
 			rw_dense_lu_solve(nf, a, piv, z);
 	}

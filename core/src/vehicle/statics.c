@@ -1,5 +1,6 @@
 /* The vehicle standing on an elastic rail: its static equilibrium with the
  * contact forces, through the rail's compliance at the wheels. */
+#include "model/check.h"
 #include "vehicle/statics.h"
 
 #include "numeric/dense.h"
@@ -104,7 +105,8 @@ rw_status rw_vehicle_equilibrium(const rw_vehicle *v, const rw_contact *law, con
 				x[i] -= v->k[i * n + k] * x[k];
 		}
 		if (!rw_dense_lu(nf, a, piv))
-			st = RW_ERR_RANGE;
+			st = rw_range("the suspension's stiffness matrix is singular to working "
+			              "precision (a spring far softer than the others?)");
 		else
 			rw_dense_lu_solve(nf, a, piv, x);
 	}
