@@ -2,6 +2,7 @@
 # include/railwave/ (installed), private code in src/<layer>/ (see README.md).
 core_src = files(
   'src/model/status.c',
+  'src/model/alloc.c',
   'src/model/rail.c',
   'src/model/track.c',
   'src/model/loads.c',
@@ -29,6 +30,7 @@ core_private_inc = include_directories('src')
 core_headers = files(
   'include/railwave/railwave.h',
   'include/railwave/status.h',
+  'include/railwave/alloc.h',
   'include/railwave/track.h',
   'include/railwave/loads.h',
   'include/railwave/vehicle.h',

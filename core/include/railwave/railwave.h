@@ -12,6 +12,7 @@
  * exits: recoverable failures return an rw_status, programmer errors assert.
  *
  *   railwave/status.h   status codes and messages
+ *   railwave/alloc.h    the allocation hook every allocation goes through
  *   railwave/track.h    rail, seasons, the uniform beam, the track
  *   railwave/loads.h     constant wheel loads from an axle formula or a list
  *   railwave/vehicle.h   the vehicle as masses on springs (the coupled model)
@@ -24,6 +25,7 @@
 #ifndef RAILWAVE_H
 #define RAILWAVE_H
 
+#include "railwave/alloc.h"
 #include "railwave/fe.h"
 #include "railwave/field.h"
 #include "railwave/irregular.h"

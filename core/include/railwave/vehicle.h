@@ -123,7 +123,8 @@ typedef struct rw_mode {
 } rw_mode;
 
 /* The modes in ascending frequency; returns how many (the DOF count),
- * writing at most cap. */
+ * writing at most cap, or 0 when out of memory (a vehicle has at least one
+ * degree of freedom). */
 RW_API int rw_vehicle_modes(const rw_vehicle *v, rw_mode *out, int cap);
 
 #ifdef __cplusplus

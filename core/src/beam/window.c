@@ -4,6 +4,8 @@
  * kinks and jumps. */
 #include "beam/window.h"
 
+#include "railwave/alloc.h"
+
 #include "numeric/element.h"
 
 #include <math.h>
@@ -240,7 +242,7 @@ rw_status rw_window_alloc(rw_window *w)
 	const size_t band = n * RW_BAND_ROW, fac = rw_twisted_size(w->n);
 	const size_t ecount = w->uniform ? 1 : (size_t)w->elems;
 	const size_t total = 3 * band + fac + 2 * 16 * ecount + 16 * (size_t)w->elems;
-	w->mem = calloc(total, sizeof(double));
+	w->mem = rw_alloc_zero(total, sizeof(double));
 	if (!w->mem)
 		return RW_ERR_NOMEM;
 	double *p = w->mem;
@@ -258,7 +260,7 @@ rw_status rw_window_alloc(rw_window *w)
 	p += 16 * ecount;
 	w->elem_s = p;
 	if (!rw_track_is_linear(w->track)) {
-		w->quad = calloc(ecount, sizeof *w->quad);
+		w->quad = rw_alloc_zero(ecount, sizeof *w->quad);
 		if (!w->quad)
 			return RW_ERR_NOMEM;
 	}
@@ -273,8 +275,8 @@ rw_status rw_window_alloc(rw_window *w)
 
 void rw_window_free(rw_window *w)
 {
-	free(w->mem);
-	free(w->quad);
+	rw_free(w->mem);
+	rw_free(w->quad);
 	w->mem = NULL;
 	w->quad = NULL;
 }

@@ -14,6 +14,7 @@
  * the same on every platform (splitmix64), the profile to the last bits of
  * libm's cos and sin. Nothing is allocated after create.
  */
+#include "railwave/alloc.h"
 #include "railwave/irregular.h"
 #include "railwave/loads.h"
 
@@ -160,7 +161,7 @@ void rw_fra_phases(uint64_t seed, double *phase)
 static rw_status fra_init(fra_state *f, int track_class, uint64_t seed)
 {
 	const size_t n = RW_FRA_MODES, chunk = RW_FRA_CHUNK + 2 * RW_FRA_BLOCK;
-	f->memory = malloc(sizeof(double) * (7 * n + RW_FRA_SLOTS * chunk));
+	f->memory = rw_alloc_array(7 * n + RW_FRA_SLOTS * chunk, sizeof(double));
 	if (!f->memory)
 		return RW_ERR_NOMEM;
 	double *p = f->memory;
@@ -327,7 +328,7 @@ rw_status rw_irregularity_create(rw_irregularity **out, const rw_irregularity_de
 	rw_status st = check_def(def, joints);
 	if (st != RW_OK)
 		return st;
-	rw_irregularity *ir = calloc(1, sizeof *ir);
+	rw_irregularity *ir = rw_alloc_zero(1, sizeof *ir);
 	if (!ir)
 		return RW_ERR_NOMEM;
 	ir->def = *def;
@@ -337,9 +338,9 @@ rw_status rw_irregularity_create(rw_irregularity **out, const rw_irregularity_de
 	}
 	const size_t n = (size_t)def->profile_count;
 	if (n > 0) {
-		ir->profile = malloc(2 * n * sizeof *ir->profile);
+		ir->profile = rw_alloc_array(2 * n, sizeof *ir->profile);
 		if (!ir->profile) {
-			free(ir);
+			rw_free(ir);
 			return RW_ERR_NOMEM;
 		}
 		memcpy(ir->profile, def->profile_x, n * sizeof *ir->profile);
@@ -364,9 +365,9 @@ void rw_irregularity_destroy(rw_irregularity *ir)
 {
 	if (!ir)
 		return;
-	free(ir->fra.memory);
-	free(ir->profile);
-	free(ir);
+	rw_free(ir->fra.memory);
+	rw_free(ir->profile);
+	rw_free(ir);
 }
 
 double rw_irregularity_rail(rw_irregularity *ir, double x)

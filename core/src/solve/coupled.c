@@ -723,7 +723,7 @@ static rw_status copy_profile(struct rw_coupled *cp)
 	if (!d->profile_x || !d->profile_z)
 		return RW_ERR_RANGE;
 	const size_t n = (size_t)d->profile_count;
-	cp->prof = malloc(2 * n * sizeof *cp->prof);
+	cp->prof = rw_alloc_array(2 * n, sizeof *cp->prof);
 	if (!cp->prof)
 		return RW_ERR_NOMEM;
 	memcpy(cp->prof, d->profile_x, n * sizeof *cp->prof);
@@ -753,7 +753,7 @@ rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
 	*out = NULL;
 	if (cdef->contact != RW_CONTACT_HERTZ && cdef->contact != RW_CONTACT_LINEAR)
 		return RW_ERR_RANGE;
-	struct rw_coupled *cp = calloc(1, sizeof *cp);
+	struct rw_coupled *cp = rw_alloc_zero(1, sizeof *cp);
 	if (!cp)
 		return RW_ERR_NOMEM;
 	cp->def = *cdef;
@@ -788,10 +788,10 @@ rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
 		return RW_ERR_RANGE;
 	}
 	const size_t nv = (size_t)cp->nv, nw = (size_t)cp->nw, ld = nv + nw;
-	cp->mem =
-	    calloc(2 * nv * nv + 5 * nv + ld * ld + 4 * ld + nv * nw + 2 * nw * nw, sizeof(double));
-	cp->piv = calloc(ld, sizeof *cp->piv);
-	cp->av_piv = calloc(nv, sizeof *cp->av_piv);
+	cp->mem = rw_alloc_zero(2 * nv * nv + 5 * nv + ld * ld + 4 * ld + nv * nw + 2 * nw * nw,
+	                        sizeof(double));
+	cp->piv = rw_alloc_zero(ld, sizeof *cp->piv);
+	cp->av_piv = rw_alloc_zero(nv, sizeof *cp->av_piv);
 	if (!cp->mem || !cp->piv || !cp->av_piv) {
 		rw_coupled_destroy(cp);
 		return RW_ERR_NOMEM;
@@ -822,10 +822,10 @@ rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
 
 static void free_columns(struct rw_coupled *cp)
 {
-	free(cp->col_mem);
-	free(cp->cols);
-	free(cp->slot_of);
-	free(cp->scratch ? cp->scratch - RW_BAND_PAD : NULL);
+	rw_free(cp->col_mem);
+	rw_free(cp->cols);
+	rw_free(cp->slot_of);
+	rw_free(cp->scratch ? cp->scratch - RW_BAND_PAD : NULL);
 	cp->cols = NULL;
 	cp->col_mem = NULL;
 	cp->slot_of = NULL;
@@ -837,15 +837,15 @@ rw_status rw_coupled_attach(struct rw_coupled *cp, const rw_window *win, const r
 {
 	/* all or nothing: a failure leaves cp attached as it was */
 	const int n = win->n, slots = 6 * cp->nw + 8; /* two elements a wheel between shifts */
-	column *cols = calloc((size_t)slots, sizeof *cols);
-	double *col_mem = malloc((size_t)slots * ZONE * (size_t)cp->nw * sizeof *col_mem);
-	int *slot_of = malloc((size_t)n * sizeof *slot_of);
-	double *scratch = calloc((size_t)n + 2 * RW_BAND_PAD, sizeof *scratch);
+	column *cols = rw_alloc_zero((size_t)slots, sizeof *cols);
+	double *col_mem = rw_alloc_array((size_t)slots * ZONE * (size_t)cp->nw, sizeof *col_mem);
+	int *slot_of = rw_alloc_array((size_t)n, sizeof *slot_of);
+	double *scratch = rw_alloc_zero((size_t)n + 2 * RW_BAND_PAD, sizeof *scratch);
 	if (!cols || !col_mem || !slot_of || !scratch) {
-		free(cols);
-		free(col_mem);
-		free(slot_of);
-		free(scratch);
+		rw_free(cols);
+		rw_free(col_mem);
+		rw_free(slot_of);
+		rw_free(scratch);
 		return RW_ERR_NOMEM;
 	}
 	free_columns(cp);
@@ -874,11 +874,11 @@ void rw_coupled_destroy(struct rw_coupled *cp)
 	free_columns(cp);
 	rw_irregularity_destroy(cp->irr);
 	rw_vehicle_destroy(cp->veh);
-	free(cp->prof);
-	free(cp->mem);
-	free(cp->piv);
-	free(cp->av_piv);
-	free(cp);
+	rw_free(cp->prof);
+	rw_free(cp->mem);
+	rw_free(cp->piv);
+	rw_free(cp->av_piv);
+	rw_free(cp);
 }
 
 /* The stiffest beam the track offers: it sets the highest P2 frequency. */

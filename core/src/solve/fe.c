@@ -99,7 +99,7 @@ static rw_status check_def(const rw_fe_def *d)
 
 static void free_state(rw_fe *fe)
 {
-	free(fe->mem);
+	rw_free(fe->mem);
 	fe->mem = NULL;
 	rw_window_free(&fe->win);
 }
@@ -115,7 +115,7 @@ static rw_status alloc_state(rw_fe *fe)
 		vecs[count++] = &fe->mix_dq[k];
 		vecs[count++] = &fe->mix_p[k];
 	}
-	fe->mem = calloc((size_t)count * vec, sizeof(double));
+	fe->mem = rw_alloc_zero((size_t)count * vec, sizeof(double));
 	if (!fe->mem)
 		return RW_ERR_NOMEM;
 	for (int i = 0; i < count; i++)
@@ -344,7 +344,7 @@ static rw_status build(rw_fe **out, const rw_track *track, const rw_loads *loads
                        const rw_fe_def *def, const rw_fe *old, struct rw_coupled *cp)
 {
 	rw_status st = loads->wheel_count <= 0 ? RW_ERR_NO_WHEELS : check_def(def);
-	rw_fe *fe = st == RW_OK ? calloc(1, sizeof *fe) : NULL;
+	rw_fe *fe = st == RW_OK ? rw_alloc_zero(1, sizeof *fe) : NULL;
 	if (st == RW_OK && !fe)
 		st = RW_ERR_NOMEM;
 	if (st != RW_OK) {
@@ -473,7 +473,7 @@ rw_status rw_fe_set_coupling(rw_fe *fe, const rw_vehicle_def *vehicle,
 	rw_coupled_destroy(fe->cp);
 	*fe = *next;
 	fe->win.track = &fe->track;
-	free(next);
+	rw_free(next);
 	return RW_OK;
 }
 
@@ -514,7 +514,7 @@ void rw_fe_destroy(rw_fe *fe)
 		return;
 	free_state(fe);
 	rw_coupled_destroy(fe->cp);
-	free(fe);
+	rw_free(fe);
 }
 
 /* Replaces fe's contents by a rebuild for another track or loads. */
@@ -528,7 +528,7 @@ static rw_status rebuild(rw_fe *fe, const rw_track *track, const rw_loads *loads
 	free_state(fe);
 	*fe = *next;
 	fe->win.track = &fe->track; /* the copy's own */
-	free(next);
+	rw_free(next);
 	return RW_OK;
 }
 
@@ -724,7 +724,7 @@ static double peak_under_wheels(const rw_fe *fe)
 /* A coupled vehicle's eight e-foldings of its least damped rigid-track
  * mode (its start's transient down to e^-8), s, at most a minute (an
  * undamped vehicle never settles: the field's own test then decides); 0
- * under constant loads. */
+ * under constant loads; NaN when the modes found no memory. */
 static double vehicle_settle_time(const rw_fe *fe)
 {
 	const rw_vehicle *v = rw_fe_vehicle(fe);
@@ -732,6 +732,8 @@ static double vehicle_settle_time(const rw_fe *fe)
 		return 0.0;
 	rw_mode modes[RW_MAX_VEHICLE_DOFS];
 	int n = rw_vehicle_modes(v, modes, RW_MAX_VEHICLE_DOFS);
+	if (n == 0)
+		return (double)NAN;
 	double rate = HUGE_VAL; /* 1/s */
 	for (int i = 0; i < n && i < RW_MAX_VEHICLE_DOFS; i++)
 		rate = fmin(rate, 2.0 * M_PI * modes[i].frequency * modes[i].damping_ratio);
@@ -742,6 +744,9 @@ rw_status rw_fe_settle(rw_fe *fe)
 {
 	if (fe->v == 0.0 && fe->target == 0.0)
 		return RW_OK; /* the static equilibrium it started from */
+	const double t_vehicle = vehicle_settle_time(fe);
+	if (isnan(t_vehicle))
+		return RW_ERR_NOMEM;
 	const rw_beam weak = rw_window_weakest_beam(&fe->track.def);
 	const double m = weak.mass, c = weak.damping;
 	const double window = fe->win.elems * fe->win.h;
@@ -764,7 +769,7 @@ rw_status rw_fe_settle(rw_fe *fe)
 	 * start transient) or for the transient to leave the window behind. */
 	const double t_damp = c > 0.0 ? 16.0 * m / c : HUGE_VAL;
 	const double t_leave = window / fmax(fe->target, 1e-3);
-	const double t_min = fmax(fmin(t_damp, t_leave), vehicle_settle_time(fe)) + ramp;
+	const double t_min = fmax(fmin(t_damp, t_leave), t_vehicle) + ramp;
 	const double t_max = 4.0 * t_min;
 	const double chunk = fmax(0.125 * t_min, 20.0 * fe->win.dt);
 	const double budget = RW_SETTLE_BUDGET / fe->win.n; /* steps */

@@ -4,6 +4,8 @@
  * one rail. */
 #include "vehicle/multibody.h"
 
+#include "railwave/alloc.h"
+
 #include "numeric/dense.h"
 
 #include <math.h>
@@ -57,9 +59,9 @@ static int add_dof(rw_vehicle *v, rw_dof_kind kind, int index, double mass, bool
 static rw_status statics(rw_vehicle *v)
 {
 	const int n = v->n, nf = n - v->wheels; /* the wheelsets are last */
-	double *a = calloc((size_t)nf * (size_t)nf, sizeof *a);
-	double *z = calloc((size_t)n, sizeof *z);
-	int *piv = calloc((size_t)(nf > 0 ? nf : 1), sizeof *piv);
+	double *a = rw_alloc_zero((size_t)nf * (size_t)nf, sizeof *a);
+	double *z = rw_alloc_zero((size_t)n, sizeof *z);
+	int *piv = rw_alloc_zero((size_t)(nf > 0 ? nf : 1), sizeof *piv);
 	rw_status st = a && z && piv ? RW_OK : RW_ERR_NOMEM;
 	if (st == RW_OK) {
 		for (int i = 0; i < nf; i++) {
@@ -81,9 +83,9 @@ static rw_status statics(rw_vehicle *v)
 				push -= v->k[w * n + i] * z[i];
 			v->static_load[j] = push + v->gravity[w];
 		}
-	free(a);
-	free(z);
-	free(piv);
+	rw_free(a);
+	rw_free(z);
+	rw_free(piv);
 	return st;
 }
 
@@ -93,7 +95,7 @@ rw_status rw_vehicle_create(rw_vehicle **out, const rw_vehicle_def *def)
 	rw_status st = rw_vehicle_def_check(def);
 	if (st != RW_OK)
 		return st;
-	rw_vehicle *v = calloc(1, sizeof *v);
+	rw_vehicle *v = rw_alloc_zero(1, sizeof *v);
 	if (!v)
 		return RW_ERR_NOMEM;
 	v->def = *def;
@@ -156,8 +158,8 @@ rw_status rw_vehicle_create(rw_vehicle **out, const rw_vehicle_def *def)
 		           0.0);
 	}
 	const size_t nn = (size_t)v->n * (size_t)v->n;
-	v->k = calloc(nn, sizeof *v->k);
-	v->c = calloc(nn, sizeof *v->c);
+	v->k = rw_alloc_zero(nn, sizeof *v->k);
+	v->c = rw_alloc_zero(nn, sizeof *v->c);
 	if (!v->k || !v->c) {
 		rw_vehicle_destroy(v);
 		return RW_ERR_NOMEM;
@@ -175,9 +177,9 @@ void rw_vehicle_destroy(rw_vehicle *v)
 {
 	if (!v)
 		return;
-	free(v->k);
-	free(v->c);
-	free(v);
+	rw_free(v->k);
+	rw_free(v->c);
+	rw_free(v);
 }
 
 const rw_vehicle_def *rw_vehicle_get_def(const rw_vehicle *v) { return &v->def; }
@@ -249,13 +251,14 @@ int rw_vehicle_modes(const rw_vehicle *v, rw_mode *out, int cap)
 {
 	const int n = v->n;
 	const size_t nn = (size_t)n * (size_t)n;
-	double *a = calloc(nn, sizeof *a), *vec = calloc(nn, sizeof *vec);
-	double *w = calloc((size_t)n, sizeof *w), *phi = calloc((size_t)n, sizeof *phi);
+	double *a = rw_alloc_zero(nn, sizeof *a), *vec = rw_alloc_zero(nn, sizeof *vec);
+	double *w = rw_alloc_zero((size_t)n, sizeof *w),
+	       *phi = rw_alloc_zero((size_t)n, sizeof *phi);
 	if (!a || !vec || !w || !phi) {
-		free(a);
-		free(vec);
-		free(w);
-		free(phi);
+		rw_free(a);
+		rw_free(vec);
+		rw_free(w);
+		rw_free(phi);
 		return 0;
 	}
 	/* K with the contact springs to rigid ground, linearised at the static
@@ -285,9 +288,9 @@ int rw_vehicle_modes(const rw_vehicle *v, rw_mode *out, int cap)
 		out[m].damping_ratio = omega > 0.0 ? cc / (2.0 * omega * mm) : 0.0;
 		mode_name(v, phi, out[m].name, sizeof out[m].name);
 	}
-	free(a);
-	free(vec);
-	free(w);
-	free(phi);
+	rw_free(a);
+	rw_free(vec);
+	rw_free(w);
+	rw_free(phi);
 	return n;
 }

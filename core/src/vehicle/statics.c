@@ -2,6 +2,8 @@
  * contact forces, through the rail's compliance at the wheels. */
 #include "vehicle/statics.h"
 
+#include "railwave/alloc.h"
+
 #include "numeric/dense.h"
 #include "numeric/newton.h"
 
@@ -63,11 +65,11 @@ rw_status rw_vehicle_equilibrium(const rw_vehicle *v, const rw_contact *law, con
 	double mean = 0.0;
 	for (int j = 0; j < nw; j++)
 		mean += v->static_load[j] / nw;
-	double *mem = calloc((size_t)(ld * ld + 4 * ld), sizeof *mem);
-	int *piv = calloc((size_t)ld, sizeof *piv);
+	double *mem = rw_alloc_zero((size_t)(ld * ld + 4 * ld), sizeof *mem);
+	int *piv = rw_alloc_zero((size_t)ld, sizeof *piv);
 	if (!mem || !piv) {
-		free(mem);
-		free(piv);
+		rw_free(mem);
+		rw_free(piv);
 		return RW_ERR_NOMEM;
 	}
 	rw_newton nt = {.n = ld,
@@ -115,8 +117,8 @@ rw_status rw_vehicle_equilibrium(const rw_vehicle *v, const rw_contact *law, con
 		memcpy(z, x, (size_t)n * sizeof *z);
 		memcpy(f, x + n, (size_t)nw * sizeof *f);
 	}
-	free(mem);
-	free(piv);
+	rw_free(mem);
+	rw_free(piv);
 	return st;
 }
 
@@ -130,7 +132,7 @@ rw_status rw_steady_vehicle_loads(const rw_steady *steady, const rw_vehicle_def 
 	const int nw = v->wheels;
 	double s[RW_MAX_WHEELS * RW_MAX_WHEELS], free_[RW_MAX_WHEELS], f[RW_MAX_WHEELS];
 	rw_contact law[RW_MAX_WHEELS];
-	double *z = calloc((size_t)v->n, sizeof *z);
+	double *z = rw_alloc_zero((size_t)v->n, sizeof *z);
 	if (!z) {
 		rw_vehicle_destroy(v);
 		return RW_ERR_NOMEM;
@@ -158,7 +160,7 @@ rw_status rw_steady_vehicle_loads(const rw_steady *steady, const rw_vehicle_def 
 			w[j] = (rw_wheel){v->wheel_offset[j], f[j]};
 		st = rw_loads_from_wheels(out, def->name, w, nw);
 	}
-	free(z);
+	rw_free(z);
 	rw_vehicle_destroy(v);
 	return st;
 }
