@@ -17,6 +17,7 @@ if cmocka_dep.found()
     'coupled vehicle' : 'core/test_coupled.c',
     'banded solvers' : 'core/test_band.c',
     'nonlinear support' : 'core/test_nonlinear_support.c',
+    'out of memory at every allocation' : 'core/test_oom.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,

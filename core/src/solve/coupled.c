@@ -733,7 +733,7 @@ static rw_status copy_profile(struct rw_coupled *cp)
 	return RW_OK;
 }
 
-rw_status rw_coupled_retrack(struct rw_coupled *cp, const rw_track *track)
+rw_status rw_coupled_retrack(struct rw_coupled *cp, const rw_track *track, rw_irregularity **old)
 {
 	rw_irregularity *irr = NULL;
 	if (rw_irregularity_any(&cp->def.irregularity)) {
@@ -742,9 +742,19 @@ rw_status rw_coupled_retrack(struct rw_coupled *cp, const rw_track *track)
 		if (st != RW_OK)
 			return st;
 	}
-	rw_irregularity_destroy(cp->irr);
-	cp->irr = irr;
+	irr = rw_coupled_swap_irregularity(cp, irr);
+	if (old)
+		*old = irr;
+	else
+		rw_irregularity_destroy(irr);
 	return RW_OK;
+}
+
+rw_irregularity *rw_coupled_swap_irregularity(struct rw_coupled *cp, rw_irregularity *irr)
+{
+	rw_irregularity *was = cp->irr;
+	cp->irr = irr;
+	return was;
 }
 
 rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
@@ -761,7 +771,7 @@ rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
 	if (st == RW_OK)
 		st = copy_profile(cp);
 	if (st == RW_OK)
-		st = rw_coupled_retrack(cp, track);
+		st = rw_coupled_retrack(cp, track, NULL);
 	if (st != RW_OK) {
 		rw_coupled_destroy(cp);
 		return st;

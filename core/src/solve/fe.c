@@ -543,10 +543,14 @@ rw_status rw_fe_set_track(rw_fe *fe, const rw_track *track)
 {
 	rw_loads l = fe->loads;
 	rw_status st;
-	if (fe->cp && (st = rw_coupled_retrack(fe->cp, track)) != RW_OK)
+	rw_irregularity *old = NULL;
+	if (fe->cp && (st = rw_coupled_retrack(fe->cp, track, &old)) != RW_OK)
 		return st;
+	/* all or nothing: the old joints' irregularities are kept until the
+	 * rebuild has succeeded (building them again could fail for memory) */
 	if ((st = rebuild(fe, track, &l)) != RW_OK && fe->cp)
-		rw_coupled_retrack(fe->cp, &fe->track); /* back to the old joints */
+		old = rw_coupled_swap_irregularity(fe->cp, old);
+	rw_irregularity_destroy(old);
 	return st;
 }
 

@@ -96,8 +96,12 @@ double rw_fe_peak_w(const rw_fe *fe, const double *x);
 rw_status rw_coupled_create(struct rw_coupled **out, const rw_vehicle_def *vdef,
                             const rw_coupling_def *cdef, const rw_track *track);
 void rw_coupled_destroy(struct rw_coupled *cp);
-/* Builds the irregularities again for another track's joints. */
-rw_status rw_coupled_retrack(struct rw_coupled *cp, const rw_track *track);
+/* Builds the irregularities again for another track's joints. The ones
+ * replaced go to *old when old is not NULL (the caller's, to destroy or to
+ * put back with rw_coupled_swap_irregularity), else are destroyed. */
+rw_status rw_coupled_retrack(struct rw_coupled *cp, const rw_track *track, rw_irregularity **old);
+/* Puts irr in place of cp's irregularities and returns those. */
+rw_irregularity *rw_coupled_swap_irregularity(struct rw_coupled *cp, rw_irregularity *irr);
 rw_status rw_coupled_attach(struct rw_coupled *cp, const rw_window *win, const rw_loads *loads);
 /* The wheels' irregularities roll from here (m). */
 void rw_coupled_set_roll(struct rw_coupled *cp, double x);

@@ -1,0 +1,509 @@
+/* Failure injection, as Lua's ltests.c does it: an allocator installed
+ * through rw_set_allocator makes the k-th allocation of a call fail, for
+ * every k from 1 to the number N that a successful call makes. Every
+ * create, init and rebuild of the public API must then return
+ * RW_ERR_NOMEM, leave what it was given as it was, and hold no block once
+ * whatever it returned is destroyed (counted here; LeakSanitizer counts too
+ * in the sanitizer build). */
+#include "testutil.h"
+
+#include <stdatomic.h>
+#include <stdlib.h>
+
+/* The test allocator. Atomic, though the calls under test run on this
+ * thread alone, so that nothing here depends on that. */
+static struct {
+	atomic_long live;    /* blocks outstanding */
+	atomic_long calls;   /* allocations (new or resized) since armed */
+	atomic_long fail_at; /* the call that fails, from 1; 0: none */
+	atomic_bool onward;  /* and every call after it: memory stays short */
+	atomic_long failed;  /* how many were refused */
+	atomic_bool armed;   /* counting calls (the setup of a case is not) */
+} oom;
+
+static void *oom_alloc(void *ud, void *ptr, size_t size)
+{
+	(void)ud;
+	assert_true(ptr || size > 0); /* the hook's contract */
+	if (size == 0) {
+		free(ptr);
+		atomic_fetch_sub(&oom.live, 1);
+		return NULL;
+	}
+	if (atomic_load(&oom.armed)) {
+		long k = atomic_fetch_add(&oom.calls, 1) + 1;
+		long at = atomic_load(&oom.fail_at);
+		if (at > 0 && (k == at || (k > at && atomic_load(&oom.onward)))) {
+			atomic_fetch_add(&oom.failed, 1);
+			return NULL;
+		}
+	}
+	void *p = realloc(ptr, size);
+	if (p && !ptr)
+		atomic_fetch_add(&oom.live, 1);
+	return p;
+}
+
+/* Around the call under test only. */
+static void arm(void) { atomic_store(&oom.armed, true); }
+static void disarm(void) { atomic_store(&oom.armed, false); }
+
+/* One case: sets up what it needs, calls the function under test between
+ * arm() and disarm(), checks what it can of the state left, destroys all
+ * and returns the call's status. */
+typedef rw_status (*oom_case)(void);
+
+/* Runs c once to count its allocations N, then for each k in 1..N twice:
+ * with the k-th refused alone, and with it and every one after (memory
+ * that stays short, so that a recovery that allocates fails too): each run
+ * must report RW_ERR_NOMEM and leave no block behind. */
+static void every_allocation_fails_cleanly(oom_case c, const char *name)
+{
+	rw_set_allocator(oom_alloc, NULL);
+	atomic_store(&oom.live, 0);
+	atomic_store(&oom.calls, 0);
+	atomic_store(&oom.fail_at, 0);
+	atomic_store(&oom.failed, 0);
+	rw_status st = c();
+	long n = atomic_load(&oom.calls);
+	if (st != RW_OK)
+		fail_msg("%s without failures: %s", name, rw_status_message(st));
+	if (atomic_load(&oom.live) != 0)
+		fail_msg("%s without failures leaks %ld blocks", name, atomic_load(&oom.live));
+	if (n == 0)
+		fail_msg("%s allocates nothing: the case tests nothing", name);
+	for (long i = 0; i < 2 * n; i++) {
+		const long k = i / 2 + 1;
+		const bool onward = i % 2;
+		const char *which = onward ? "and those after refused" : "refused";
+		atomic_store(&oom.calls, 0);
+		atomic_store(&oom.fail_at, k);
+		atomic_store(&oom.onward, onward);
+		atomic_store(&oom.failed, 0);
+		st = c();
+		if (atomic_load(&oom.failed) < 1)
+			fail_msg("%s: allocation %ld of %ld was never made", name, k, n);
+		if (st != RW_ERR_NOMEM)
+			fail_msg("%s with allocation %ld of %ld %s: \"%s\", not \"%s\"", name, k, n,
+			         which, rw_status_message(st), rw_status_message(RW_ERR_NOMEM));
+		if (atomic_load(&oom.live) != 0)
+			fail_msg("%s with allocation %ld of %ld %s leaks %ld blocks", name, k, n,
+			         which, atomic_load(&oom.live));
+	}
+	atomic_store(&oom.onward, false);
+	rw_set_allocator(NULL, NULL);
+	print_message("%s: %ld allocations, each refused alone and with all after\n", name, n);
+}
+
+#define CHECK(c) every_allocation_fails_cleanly(c, #c)
+
+/* ------------------------------------------------------------ fixtures */
+
+static const double profile_x[] = {0.0, 0.5, 1.0, 1.5, 2.0};
+static const double profile_z[] = {0.0, 1e-4, 0.0, -1e-4, 0.0};
+
+/* Every irregularity that takes memory: a measured profile, a random one
+ * of FRA class 4, and dipped joints. */
+static rw_irregularity_def every_irregularity(void)
+{
+	rw_irregularity_def d = rw_irregularity_default_def();
+	d.profile_count = 5;
+	d.profile_x = profile_x;
+	d.profile_z = profile_z;
+	d.track_class = 4;
+	d.seed = 7;
+	d.joint_dip = 0.002;
+	return d;
+}
+
+static rw_track jointed_track(double spacing)
+{
+	rw_track_def d = rw_track_default_def();
+	d.joints.spacing = spacing;
+	rw_track t;
+	assert_int_equal(rw_track_init(&t, &d), RW_OK);
+	return t;
+}
+
+/* A track of two foundations on a tensionless support: the window is not
+ * uniform and the support nonlinear, so every block of the window is
+ * taken. */
+static rw_track varied_nonlinear_track(void)
+{
+	rw_track_def d = rw_track_default_def();
+	d.segment_count = 1;
+	d.segments[0] = (rw_segment){.x = 5.0, .modulus = 40e6, .damping = -1.0};
+	d.support.law = RW_SUPPORT_TENSIONLESS;
+	rw_track t;
+	rw_status st = rw_track_init(&t, &d);
+	if (st != RW_OK)
+		fail_msg("varied track: %s", rw_status_message(st));
+	return t;
+}
+
+static rw_fe_def quick_def(void)
+{
+	rw_fe_def d = rw_fe_default_def();
+	d.speed = 60.0 / 3.6;
+	return d;
+}
+
+static rw_coupling_def rough_coupling(void)
+{
+	rw_coupling_def c = rw_coupling_default_def();
+	c.irregularity = every_irregularity();
+	return c;
+}
+
+static rw_fe *coupled_fe(const rw_track *t)
+{
+	rw_vehicle_def v = vehicle_d();
+	rw_coupling_def c = rough_coupling();
+	rw_fe_def d = quick_def();
+	rw_fe *fe = NULL;
+	rw_status st = rw_fe_create_coupled(&fe, t, &v, &c, &d);
+	if (st != RW_OK)
+		fail_msg("rw_fe_create_coupled: %s", rw_status_message(st));
+	return fe;
+}
+
+/* What a failed rebuild must have left as it was. */
+typedef struct fe_snapshot {
+	double t, x, v, h, rail;
+	int wheels, law;
+	bool coupled;
+} fe_snapshot;
+
+static fe_snapshot snapshot(const rw_fe *fe)
+{
+	fe_snapshot s = {rw_fe_time(fe),
+	                 rw_fe_position(fe),
+	                 rw_fe_speed(fe),
+	                 rw_fe_element(fe),
+	                 0.0,
+	                 rw_fe_loads(fe)->wheel_count,
+	                 (int)rw_fe_track(fe)->def.support.law,
+	                 rw_fe_vehicle(fe) != NULL};
+	rw_irregularity *ir = rw_fe_irregularity(fe);
+	if (ir) /* at a joint of the old track (spacing 25 m), not of the new */
+		s.rail = rw_irregularity_rail(ir, 50.0);
+	return s;
+}
+
+/* After a failure, fe is as it was and still runs; after a success it runs
+ * too. */
+static void check_left_as_it_was(rw_fe *fe, const fe_snapshot *before, rw_status st)
+{
+	if (st != RW_OK) {
+		fe_snapshot now = snapshot(fe);
+		assert_close(now.t, before->t, 0.0);
+		assert_close(now.x, before->x, 0.0);
+		assert_close(now.v, before->v, 0.0);
+		assert_close(now.h, before->h, 0.0);
+		assert_close(now.rail, before->rail, 0.0);
+		assert_int_equal(now.wheels, before->wheels);
+		assert_int_equal(now.law, before->law);
+		assert_int_equal(now.coupled, before->coupled);
+	}
+	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
+}
+
+/* --------------------------------------------------------------- cases */
+
+static rw_status irregularity_create(void)
+{
+	rw_irregularity_def d = every_irregularity();
+	rw_joints j = {.spacing = 25.0, .offset = 0.0};
+	rw_irregularity *ir = (rw_irregularity *)&d; /* must become NULL on failure */
+	arm();
+	rw_status st = rw_irregularity_create(&ir, &d, &j);
+	disarm();
+	if (st != RW_OK)
+		assert_null(ir);
+	rw_irregularity_destroy(ir);
+	return st;
+}
+
+static rw_status vehicle_create(void)
+{
+	rw_vehicle_def d = vehicle_a();
+	rw_vehicle *v = (rw_vehicle *)&d;
+	arm();
+	rw_status st = rw_vehicle_create(&v, &d);
+	disarm();
+	if (st != RW_OK)
+		assert_null(v);
+	rw_vehicle_destroy(v);
+	return st;
+}
+
+static rw_status vehicle_modes(void)
+{
+	rw_vehicle_def d = vehicle_d();
+	rw_vehicle *v;
+	assert_int_equal(rw_vehicle_create(&v, &d), RW_OK);
+	rw_mode modes[RW_MAX_VEHICLE_DOFS];
+	arm();
+	int n = rw_vehicle_modes(v, modes, RW_MAX_VEHICLE_DOFS);
+	disarm();
+	rw_vehicle_destroy(v);
+	return n > 0 ? RW_OK : RW_ERR_NOMEM; /* 0: out of memory (vehicle.h) */
+}
+
+static rw_status steady_vehicle_loads(void)
+{
+	rw_track t = uniform_track(24e6, 0.05);
+	rw_beam b = rw_track_beam_at(&t, 0.0);
+	rw_steady s;
+	assert_int_equal(rw_steady_init(&s, &b, 50.0), RW_OK);
+	rw_vehicle_def d = vehicle_a();
+	rw_loads l;
+	arm();
+	rw_status st = rw_steady_vehicle_loads(&s, &d, RW_CONTACT_HERTZ, &l);
+	disarm();
+	return st;
+}
+
+static rw_status fe_create(void)
+{
+	rw_track t = uniform_track(24e6, 0.05);
+	rw_loads l = single_wheel();
+	rw_fe_def d = quick_def();
+	rw_fe *fe = (rw_fe *)&d;
+	arm();
+	rw_status st = rw_fe_create(&fe, &t, &l, &d);
+	disarm();
+	if (st != RW_OK)
+		assert_null(fe);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static rw_status fe_create_nonlinear(void)
+{
+	rw_track t = varied_nonlinear_track();
+	rw_loads l = single_wheel();
+	rw_fe_def d = quick_def();
+	rw_fe *fe = (rw_fe *)&d;
+	arm();
+	rw_status st = rw_fe_create(&fe, &t, &l, &d);
+	disarm();
+	if (st != RW_OK)
+		assert_null(fe);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static rw_status fe_create_coupled(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_vehicle_def v = vehicle_d();
+	rw_coupling_def c = rough_coupling();
+	rw_fe_def d = quick_def();
+	rw_fe *fe = (rw_fe *)&d;
+	arm();
+	rw_status st = rw_fe_create_coupled(&fe, &t, &v, &c, &d);
+	disarm();
+	if (st != RW_OK)
+		assert_null(fe);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static rw_status fe_set_loads(void)
+{
+	rw_track t = uniform_track(24e6, 0.05);
+	rw_loads one = single_wheel(), two;
+	rw_wheel w[2] = {{0.0, WHEEL_LOAD}, {-2.0, WHEEL_LOAD}};
+	assert_int_equal(rw_loads_from_wheels(&two, "two", w, 2), RW_OK);
+	rw_fe_def d = quick_def();
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create(&fe, &t, &one, &d), RW_OK);
+	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	arm();
+	rw_status st = rw_fe_set_loads(fe, &two);
+	disarm();
+	check_left_as_it_was(fe, &before, st);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static rw_status fe_set_max_speed(void)
+{
+	rw_track t = uniform_track(24e6, 0.05);
+	rw_loads l = single_wheel();
+	rw_fe_def d = quick_def();
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_OK);
+	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	arm();
+	rw_status st = rw_fe_set_max_speed(fe, 2.0 * d.speed);
+	disarm();
+	check_left_as_it_was(fe, &before, st);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+/* The coupled solver onto a track of other joints and support: its
+ * irregularities are rebuilt for the new joints, its window for the new
+ * support. */
+static rw_status fe_set_track(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_fe *fe = coupled_fe(&t);
+	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	rw_track other = jointed_track(30.0);
+	other.def.support.law = RW_SUPPORT_TENSIONLESS;
+	assert_int_equal(rw_track_init(&other, &other.def), RW_OK);
+	arm();
+	rw_status st = rw_fe_set_track(fe, &other);
+	disarm();
+	check_left_as_it_was(fe, &before, st);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static rw_status fe_set_coupling(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_fe *fe = coupled_fe(&t);
+	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	rw_vehicle_def a = vehicle_a();
+	rw_coupling_def c = rough_coupling();
+	arm();
+	rw_status st = rw_fe_set_coupling(fe, &a, &c);
+	disarm();
+	check_left_as_it_was(fe, &before, st);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+/* Back to constant loads: the window is rebuilt without the vehicle. */
+static rw_status fe_set_coupling_off(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_fe *fe = coupled_fe(&t);
+	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	arm();
+	rw_status st = rw_fe_set_coupling(fe, NULL, NULL);
+	disarm();
+	check_left_as_it_was(fe, &before, st);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+/* Settling a coupled solver asks for the vehicle's modes first. */
+static rw_status fe_settle_coupled(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_vehicle_def v = quarter_car();
+	rw_coupling_def c = rw_coupling_default_def();
+	rw_fe_def d = quick_def();
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create_coupled(&fe, &t, &v, &c, &d), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	arm();
+	rw_status st = rw_fe_settle(fe);
+	disarm();
+	if (st != RW_OK) {
+		fe_snapshot now = snapshot(fe);
+		assert_close(now.t, before.t, 0.0); /* refused before any step */
+	}
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static void every_create_returns_nomem_and_frees_all(void **state)
+{
+	(void)state;
+	CHECK(irregularity_create);
+	CHECK(vehicle_create);
+	CHECK(vehicle_modes);
+	CHECK(steady_vehicle_loads);
+	CHECK(fe_create);
+	CHECK(fe_create_nonlinear);
+	CHECK(fe_create_coupled);
+}
+
+static void every_rebuild_returns_nomem_and_changes_nothing(void **state)
+{
+	(void)state;
+	CHECK(fe_set_loads);
+	CHECK(fe_set_max_speed);
+	CHECK(fe_set_track);
+	CHECK(fe_set_coupling);
+	CHECK(fe_set_coupling_off);
+	CHECK(fe_settle_coupled);
+}
+
+/* The time step allocates nothing (house rule), through window shifts, a
+ * coupled vehicle and a nonlinear support: so no step can fail for memory. */
+static void stepping_allocates_nothing(void **state)
+{
+	(void)state;
+	rw_track t = varied_nonlinear_track();
+	rw_fe *fe = coupled_fe(&t);
+	rw_set_allocator(oom_alloc, NULL);
+	atomic_store(&oom.calls, 0);
+	atomic_store(&oom.fail_at, 1);
+	atomic_store(&oom.failed, 0);
+	const double x0 = rw_fe_position(fe), h = rw_fe_element(fe);
+	arm();
+	while (rw_fe_position(fe) < x0 + 10.0 * h)
+		assert_int_equal(rw_fe_step(fe, 10), RW_OK);
+	disarm();
+	assert_int_equal(atomic_load(&oom.calls), 0);
+	rw_set_allocator(NULL, NULL);
+	rw_fe_destroy(fe);
+}
+
+/* The hook's own edges: a size that overflows never reaches it, a block of
+ * nothing is still a block, NULL restores libc's allocator. */
+static void sizes_that_overflow_are_refused_before_the_hook(void **state)
+{
+	(void)state;
+	rw_set_allocator(oom_alloc, NULL);
+	atomic_store(&oom.live, 0);
+	atomic_store(&oom.calls, 0);
+	atomic_store(&oom.fail_at, 0);
+	arm();
+	assert_null(rw_alloc_array(SIZE_MAX / 2, 3));
+	assert_null(rw_alloc_zero(3, SIZE_MAX / 2));
+	void *p = rw_alloc_array(0, 8);
+	assert_non_null(p);
+	assert_null(rw_realloc_array(p, SIZE_MAX / 4, 8)); /* p kept */
+	double *q = rw_realloc_array(p, 4, sizeof *q);
+	assert_non_null(q);
+	double *z = rw_alloc_zero(4, sizeof *z);
+	assert_non_null(z);
+	for (int i = 0; i < 4; i++)
+		assert_true(z[i] == 0.0);
+	disarm();
+	assert_int_equal(atomic_load(&oom.calls), 3); /* the overflows never came */
+	assert_int_equal(atomic_load(&oom.live), 2);
+	rw_free(q);
+	rw_free(z);
+	rw_free(NULL);
+	assert_int_equal(atomic_load(&oom.live), 0);
+	void *ud = NULL;
+	assert_true(rw_get_allocator(&ud) == oom_alloc);
+	rw_set_allocator(NULL, &ud);
+	assert_true(rw_get_allocator(&ud) != oom_alloc);
+	assert_null(ud);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+	    cmocka_unit_test(sizes_that_overflow_are_refused_before_the_hook),
+	    cmocka_unit_test(every_create_returns_nomem_and_frees_all),
+	    cmocka_unit_test(every_rebuild_returns_nomem_and_changes_nothing),
+	    cmocka_unit_test(stepping_allocates_nothing),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
