@@ -30,6 +30,7 @@ if cmocka_dep.found()
   test('files and axis numbers', support_test_exe, timeout : 60)
   test('irregularity options', executable('test_irregularity', 'app/test_irregularity.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
   test('run plot thinning', executable('test_run_plot', 'app/test_run_plot.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
+  test('readers out of memory at every allocation', executable('test_oom_readers', 'app/test_oom_readers.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 120)
 endif
 
 if python.found()

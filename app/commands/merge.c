@@ -12,6 +12,7 @@
 #include "cli/output.h"
 #include "commands/commands.h"
 #include "commands/sweep.h"
+#include "railwave/alloc.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -60,7 +61,7 @@ static int read_file(shard_file *s, diag *d)
 	if (!f)
 		return diag_usage(d, "merge: cannot open '%s': %s", s->path, strerror(errno));
 	size_t cap = 1 << 16;
-	s->data = malloc(cap + 1);
+	s->data = rw_alloc_array(cap + 1, 1);
 	s->len = 0;
 	for (;;) {
 		if (!s->data) {
@@ -77,9 +78,9 @@ static int read_file(shard_file *s, diag *d)
 				return diag_usage(d, "merge: '%s' is larger than %zu GiB", s->path,
 				                  MERGE_MAX_BYTES >> 30);
 			}
-			char *p = realloc(s->data, 2 * cap + 1);
+			char *p = rw_realloc_array(s->data, 2 * cap + 1, 1);
 			if (!p)
-				free(s->data);
+				rw_free(s->data);
 			s->data = p;
 			cap *= 2;
 		}
@@ -141,7 +142,8 @@ static int parse_shard(shard_file *s, diag *d)
 	long lines = 0;
 	for (const char *p = nl + 1; (p = memchr(p, '\n', (size_t)(s->data + s->len - p))); p++)
 		lines++;
-	s->rows = malloc(sizeof *s->rows * (size_t)((lines < expected ? lines : expected) + 1));
+	s->rows =
+	    rw_alloc_array((size_t)((lines < expected ? lines : expected) + 1), sizeof *s->rows);
 	if (!s->rows)
 		return diag_fail(d, "merge: out of memory");
 	long fields = csv_fields(s->header, nl);
@@ -206,6 +208,17 @@ static int check_set(shard_file *s, int n, shard_file **by_index, diag *d)
 	return EXIT_OK;
 }
 
+/* strndup through the allocation hook. */
+static char *row_copy(const char *row, size_t len)
+{
+	char *p = rw_alloc_array(len + 1, 1);
+	if (p) {
+		memcpy(p, row, len);
+		p[len] = '\0';
+	}
+	return p;
+}
+
 /* --stats: the merged rows of a Monte Carlo sweep, case by case: its
  * realisations are the rows whose realisation column counts 0, 1, ... R-1. */
 static int merge_stats(const char *path, const shard_file *a, shard_file **by_index, diag *d)
@@ -225,12 +238,12 @@ static int merge_stats(const char *path, const shard_file *a, shard_file **by_in
 		                  "and seed columns: sweep --realisations N)",
 		                  a->path);
 	const long units = a->units;
-	char **rows = calloc((size_t)units + 1, sizeof *rows);
+	char **rows = rw_alloc_zero((size_t)units + 1, sizeof *rows);
 	int rc = rows ? EXIT_OK : diag_fail(d, "merge: out of memory");
 	long R = 0;
 	for (long u = 0; !rc && u < units; u++) {
 		const char *row = by_index[u % a->count]->rows[u / a->count];
-		rows[u] = strndup(row, (size_t)(strchr(row, '\n') - row));
+		rows[u] = row_copy(row, (size_t)(strchr(row, '\n') - row));
 		if (!rows[u]) {
 			rc = diag_fail(d, "merge: out of memory");
 			break;
@@ -261,8 +274,8 @@ static int merge_stats(const char *path, const shard_file *a, shard_file **by_in
 	if (!rc)
 		rc = sweep_stats_write(path, rows, units / R, R, keys + 6, n - 6, d);
 	for (long u = 0; rows && u < units; u++)
-		free(rows[u]);
-	free(rows);
+		rw_free(rows[u]);
+	rw_free(rows);
 	return rc;
 }
 
@@ -299,14 +312,14 @@ int cmd_merge(int argc, char **argv, diag *d)
 		return diag_usage(d, "merge: no shard files given (see railwave merge --help)");
 	if (n > MERGE_MAX_FILES)
 		return diag_usage(d, "merge: %d files, more than %d", n, MERGE_MAX_FILES);
-	shard_file *s = calloc((size_t)n, sizeof *s);
+	shard_file *s = rw_alloc_zero((size_t)n, sizeof *s);
 	shard_file **by_index = NULL;
 	int rc = s ? EXIT_OK : diag_fail(d, "merge: out of memory");
 	for (int i = 0; !rc && i < n; i++) {
 		s[i].path = argv[optind + i];
 		rc = parse_shard(&s[i], d);
 	}
-	if (!rc && !(by_index = calloc((size_t)s[0].count, sizeof *by_index)))
+	if (!rc && !(by_index = rw_alloc_zero((size_t)s[0].count, sizeof *by_index)))
 		rc = diag_fail(d, "merge: out of memory");
 	if (!rc)
 		rc = check_set(s, n, by_index, d);
@@ -328,10 +341,10 @@ int cmd_merge(int argc, char **argv, diag *d)
 		textbuf_free(&tb);
 	}
 	for (int i = 0; s && i < n; i++) {
-		free(s[i].data);
-		free(s[i].rows);
+		rw_free(s[i].data);
+		rw_free(s[i].rows);
 	}
-	free(s);
-	free(by_index);
+	rw_free(s);
+	rw_free(by_index);
 	return rc;
 }

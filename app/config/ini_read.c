@@ -118,7 +118,7 @@ static bool ini_finish(int rc, const ini_source *src, const ini_doc *doc, char *
 	if (rc == 0 && doc->error_line == 0)
 		return true;
 	if (rc == -2) {
-		snprintf(err, cap, "out of memory");
+		snprintf(err, cap, "%s", CONFIG_NOMEM);
 		return false;
 	}
 	if (doc->error_line && (rc <= 0 || doc->error_line <= rc)) {
@@ -198,6 +198,8 @@ bool ini_read_text(const char *text, ini_doc_handler handler, void *user, char *
 	int rc = ini_parse_stream(ini_text_reader, &src, ini_trampoline, &doc);
 	return ini_finish(rc, &src, &doc, err, cap);
 }
+
+bool config_is_nomem(const char *err) { return strcmp(err, CONFIG_NOMEM) == 0; }
 
 bool ini_resolve_spec(const char *kind, const char *noun, const char *spec, const asset **preset,
                       char *err, size_t cap)

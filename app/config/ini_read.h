@@ -64,4 +64,10 @@ bool ini_read_spec(const asset *preset, const char *spec, ini_doc_handler handle
                    char *err, size_t cap);
 bool ini_read_text(const char *text, ini_doc_handler handler, void *user, char *err, size_t cap);
 
+/* The err of a reader that ran out of memory (vehicle_load, track_load, the
+ * profile's reader): what the program reports with exit 1, not 2. Every
+ * other err starts "line N: " or "cannot ...", so no input can produce it. */
+#define CONFIG_NOMEM "out of memory"
+bool config_is_nomem(const char *err);
+
 #endif

@@ -4,6 +4,7 @@
 
 #include "cli/numbers.h"
 #include "config/ini_read.h"
+#include "railwave/alloc.h"
 #include "railwave/units.h"
 
 #include <errno.h>
@@ -254,10 +255,10 @@ static bool rows_push(profile_rows *r, double x, double z)
 {
 	if (r->count == r->cap) {
 		size_t cap = r->cap ? 2 * r->cap : 1024;
-		double *nx = realloc(r->x, cap * sizeof *nx);
+		double *nx = rw_realloc_array(r->x, cap, sizeof *nx);
 		if (nx)
 			r->x = nx;
-		double *nz = nx ? realloc(r->z, cap * sizeof *nz) : NULL;
+		double *nz = nx ? rw_realloc_array(r->z, cap, sizeof *nz) : NULL;
 		if (!nz)
 			return false;
 		r->z = nz;
@@ -312,7 +313,7 @@ static bool profile_row(profile_rows *r, char *text, int line, char *err, size_t
 		}
 	}
 	if (!rows_push(r, v[0], rw_mm_to_m(v[1]))) {
-		snprintf(err, cap, "out of memory");
+		snprintf(err, cap, "%s", CONFIG_NOMEM);
 		r->nomem = true;
 		return false;
 	}
@@ -333,6 +334,33 @@ static bool profile_header(char *text, char *err, size_t cap)
 	return false;
 }
 
+/* getline through the allocation hook (so that running out of memory is
+ * told from the end of the file, which getline's -1 does not say): the
+ * line with its '\n' in *buf, its length counting any NUL bytes; -1 at the
+ * end of the file or on a read error, -2 when out of memory. */
+static ssize_t profile_getline(char **buf, size_t *cap, FILE *f)
+{
+	size_t len = 0;
+	int c;
+	while ((c = getc_unlocked(f)) != EOF) {
+		if (len + 2 > *cap) {
+			size_t grown = *cap ? 2 * *cap : 256;
+			char *p = rw_realloc_array(*buf, grown, 1);
+			if (!p)
+				return -2;
+			*buf = p;
+			*cap = grown;
+		}
+		(*buf)[len++] = (char)c;
+		if (c == '\n')
+			break;
+	}
+	if (len == 0)
+		return -1;
+	(*buf)[len] = '\0';
+	return (ssize_t)len;
+}
+
 /* Reads the CSV at path into r; false with err ("line 7: ...") set. */
 static bool profile_read(const char *path, profile_rows *r, char *err, size_t cap)
 {
@@ -345,8 +373,8 @@ static bool profile_read(const char *path, profile_rows *r, char *err, size_t ca
 	long bytes = 0;
 	bool ok = true;
 	int line = 0;
-	ssize_t len;
-	while (ok && (len = getline(&text, &text_cap, f)) >= 0) {
+	ssize_t len = 0;
+	while (ok && (len = profile_getline(&text, &text_cap, f)) >= 0) {
 		line++;
 		bytes += (long)len;
 		if (bytes > IRR_PROFILE_MAX_BYTES) {
@@ -366,8 +394,13 @@ static bool profile_read(const char *path, profile_rows *r, char *err, size_t ca
 			ok = profile_row(r, text, line, err, cap);
 		}
 	}
+	if (ok && len == -2) {
+		snprintf(err, cap, "%s", CONFIG_NOMEM);
+		r->nomem = true;
+		ok = false;
+	}
 	int read_errno = ferror(f) ? errno : 0;
-	free(text);
+	rw_free(text);
 	fclose(f);
 	if (ok && read_errno) {
 		snprintf(err, cap, "cannot read: %s", strerror(read_errno));
@@ -387,8 +420,8 @@ static bool profile_read(const char *path, profile_rows *r, char *err, size_t ca
 
 void irregularity_def_free(irregularity_def *def)
 {
-	free(def->profile_x);
-	free(def->profile_z);
+	rw_free(def->profile_x);
+	rw_free(def->profile_z);
 	memset(def, 0, sizeof *def);
 	def->def = rw_irregularity_default_def();
 }
@@ -423,8 +456,8 @@ int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *
 		profile_rows rows = {0};
 		char err[512];
 		if (!profile_read(o->profile, &rows, err, sizeof err)) {
-			free(rows.x);
-			free(rows.z);
+			rw_free(rows.x);
+			rw_free(rows.z);
 			return diag_set(d, rows.nomem ? EXIT_RUNTIME : EXIT_USAGE,
 			                "--irregularity '%s': %s", o->profile, err);
 		}

@@ -3,7 +3,9 @@
 
 #include "config/assets.h"
 #include "cli/diag.h"
+#include "config/ini_read.h"
 #include "config/track_ini.h"
+#include "railwave/alloc.h"
 #include "railwave/units.h"
 
 #include <errno.h>
@@ -23,23 +25,25 @@ static void scenario_copy(char *dst, size_t cap, const char *src)
 /* --track, or the built-in default track. */
 static int scenario_track(const phys_opts *o, scenario *s, diag *d)
 {
-	track_desc *t = calloc(1, sizeof *t);
+	track_desc *t = rw_alloc_zero(1, sizeof *t);
 	if (!t)
 		return diag_fail(d, "out of memory");
 	char err[320];
 	bool ok = o->track ? track_load(o->track, t, err, sizeof err)
 	                   : track_load_default(t, err, sizeof err);
 	if (!ok) {
-		free(t);
-		return o->track ? diag_usage(d, "--track '%s': %s", o->track, err)
-		                : diag_fail(d, "built-in default track: %s", err);
+		rw_free(t);
+		if (o->track)
+			return diag_set(d, config_is_nomem(err) ? EXIT_RUNTIME : EXIT_USAGE,
+			                "--track '%s': %s", o->track, err);
+		return diag_fail(d, "built-in default track: %s", err);
 	}
 	s->track = t->def;
 	/* a preset is known by its own spelling, a file by its path */
 	bool is_file = o->track && assets_is_file_spec(o->track);
 	scenario_copy(s->track_name, sizeof s->track_name, is_file ? o->track : t->name);
 	scenario_copy(s->season, sizeof s->season, t->season);
-	free(t);
+	rw_free(t);
 	return EXIT_OK;
 }
 
@@ -165,7 +169,8 @@ int scenario_load_vehicle(const char *what, const char *spec, bool has_axle_load
 {
 	char err[320];
 	if (!vehicle_load(spec, out, err, sizeof err))
-		return diag_usage(d, "%s '%s': %s", what, spec, err);
+		return diag_set(d, config_is_nomem(err) ? EXIT_RUNTIME : EXIT_USAGE, "%s '%s': %s",
+		                what, spec, err);
 	if (has_axle_load) {
 		rw_loads_set_axle_load(&out->loads, rw_kn_to_n(axle_load_kn));
 		if (out->has_formula)
@@ -225,11 +230,11 @@ static int scenario_modulus_profile(scenario *s, const char *text, diag *d)
 {
 	static const char *names[2] = {"X_M", "MODULUS_MPA"};
 	const num_spec *specs[2] = {&NUM_POSITION, &NUM_MODULUS};
-	char *buf = malloc(strlen(text) + 1);
-	char **items = malloc(sizeof *items * (RW_MAX_SEGMENTS + 1));
+	char *buf = rw_alloc_array(strlen(text) + 1, 1);
+	char **items = rw_alloc_array(RW_MAX_SEGMENTS + 1, sizeof *items);
 	if (!buf || !items) {
-		free(buf);
-		free(items);
+		rw_free(buf);
+		rw_free(items);
 		return diag_fail(d, "out of memory");
 	}
 	int rc = EXIT_OK;
@@ -241,8 +246,8 @@ static int scenario_modulus_profile(scenario *s, const char *text, diag *d)
 		rc = scenario_pair("--modulus-profile", text, i + 1, items[i], names, specs, v, d);
 		s->track.segments[i] = (rw_segment){v[0], rw_mpa_to_pa(v[1]), -1.0};
 	}
-	free(buf);
-	free(items);
+	rw_free(buf);
+	rw_free(items);
 	if (rc)
 		return rc;
 	qsort(s->track.segments, (size_t)n, sizeof s->track.segments[0], scenario_segment_cmp);

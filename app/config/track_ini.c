@@ -4,6 +4,7 @@
 #include "config/assets.h"
 #include "config/ini_read.h"
 #include "cli/numbers.h"
+#include "railwave/alloc.h"
 #include "railwave/units.h"
 
 #include <errno.h>
@@ -332,9 +333,9 @@ static bool track_build(track_parse *p, track_desc *out, char *err, size_t cap)
 bool track_load(const char *spec, track_desc *out, char *err, size_t cap)
 {
 	memset(out, 0, sizeof *out);
-	track_parse *p = calloc(1, sizeof *p);
+	track_parse *p = rw_alloc_zero(1, sizeof *p);
 	if (!p) {
-		snprintf(err, cap, "out of memory");
+		snprintf(err, cap, "%s", CONFIG_NOMEM);
 		return false;
 	}
 	const asset *a;
@@ -344,7 +345,7 @@ bool track_load(const char *spec, track_desc *out, char *err, size_t cap)
 		ok = ini_read_spec(a, spec, track_handler, p, err, cap) &&
 		     track_build(p, out, err, cap);
 	}
-	free(p);
+	rw_free(p);
 	return ok;
 }
 

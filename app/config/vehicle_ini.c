@@ -4,6 +4,7 @@
 #include "config/assets.h"
 #include "config/ini_read.h"
 #include "cli/numbers.h"
+#include "railwave/alloc.h"
 #include "railwave/units.h"
 
 #include <errno.h>
@@ -463,9 +464,9 @@ bool vehicle_masses_missing(const vehicle_desc *v, char *what, size_t cap)
 bool vehicle_load(const char *spec, vehicle_desc *out, char *err, size_t cap)
 {
 	memset(out, 0, sizeof *out);
-	vehicle_parse *p = calloc(1, sizeof *p);
+	vehicle_parse *p = rw_alloc_zero(1, sizeof *p);
 	if (!p) {
-		snprintf(err, cap, "out of memory");
+		snprintf(err, cap, "%s", CONFIG_NOMEM);
 		return false;
 	}
 	const asset *a;
@@ -478,6 +479,6 @@ bool vehicle_load(const char *spec, vehicle_desc *out, char *err, size_t cap)
 		ok = ini_read_spec(a, spec, vehicle_handler, p, err, cap) &&
 		     vehicle_build(p, out, err, cap);
 	}
-	free(p);
+	rw_free(p);
 	return ok;
 }

@@ -7,95 +7,13 @@
  * in the sanitizer build). */
 #include "testutil.h"
 
-#include <stdatomic.h>
+#include "oom.h"
+
 #include <stdlib.h>
 
-/* The test allocator. Atomic, though the calls under test run on this
- * thread alone, so that nothing here depends on that. */
-static struct {
-	atomic_long live;    /* blocks outstanding */
-	atomic_long calls;   /* allocations (new or resized) since armed */
-	atomic_long fail_at; /* the call that fails, from 1; 0: none */
-	atomic_bool onward;  /* and every call after it: memory stays short */
-	atomic_long failed;  /* how many were refused */
-	atomic_bool armed;   /* counting calls (the setup of a case is not) */
-} oom;
+static const char *status_text(int st) { return rw_status_message((rw_status)st); }
 
-static void *oom_alloc(void *ud, void *ptr, size_t size)
-{
-	(void)ud;
-	assert_true(ptr || size > 0); /* the hook's contract */
-	if (size == 0) {
-		free(ptr);
-		atomic_fetch_sub(&oom.live, 1);
-		return NULL;
-	}
-	if (atomic_load(&oom.armed)) {
-		long k = atomic_fetch_add(&oom.calls, 1) + 1;
-		long at = atomic_load(&oom.fail_at);
-		if (at > 0 && (k == at || (k > at && atomic_load(&oom.onward)))) {
-			atomic_fetch_add(&oom.failed, 1);
-			return NULL;
-		}
-	}
-	void *p = realloc(ptr, size);
-	if (p && !ptr)
-		atomic_fetch_add(&oom.live, 1);
-	return p;
-}
-
-/* Around the call under test only. */
-static void arm(void) { atomic_store(&oom.armed, true); }
-static void disarm(void) { atomic_store(&oom.armed, false); }
-
-/* One case: sets up what it needs, calls the function under test between
- * arm() and disarm(), checks what it can of the state left, destroys all
- * and returns the call's status. */
-typedef rw_status (*oom_case)(void);
-
-/* Runs c once to count its allocations N, then for each k in 1..N twice:
- * with the k-th refused alone, and with it and every one after (memory
- * that stays short, so that a recovery that allocates fails too): each run
- * must report RW_ERR_NOMEM and leave no block behind. */
-static void every_allocation_fails_cleanly(oom_case c, const char *name)
-{
-	rw_set_allocator(oom_alloc, NULL);
-	atomic_store(&oom.live, 0);
-	atomic_store(&oom.calls, 0);
-	atomic_store(&oom.fail_at, 0);
-	atomic_store(&oom.failed, 0);
-	rw_status st = c();
-	long n = atomic_load(&oom.calls);
-	if (st != RW_OK)
-		fail_msg("%s without failures: %s", name, rw_status_message(st));
-	if (atomic_load(&oom.live) != 0)
-		fail_msg("%s without failures leaks %ld blocks", name, atomic_load(&oom.live));
-	if (n == 0)
-		fail_msg("%s allocates nothing: the case tests nothing", name);
-	for (long i = 0; i < 2 * n; i++) {
-		const long k = i / 2 + 1;
-		const bool onward = i % 2;
-		const char *which = onward ? "and those after refused" : "refused";
-		atomic_store(&oom.calls, 0);
-		atomic_store(&oom.fail_at, k);
-		atomic_store(&oom.onward, onward);
-		atomic_store(&oom.failed, 0);
-		st = c();
-		if (atomic_load(&oom.failed) < 1)
-			fail_msg("%s: allocation %ld of %ld was never made", name, k, n);
-		if (st != RW_ERR_NOMEM)
-			fail_msg("%s with allocation %ld of %ld %s: \"%s\", not \"%s\"", name, k, n,
-			         which, rw_status_message(st), rw_status_message(RW_ERR_NOMEM));
-		if (atomic_load(&oom.live) != 0)
-			fail_msg("%s with allocation %ld of %ld %s leaks %ld blocks", name, k, n,
-			         which, atomic_load(&oom.live));
-	}
-	atomic_store(&oom.onward, false);
-	rw_set_allocator(NULL, NULL);
-	print_message("%s: %ld allocations, each refused alone and with all after\n", name, n);
-}
-
-#define CHECK(c) every_allocation_fails_cleanly(c, #c)
+#define CHECK(c) oom_every_allocation(c, #c, RW_ERR_NOMEM, status_text)
 
 /* ------------------------------------------------------------ fixtures */
 
@@ -210,47 +128,47 @@ static void check_left_as_it_was(rw_fe *fe, const fe_snapshot *before, rw_status
 
 /* --------------------------------------------------------------- cases */
 
-static rw_status irregularity_create(void)
+static int irregularity_create(void)
 {
 	rw_irregularity_def d = every_irregularity();
 	rw_joints j = {.spacing = 25.0, .offset = 0.0};
 	rw_irregularity *ir = (rw_irregularity *)&d; /* must become NULL on failure */
-	arm();
+	oom_arm();
 	rw_status st = rw_irregularity_create(&ir, &d, &j);
-	disarm();
+	oom_disarm();
 	if (st != RW_OK)
 		assert_null(ir);
 	rw_irregularity_destroy(ir);
 	return st;
 }
 
-static rw_status vehicle_create(void)
+static int vehicle_create(void)
 {
 	rw_vehicle_def d = vehicle_a();
 	rw_vehicle *v = (rw_vehicle *)&d;
-	arm();
+	oom_arm();
 	rw_status st = rw_vehicle_create(&v, &d);
-	disarm();
+	oom_disarm();
 	if (st != RW_OK)
 		assert_null(v);
 	rw_vehicle_destroy(v);
 	return st;
 }
 
-static rw_status vehicle_modes(void)
+static int vehicle_modes(void)
 {
 	rw_vehicle_def d = vehicle_d();
 	rw_vehicle *v;
 	assert_int_equal(rw_vehicle_create(&v, &d), RW_OK);
 	rw_mode modes[RW_MAX_VEHICLE_DOFS];
-	arm();
+	oom_arm();
 	int n = rw_vehicle_modes(v, modes, RW_MAX_VEHICLE_DOFS);
-	disarm();
+	oom_disarm();
 	rw_vehicle_destroy(v);
 	return n > 0 ? RW_OK : RW_ERR_NOMEM; /* 0: out of memory (vehicle.h) */
 }
 
-static rw_status steady_vehicle_loads(void)
+static int steady_vehicle_loads(void)
 {
 	rw_track t = uniform_track(24e6, 0.05);
 	rw_beam b = rw_track_beam_at(&t, 0.0);
@@ -258,59 +176,77 @@ static rw_status steady_vehicle_loads(void)
 	assert_int_equal(rw_steady_init(&s, &b, 50.0), RW_OK);
 	rw_vehicle_def d = vehicle_a();
 	rw_loads l;
-	arm();
+	oom_arm();
 	rw_status st = rw_steady_vehicle_loads(&s, &d, RW_CONTACT_HERTZ, &l);
-	disarm();
+	oom_disarm();
 	return st;
 }
 
-static rw_status fe_create(void)
+static int fe_create(void)
 {
 	rw_track t = uniform_track(24e6, 0.05);
 	rw_loads l = single_wheel();
 	rw_fe_def d = quick_def();
 	rw_fe *fe = (rw_fe *)&d;
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_create(&fe, &t, &l, &d);
-	disarm();
+	oom_disarm();
 	if (st != RW_OK)
 		assert_null(fe);
 	rw_fe_destroy(fe);
 	return st;
 }
 
-static rw_status fe_create_nonlinear(void)
+static int fe_create_nonlinear(void)
 {
 	rw_track t = varied_nonlinear_track();
 	rw_loads l = single_wheel();
 	rw_fe_def d = quick_def();
 	rw_fe *fe = (rw_fe *)&d;
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_create(&fe, &t, &l, &d);
-	disarm();
+	oom_disarm();
 	if (st != RW_OK)
 		assert_null(fe);
 	rw_fe_destroy(fe);
 	return st;
 }
 
-static rw_status fe_create_coupled(void)
+static int fe_create_coupled(void)
 {
 	rw_track t = jointed_track(25.0);
 	rw_vehicle_def v = vehicle_d();
 	rw_coupling_def c = rough_coupling();
 	rw_fe_def d = quick_def();
 	rw_fe *fe = (rw_fe *)&d;
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_create_coupled(&fe, &t, &v, &c, &d);
-	disarm();
+	oom_disarm();
 	if (st != RW_OK)
 		assert_null(fe);
 	rw_fe_destroy(fe);
 	return st;
 }
 
-static rw_status fe_set_loads(void)
+/* On a nonlinear support the coupled statics iterate rail and vehicle
+ * together. */
+static int fe_create_coupled_nonlinear(void)
+{
+	rw_track t = varied_nonlinear_track();
+	rw_vehicle_def v = vehicle_a();
+	rw_coupling_def c = rough_coupling();
+	rw_fe_def d = quick_def();
+	rw_fe *fe = (rw_fe *)&d;
+	oom_arm();
+	rw_status st = rw_fe_create_coupled(&fe, &t, &v, &c, &d);
+	oom_disarm();
+	if (st != RW_OK)
+		assert_null(fe);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static int fe_set_loads(void)
 {
 	rw_track t = uniform_track(24e6, 0.05);
 	rw_loads one = single_wheel(), two;
@@ -321,15 +257,15 @@ static rw_status fe_set_loads(void)
 	assert_int_equal(rw_fe_create(&fe, &t, &one, &d), RW_OK);
 	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
 	fe_snapshot before = snapshot(fe);
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_set_loads(fe, &two);
-	disarm();
+	oom_disarm();
 	check_left_as_it_was(fe, &before, st);
 	rw_fe_destroy(fe);
 	return st;
 }
 
-static rw_status fe_set_max_speed(void)
+static int fe_set_max_speed(void)
 {
 	rw_track t = uniform_track(24e6, 0.05);
 	rw_loads l = single_wheel();
@@ -338,9 +274,9 @@ static rw_status fe_set_max_speed(void)
 	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_OK);
 	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
 	fe_snapshot before = snapshot(fe);
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_set_max_speed(fe, 2.0 * d.speed);
-	disarm();
+	oom_disarm();
 	check_left_as_it_was(fe, &before, st);
 	rw_fe_destroy(fe);
 	return st;
@@ -349,7 +285,7 @@ static rw_status fe_set_max_speed(void)
 /* The coupled solver onto a track of other joints and support: its
  * irregularities are rebuilt for the new joints, its window for the new
  * support. */
-static rw_status fe_set_track(void)
+static int fe_set_track(void)
 {
 	rw_track t = jointed_track(25.0);
 	rw_fe *fe = coupled_fe(&t);
@@ -358,15 +294,15 @@ static rw_status fe_set_track(void)
 	rw_track other = jointed_track(30.0);
 	other.def.support.law = RW_SUPPORT_TENSIONLESS;
 	assert_int_equal(rw_track_init(&other, &other.def), RW_OK);
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_set_track(fe, &other);
-	disarm();
+	oom_disarm();
 	check_left_as_it_was(fe, &before, st);
 	rw_fe_destroy(fe);
 	return st;
 }
 
-static rw_status fe_set_coupling(void)
+static int fe_set_coupling(void)
 {
 	rw_track t = jointed_track(25.0);
 	rw_fe *fe = coupled_fe(&t);
@@ -374,31 +310,31 @@ static rw_status fe_set_coupling(void)
 	fe_snapshot before = snapshot(fe);
 	rw_vehicle_def a = vehicle_a();
 	rw_coupling_def c = rough_coupling();
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_set_coupling(fe, &a, &c);
-	disarm();
+	oom_disarm();
 	check_left_as_it_was(fe, &before, st);
 	rw_fe_destroy(fe);
 	return st;
 }
 
 /* Back to constant loads: the window is rebuilt without the vehicle. */
-static rw_status fe_set_coupling_off(void)
+static int fe_set_coupling_off(void)
 {
 	rw_track t = jointed_track(25.0);
 	rw_fe *fe = coupled_fe(&t);
 	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
 	fe_snapshot before = snapshot(fe);
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_set_coupling(fe, NULL, NULL);
-	disarm();
+	oom_disarm();
 	check_left_as_it_was(fe, &before, st);
 	rw_fe_destroy(fe);
 	return st;
 }
 
 /* Settling a coupled solver asks for the vehicle's modes first. */
-static rw_status fe_settle_coupled(void)
+static int fe_settle_coupled(void)
 {
 	rw_track t = jointed_track(25.0);
 	rw_vehicle_def v = quarter_car();
@@ -407,9 +343,9 @@ static rw_status fe_settle_coupled(void)
 	rw_fe *fe;
 	assert_int_equal(rw_fe_create_coupled(&fe, &t, &v, &c, &d), RW_OK);
 	fe_snapshot before = snapshot(fe);
-	arm();
+	oom_arm();
 	rw_status st = rw_fe_settle(fe);
-	disarm();
+	oom_disarm();
 	if (st != RW_OK) {
 		fe_snapshot now = snapshot(fe);
 		assert_close(now.t, before.t, 0.0); /* refused before any step */
@@ -428,6 +364,7 @@ static void every_create_returns_nomem_and_frees_all(void **state)
 	CHECK(fe_create);
 	CHECK(fe_create_nonlinear);
 	CHECK(fe_create_coupled);
+	CHECK(fe_create_coupled_nonlinear);
 }
 
 static void every_rebuild_returns_nomem_and_changes_nothing(void **state)
@@ -453,10 +390,10 @@ static void stepping_allocates_nothing(void **state)
 	atomic_store(&oom.fail_at, 1);
 	atomic_store(&oom.failed, 0);
 	const double x0 = rw_fe_position(fe), h = rw_fe_element(fe);
-	arm();
+	oom_arm();
 	while (rw_fe_position(fe) < x0 + 10.0 * h)
 		assert_int_equal(rw_fe_step(fe, 10), RW_OK);
-	disarm();
+	oom_disarm();
 	assert_int_equal(atomic_load(&oom.calls), 0);
 	rw_set_allocator(NULL, NULL);
 	rw_fe_destroy(fe);
@@ -471,7 +408,7 @@ static void sizes_that_overflow_are_refused_before_the_hook(void **state)
 	atomic_store(&oom.live, 0);
 	atomic_store(&oom.calls, 0);
 	atomic_store(&oom.fail_at, 0);
-	arm();
+	oom_arm();
 	assert_null(rw_alloc_array(SIZE_MAX / 2, 3));
 	assert_null(rw_alloc_zero(3, SIZE_MAX / 2));
 	void *p = rw_alloc_array(0, 8);
@@ -483,7 +420,7 @@ static void sizes_that_overflow_are_refused_before_the_hook(void **state)
 	assert_non_null(z);
 	for (int i = 0; i < 4; i++)
 		assert_true(z[i] == 0.0);
-	disarm();
+	oom_disarm();
 	assert_int_equal(atomic_load(&oom.calls), 3); /* the overflows never came */
 	assert_int_equal(atomic_load(&oom.live), 2);
 	rw_free(q);
