@@ -170,6 +170,16 @@ if have_python
     timeout : 300)
 endif
 
+# The real program with each allocation refused in turn, through a
+# preloaded malloc (test-only, never installed); not in a sanitizer build,
+# whose runtime owns malloc.
+if python.found() and get_option('b_sanitize') == 'none'
+  failmalloc = shared_module('failmalloc', 'app/failmalloc.c', name_prefix : '')
+  test('the program out of memory at every allocation', python,
+    args : [files('app/oom_program_test.py'), railwave_exe, failmalloc],
+    timeout : 600)
+endif
+
 # meson install into a DESTDIR, used as a user would (pkg-config, the
 # renderer module, Python); not in a sanitizer build, whose library the
 # test's C compiler could not link without the sanitizers' flags.

@@ -59,7 +59,8 @@ static int read_file(shard_file *s, diag *d)
 {
 	FILE *f = fopen(s->path, "rb");
 	if (!f)
-		return diag_usage(d, "merge: cannot open '%s': %s", s->path, strerror(errno));
+		return diag_set(d, errno == ENOMEM ? EXIT_RUNTIME : EXIT_USAGE,
+		                "merge: cannot open '%s': %s", s->path, strerror(errno));
 	size_t cap = 1 << 16;
 	s->data = rw_alloc_array(cap + 1, 1);
 	s->len = 0;

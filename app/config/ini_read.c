@@ -141,7 +141,10 @@ FILE *config_open_regular(const char *path, long max_bytes, const char *too_larg
 {
 	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
 	if (fd < 0) {
-		snprintf(err, cap, "cannot open: %s", strerror(errno));
+		if (errno == ENOMEM)
+			snprintf(err, cap, "%s", CONFIG_NOMEM);
+		else
+			snprintf(err, cap, "cannot open: %s", strerror(errno));
 		return NULL;
 	}
 	struct stat st;
@@ -153,14 +156,20 @@ FILE *config_open_regular(const char *path, long max_bytes, const char *too_larg
 	else if (st.st_size > max_bytes)
 		why = too_large;
 	FILE *f = NULL;
+	bool nomem = false;
 	if (!why) {
 		int flags = fcntl(fd, F_GETFL);
 		if (flags < 0 || fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0 ||
-		    !(f = fdopen(fd, "r")))
+		    !(f = fdopen(fd, "r"))) {
+			nomem = errno == ENOMEM; /* fdopen's FILE: exit 1, not bad input */
 			why = strerror(errno);
+		}
 	}
 	if (why) {
-		snprintf(err, cap, "cannot read: %s", why);
+		if (nomem)
+			snprintf(err, cap, "%s", CONFIG_NOMEM);
+		else
+			snprintf(err, cap, "cannot read: %s", why);
 		close(fd);
 		return NULL;
 	}

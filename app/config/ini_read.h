@@ -44,7 +44,8 @@ bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const str
  * device or a pipe would never end; O_NONBLOCK keeps the open of a FIFO
  * from waiting for a writer); NULL with err set otherwise ("cannot open:
  * ...", "cannot read: a directory, not a file", "cannot read: " and
- * too_large for a file over the size). For every file the program reads. */
+ * too_large for a file over the size; CONFIG_NOMEM when out of memory). For
+ * every file the program reads. */
 FILE *config_open_regular(const char *path, long max_bytes, const char *too_large, char *err,
                           size_t cap);
 

@@ -366,8 +366,10 @@ static bool profile_read(const char *path, profile_rows *r, char *err, size_t ca
 {
 	FILE *f = config_open_regular(path, IRR_PROFILE_MAX_BYTES,
 	                              "larger than 64 MiB, too large for a profile", err, cap);
-	if (!f)
+	if (!f) {
+		r->nomem = config_is_nomem(err);
 		return false;
+	}
 	char *text = NULL;
 	size_t text_cap = 0;
 	long bytes = 0;

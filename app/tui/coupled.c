@@ -209,6 +209,11 @@ static void modes_update(tui_model *m)
 		return;
 	}
 	md->count = rw_vehicle_modes(veh, md->mode, RW_MAX_VEHICLE_DOFS);
+	if (md->count == 0) { /* out of memory (railwave/vehicle.h) */
+		snprintf(md->why, sizeof md->why, "%s", rw_status_message(RW_ERR_NOMEM));
+		rw_vehicle_destroy(veh);
+		return;
+	}
 	rw_loads loads;
 	rw_vehicle_static_loads(veh, &loads);
 	rw_vehicle_destroy(veh);
