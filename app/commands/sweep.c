@@ -566,7 +566,8 @@ static int sweep_check_undamped(const sweep_grid *g, diag *d)
 /* How long the coupled vehicle runs after the rail settled before it is
  * measured: four e-foldings of its least damped rigid-track mode. Constant
  * loads over a random track (a Monte Carlo sweep): eight e-foldings of the
- * rail's own transient, whose amplitude decays as exp(-c t / 2m). */
+ * rail's own transient, whose amplitude decays as exp(-c t / 2m). NaN when
+ * the modes found no memory. */
 static double sweep_settle_time(const rw_fe *fe)
 {
 	if (!rw_fe_vehicle(fe)) {
@@ -576,6 +577,8 @@ static double sweep_settle_time(const rw_fe *fe)
 	}
 	rw_mode modes[RW_MAX_VEHICLE_DOFS];
 	int n = rw_vehicle_modes(rw_fe_vehicle(fe), modes, RW_MAX_VEHICLE_DOFS);
+	if (n == 0)
+		return (double)NAN; /* out of memory (railwave/vehicle.h) */
 	double rate = HUGE_VAL; /* 1/s */
 	for (int i = 0; i < n && i < RW_MAX_VEHICLE_DOFS; i++)
 		rate = fmin(rate, 2.0 * M_PI * modes[i].frequency * modes[i].damping_ratio);
@@ -600,8 +603,10 @@ static rw_status sweep_run_vehicle(const sweep_grid *g, rw_fe *fe, sweep_case *c
 	const double dt = rw_fe_dt(fe), speed = g->speeds[c->speed];
 	rw_status st = RW_OK;
 	/* the lead-in in pieces of about 0.1 s, so a signal is heard */
-	for (long left = lround(sweep_settle_time(fe) / dt);
-	     st == RW_OK && left > 0 && !sweep_stop;) {
+	const double settle = sweep_settle_time(fe);
+	if (isnan(settle))
+		return RW_ERR_NOMEM; /* not another settling, nor other numbers */
+	for (long left = lround(settle / dt); st == RW_OK && left > 0 && !sweep_stop;) {
 		long n = lround(0.1 / dt) > 0 ? lround(0.1 / dt) : 1;
 		n = n < left ? n : left;
 		st = scenario_fe_step(fe, n);
@@ -654,10 +659,15 @@ static int sweep_check_vehicle_runs(const sweep_grid *g, diag *d)
 			                         &g->base->coupling, &fd) != RW_OK)
 				continue; /* reported by the case */
 			char length[160];
-			double duration = sweep_settle_time(fe) + g->distance / slowest;
+			const double settle = sweep_settle_time(fe);
+			if (isnan(settle)) {
+				rw_fe_destroy(fe);
+				return diag_fail(d, "out of memory");
+			}
+			double duration = settle + g->distance / slowest;
 			snprintf(length, sizeof length,
 			         "--distance %g m at %g km/h (after %.3g s of settling)",
-			         g->distance, rw_ms_to_kmh(slowest), sweep_settle_time(fe));
+			         g->distance, rw_ms_to_kmh(slowest), settle);
 			int rc = scenario_check_work(g->base, fe, duration, length, d);
 			rw_fe_destroy(fe);
 			if (rc)

@@ -100,6 +100,13 @@ class ProgramOutOfMemory(unittest.TestCase):
         self.every_allocation(["sweep", "--vehicles", "D", "--speeds", "60:100:20",
                                "--threads", "2"])
 
+    def test_coupled_sweep(self):
+        # the settling time comes from the vehicle's modes: without memory
+        # for them, no other settling (and other numbers) with exit 0
+        self.every_allocation(["sweep", "--model", "vehicle", "--vehicles", "quarter",
+                               "--speeds", "60", "--seasons", "summer", "--distance", "5",
+                               "--threads", "1"])
+
     def test_merge(self):
         shards = []
         for i in range(2):
