@@ -399,6 +399,42 @@ static void stepping_allocates_nothing(void **state)
 	rw_fe_destroy(fe);
 }
 
+/* The inits that fill the caller's structures take no memory, so they can
+ * never fail for it: the track (random field and joints), the loads, the
+ * steady state and the metrics of both solvers. */
+static void inits_and_metrics_allocate_nothing(void **state)
+{
+	(void)state;
+	rw_track_def def = rw_track_default_def();
+	def.random = (rw_random){.enabled = true, .lo = 40e6, .hi = 90e6, .corr = 2.0, .seed = 3};
+	def.joints.spacing = 25.0;
+	rw_track jointed = jointed_track(25.0), uniform = uniform_track(24e6, 0.05);
+	rw_fe_def fd = quick_def();
+	rw_loads l = single_wheel();
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create(&fe, &jointed, &l, &fd), RW_OK);
+	rw_set_allocator(oom_alloc, NULL);
+	atomic_store(&oom.calls, 0);
+	atomic_store(&oom.fail_at, 1);
+	atomic_store(&oom.failed, 0);
+	oom_arm();
+	rw_track t;
+	assert_int_equal(rw_track_init(&t, &def), RW_OK);
+	rw_formula f = {2, 2, 2, 3.0, 7.5, 16.42, 230e3};
+	rw_loads v;
+	assert_int_equal(rw_loads_from_formula(&v, "2(2-2)", &f), RW_OK);
+	rw_beam b = rw_track_beam_at(&uniform, 0.0);
+	rw_steady st;
+	assert_int_equal(rw_steady_init(&st, &b, 30.0), RW_OK);
+	rw_metrics m;
+	assert_int_equal(rw_steady_metrics(&st, &uniform.def, &v, &m), RW_OK);
+	assert_int_equal(rw_fe_metrics(fe, &m), RW_OK);
+	oom_disarm();
+	assert_int_equal(atomic_load(&oom.calls), 0);
+	rw_set_allocator(NULL, NULL);
+	rw_fe_destroy(fe);
+}
+
 /* The hook's own edges: a size that overflows never reaches it, a block of
  * nothing is still a block, NULL restores libc's allocator. */
 static void sizes_that_overflow_are_refused_before_the_hook(void **state)
@@ -441,6 +477,7 @@ int main(void)
 	    cmocka_unit_test(every_create_returns_nomem_and_frees_all),
 	    cmocka_unit_test(every_rebuild_returns_nomem_and_changes_nothing),
 	    cmocka_unit_test(stepping_allocates_nothing),
+	    cmocka_unit_test(inits_and_metrics_allocate_nothing),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
