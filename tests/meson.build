@@ -17,6 +17,7 @@ if cmocka_dep.found()
     'coupled vehicle' : 'core/test_coupled.c',
     'banded solvers' : 'core/test_band.c',
     'nonlinear support' : 'core/test_nonlinear_support.c',
+    'out of memory at every allocation' : 'core/test_oom.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
@@ -29,6 +30,7 @@ if cmocka_dep.found()
   test('files and axis numbers', support_test_exe, timeout : 60)
   test('irregularity options', executable('test_irregularity', 'app/test_irregularity.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
   test('run plot thinning', executable('test_run_plot', 'app/test_run_plot.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
+  test('readers out of memory at every allocation', executable('test_oom_readers', 'app/test_oom_readers.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 120)
 endif
 
 if python.found()
@@ -166,6 +168,16 @@ if have_python
     env : python_env,
     depends : [python_ext, python_init],
     timeout : 300)
+endif
+
+# The real program with each allocation refused in turn, through a
+# preloaded malloc (test-only, never installed); not in a sanitizer build,
+# whose runtime owns malloc.
+if python.found() and get_option('b_sanitize') == 'none'
+  failmalloc = shared_module('failmalloc', 'app/failmalloc.c', name_prefix : '')
+  test('the program out of memory at every allocation', python,
+    args : [files('app/oom_program_test.py'), railwave_exe, failmalloc],
+    timeout : 600)
 endif
 
 # meson install into a DESTDIR, used as a user would (pkg-config, the

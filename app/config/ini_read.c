@@ -118,7 +118,7 @@ static bool ini_finish(int rc, const ini_source *src, const ini_doc *doc, char *
 	if (rc == 0 && doc->error_line == 0)
 		return true;
 	if (rc == -2) {
-		snprintf(err, cap, "out of memory");
+		snprintf(err, cap, "%s", CONFIG_NOMEM);
 		return false;
 	}
 	if (doc->error_line && (rc <= 0 || doc->error_line <= rc)) {
@@ -141,7 +141,10 @@ FILE *config_open_regular(const char *path, long max_bytes, const char *too_larg
 {
 	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
 	if (fd < 0) {
-		snprintf(err, cap, "cannot open: %s", strerror(errno));
+		if (errno == ENOMEM)
+			snprintf(err, cap, "%s", CONFIG_NOMEM);
+		else
+			snprintf(err, cap, "cannot open: %s", strerror(errno));
 		return NULL;
 	}
 	struct stat st;
@@ -153,14 +156,20 @@ FILE *config_open_regular(const char *path, long max_bytes, const char *too_larg
 	else if (st.st_size > max_bytes)
 		why = too_large;
 	FILE *f = NULL;
+	bool nomem = false;
 	if (!why) {
 		int flags = fcntl(fd, F_GETFL);
 		if (flags < 0 || fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0 ||
-		    !(f = fdopen(fd, "r")))
+		    !(f = fdopen(fd, "r"))) {
+			nomem = errno == ENOMEM; /* fdopen's FILE: exit 1, not bad input */
 			why = strerror(errno);
+		}
 	}
 	if (why) {
-		snprintf(err, cap, "cannot read: %s", why);
+		if (nomem)
+			snprintf(err, cap, "%s", CONFIG_NOMEM);
+		else
+			snprintf(err, cap, "cannot read: %s", why);
 		close(fd);
 		return NULL;
 	}
@@ -198,6 +207,8 @@ bool ini_read_text(const char *text, ini_doc_handler handler, void *user, char *
 	int rc = ini_parse_stream(ini_text_reader, &src, ini_trampoline, &doc);
 	return ini_finish(rc, &src, &doc, err, cap);
 }
+
+bool config_is_nomem(const char *err) { return strcmp(err, CONFIG_NOMEM) == 0; }
 
 bool ini_resolve_spec(const char *kind, const char *noun, const char *spec, const asset **preset,
                       char *err, size_t cap)

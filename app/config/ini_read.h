@@ -44,7 +44,8 @@ bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const str
  * device or a pipe would never end; O_NONBLOCK keeps the open of a FIFO
  * from waiting for a writer); NULL with err set otherwise ("cannot open:
  * ...", "cannot read: a directory, not a file", "cannot read: " and
- * too_large for a file over the size). For every file the program reads. */
+ * too_large for a file over the size; CONFIG_NOMEM when out of memory). For
+ * every file the program reads. */
 FILE *config_open_regular(const char *path, long max_bytes, const char *too_large, char *err,
                           size_t cap);
 
@@ -63,5 +64,11 @@ bool ini_resolve_spec(const char *kind, const char *noun, const char *spec, cons
 bool ini_read_spec(const asset *preset, const char *spec, ini_doc_handler handler, void *user,
                    char *err, size_t cap);
 bool ini_read_text(const char *text, ini_doc_handler handler, void *user, char *err, size_t cap);
+
+/* The err of a reader that ran out of memory (vehicle_load, track_load, the
+ * profile's reader): what the program reports with exit 1, not 2. Every
+ * other err starts "line N: " or "cannot ...", so no input can produce it. */
+#define CONFIG_NOMEM "out of memory"
+bool config_is_nomem(const char *err);
 
 #endif

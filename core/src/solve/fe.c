@@ -103,7 +103,7 @@ static rw_status check_def(const rw_fe_def *d)
 
 static void free_state(rw_fe *fe)
 {
-	free(fe->mem);
+	rw_free(fe->mem);
 	fe->mem = NULL;
 	rw_window_free(&fe->win);
 }
@@ -119,7 +119,7 @@ static rw_status alloc_state(rw_fe *fe)
 		vecs[count++] = &fe->mix_dq[k];
 		vecs[count++] = &fe->mix_p[k];
 	}
-	fe->mem = calloc((size_t)count * vec, sizeof(double));
+	fe->mem = rw_alloc_zero((size_t)count * vec, sizeof(double));
 	if (!fe->mem)
 		return RW_ERR_NOMEM;
 	for (int i = 0; i < count; i++)
@@ -348,7 +348,7 @@ static rw_status build(rw_fe **out, const rw_track *track, const rw_loads *loads
                        const rw_fe_def *def, const rw_fe *old, struct rw_coupled *cp)
 {
 	rw_status st = loads->wheel_count <= 0 ? RW_ERR_NO_WHEELS : check_def(def);
-	rw_fe *fe = st == RW_OK ? calloc(1, sizeof *fe) : NULL;
+	rw_fe *fe = st == RW_OK ? rw_alloc_zero(1, sizeof *fe) : NULL;
 	if (st == RW_OK && !fe)
 		st = RW_ERR_NOMEM;
 	if (st != RW_OK) {
@@ -478,7 +478,7 @@ rw_status rw_fe_set_coupling(rw_fe *fe, const rw_vehicle_def *vehicle,
 	rw_coupled_destroy(fe->cp);
 	*fe = *next;
 	fe->win.track = &fe->track;
-	free(next);
+	rw_free(next);
 	return RW_OK;
 }
 
@@ -519,7 +519,7 @@ void rw_fe_destroy(rw_fe *fe)
 		return;
 	free_state(fe);
 	rw_coupled_destroy(fe->cp);
-	free(fe);
+	rw_free(fe);
 }
 
 /* Replaces fe's contents by a rebuild for another track or loads. */
@@ -533,7 +533,7 @@ static rw_status rebuild(rw_fe *fe, const rw_track *track, const rw_loads *loads
 	free_state(fe);
 	*fe = *next;
 	fe->win.track = &fe->track; /* the copy's own */
-	free(next);
+	rw_free(next);
 	return RW_OK;
 }
 
@@ -548,10 +548,14 @@ rw_status rw_fe_set_track(rw_fe *fe, const rw_track *track)
 {
 	rw_loads l = fe->loads;
 	rw_status st;
-	if (fe->cp && (st = rw_coupled_retrack(fe->cp, track)) != RW_OK)
+	rw_irregularity *old = NULL;
+	if (fe->cp && (st = rw_coupled_retrack(fe->cp, track, &old)) != RW_OK)
 		return st;
+	/* all or nothing: the old joints' irregularities are kept until the
+	 * rebuild has succeeded (building them again could fail for memory) */
 	if ((st = rebuild(fe, track, &l)) != RW_OK && fe->cp)
-		rw_coupled_retrack(fe->cp, &fe->track); /* back to the old joints */
+		old = rw_coupled_swap_irregularity(fe->cp, old);
+	rw_irregularity_destroy(old);
 	return st;
 }
 
@@ -732,7 +736,7 @@ static double peak_under_wheels(const rw_fe *fe)
 /* A coupled vehicle's eight e-foldings of its least damped rigid-track
  * mode (its start's transient down to e^-8), s, at most a minute (an
  * undamped vehicle never settles: the field's own test then decides); 0
- * under constant loads. */
+ * under constant loads; NaN when the modes found no memory. */
 static double vehicle_settle_time(const rw_fe *fe)
 {
 	const rw_vehicle *v = rw_fe_vehicle(fe);
@@ -740,6 +744,8 @@ static double vehicle_settle_time(const rw_fe *fe)
 		return 0.0;
 	rw_mode modes[RW_MAX_VEHICLE_DOFS];
 	int n = rw_vehicle_modes(v, modes, RW_MAX_VEHICLE_DOFS);
+	if (n == 0)
+		return (double)NAN;
 	double rate = HUGE_VAL; /* 1/s */
 	for (int i = 0; i < n && i < RW_MAX_VEHICLE_DOFS; i++)
 		rate = fmin(rate, 2.0 * M_PI * modes[i].frequency * modes[i].damping_ratio);
@@ -776,18 +782,27 @@ static settle_plan settle_plan_make(const rw_fe *fe)
 	 * start transient) or for the transient to leave the window behind. */
 	const double t_damp = c > 0.0 ? 16.0 * m / c : HUGE_VAL;
 	const double t_leave = window / fmax(fe->target, 1e-3);
+	/* NaN: the vehicle's modes ran out of memory */
 	p.t_min = fmax(fmin(t_damp, t_leave), vehicle_settle_time(fe)) + p.ramp;
 	return p;
 }
 
-rw_status rw_fe_settle_need(const rw_fe *fe, double *t_min, double *steps, double *budget)
+static rw_status settle_need(const rw_fe *fe, const settle_plan *p, double *t_min, double *steps,
+                             double *budget)
 {
 	const bool at_rest = fe->v == 0.0 && fe->target == 0.0;
-	const settle_plan p = settle_plan_make(fe);
-	*t_min = at_rest ? 0.0 : p.t_min;
+	*t_min = at_rest ? 0.0 : p->t_min;
 	*steps = ceil(*t_min / fe->win.dt);
 	*budget = floor(RW_SETTLE_BUDGET / fe->win.n);
+	if (isnan(*t_min))
+		return RW_ERR_NOMEM;
 	return *steps > *budget ? RW_ERR_SETTLE_BUDGET : RW_OK;
+}
+
+rw_status rw_fe_settle_need(const rw_fe *fe, double *t_min, double *steps, double *budget)
+{
+	const settle_plan p = settle_plan_make(fe);
+	return settle_need(fe, &p, t_min, steps, budget);
 }
 
 rw_status rw_fe_settle(rw_fe *fe)
@@ -796,10 +811,11 @@ rw_status rw_fe_settle(rw_fe *fe)
 		return RW_OK; /* the static equilibrium it started from */
 	/* the field is taken as settled no sooner than t_min, and the steps
 	 * to it are known now: a run that cannot reach it is not begun */
-	double need, steps, budget;
-	if (rw_fe_settle_need(fe, &need, &steps, &budget) != RW_OK)
-		return RW_ERR_SETTLE_BUDGET;
 	const settle_plan plan = settle_plan_make(fe);
+	double need, steps, budget;
+	rw_status ok = settle_need(fe, &plan, &need, &steps, &budget);
+	if (ok != RW_OK)
+		return ok;
 	const double saved_accel = fe->accel;
 	if (plan.from_rest)
 		fe->v = 0.0;
