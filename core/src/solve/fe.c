@@ -782,8 +782,9 @@ static settle_plan settle_plan_make(const rw_fe *fe)
 	 * start transient) or for the transient to leave the window behind. */
 	const double t_damp = c > 0.0 ? 16.0 * m / c : HUGE_VAL;
 	const double t_leave = window / fmax(fe->target, 1e-3);
-	/* NaN: the vehicle's modes ran out of memory */
-	p.t_min = fmax(fmin(t_damp, t_leave), vehicle_settle_time(fe)) + p.ramp;
+	const double t_vehicle = vehicle_settle_time(fe);
+	/* NaN: the vehicle's modes ran out of memory (fmax would drop it) */
+	p.t_min = isnan(t_vehicle) ? t_vehicle : fmax(fmin(t_damp, t_leave), t_vehicle) + p.ramp;
 	return p;
 }
 
