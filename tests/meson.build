@@ -25,6 +25,12 @@ if cmocka_dep.found()
     test(name, exe, timeout : 300)
   endforeach
 
+  # the stored hashes of two standard runs: see the test's head
+  test('stored determinism hashes',
+    executable('test_determinism', 'core/test_determinism.c',
+      dependencies : [core_private_dep, cmocka_dep]),
+    args : [files('data/determinism.txt')], timeout : 120)
+
   support_test_exe = executable('test_support', 'support/test_support.c',
     dependencies : [support_dep, cmocka_dep])
   test('files and axis numbers', support_test_exe, timeout : 60)
