@@ -745,6 +745,42 @@ class RunTest(unittest.TestCase):
         if not seen:
             self.skipTest("the write finished before the temporary file was seen")
 
+    def test_out_and_snapshot_write_through_links_devices_and_pipes(self):
+        """Issue 11, item 2: run --out and --snapshot into /dev/stdout (a
+        pipe), /dev/null, a FIFO and through a symlink: the bytes of a run to
+        a plain file, and the link, device or FIFO left as it was."""
+        import stat as st
+        d = tempfile.mkdtemp(dir=self.s.path)
+        base = ["run", "--distance", "5"]
+        plain = os.path.join(d, "plain.csv")
+        code, _, err = rw(*base, "--out", plain, "--snapshot", "0.05", plain + ".snap")
+        self.assertEqual(code, 0, err)
+        want, want_snap = rw_bytes(*base)[1], open(plain + ".snap", "rb").read()
+        self.assertEqual(open(plain, "rb").read(), want)
+        p = subprocess.run([RAILWAVE, *base, "--out", "/dev/stdout"], capture_output=True,
+                           timeout=60)
+        self.assertEqual((p.returncode, p.stdout), (0, want), p.stderr)
+        code, _, err = rw(*base, "--out", "/dev/null", "--snapshot", "0.05", "/dev/null")
+        self.assertEqual(code, 0, err)
+        self.assertTrue(st.S_ISCHR(os.stat("/dev/null").st_mode))
+        target, link = os.path.join(d, "t.csv"), os.path.join(d, "l.csv")
+        os.symlink("t.csv", link)
+        code, _, err = rw(*base, "--snapshot", "0.05", link)
+        self.assertEqual(code, 0, err)
+        self.assertTrue(os.path.islink(link))
+        self.assertEqual(open(target, "rb").read(), want_snap)
+        fifo = os.path.join(d, "f.csv")
+        os.mkfifo(fifo)
+        p = subprocess.Popen([RAILWAVE, *base, "--out", fifo], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE)
+        with open(fifo, "rb") as f:
+            got = f.read()
+        self.assertEqual(p.wait(timeout=60), 0, p.stderr.read())
+        p.stderr.close()
+        self.assertEqual(got, want)
+        self.assertTrue(st.S_ISFIFO(os.stat(fifo).st_mode))
+        self.assertEqual([n for n in os.listdir(d) if ".part" in n], [])
+
     def test_out_is_written_whole(self):
         out = os.path.join(self.s.path, "run.csv")
         snap = os.path.join(self.s.path, "snap.csv")

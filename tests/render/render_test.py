@@ -476,6 +476,63 @@ class RenderTest(unittest.TestCase):
         self.assertEqual(rc, 0, err)
         self.assertEqual(len([n for n in os.listdir(out) if n.endswith(".png")]), 40)
 
+    def test_outputs_write_through_links_devices_and_pipes(self):
+        """Issue 11, items 2 and 3: --apng and sweep --png through a symlink
+        write what it points to (the link stays a link); into /dev/null the
+        device stays a device; into a FIFO a reader gets the whole file; a
+        symlink planted on a predictable temporary name is never followed."""
+        import stat as st
+        d = tempfile.mkdtemp(dir=self.tmp)
+        outputs = {"apng": ["render", "--size", "%dx%d" % SIZE, "--frames", "2", "--apng"],
+                   "png": ["sweep", "--speeds", "60", "--vehicles", "A", "--seasons", "summer",
+                           "--png"]}
+        for kind, args in outputs.items():
+            target, link = os.path.join(d, kind + ".target"), os.path.join(d, kind + ".link")
+            os.symlink(os.path.basename(target), link)
+            # the old writer's name, planted: a victim it would have overwritten
+            victim = os.path.join(d, kind + ".victim")
+            with open(victim, "w") as f:
+                f.write("keep me\n")
+            os.symlink(victim, os.path.join(d, "." + kind + ".link.part"))
+            rc, _, err = rw(*args, link)
+            self.assertEqual(rc, 0, err)
+            self.assertTrue(os.path.islink(link))
+            self.assertTrue(read(target).startswith(PNG_SIG), kind)
+            self.assertEqual(read(victim), b"keep me\n")
+            rc, _, err = rw(*args, "/dev/null")
+            self.assertEqual(rc, 0, err)
+            self.assertTrue(st.S_ISCHR(os.stat("/dev/null").st_mode))
+            fifo = os.path.join(d, kind + ".fifo")
+            os.mkfifo(fifo)
+            p = subprocess.Popen([RAILWAVE, *args, fifo], stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.PIPE)
+            got = read(fifo)  # opens the reading end: the writer goes on
+            err = p.communicate(timeout=120)[1]
+            self.assertEqual(p.returncode, 0, err)
+            self.assertTrue(st.S_ISFIFO(os.stat(fifo).st_mode))
+            self.assertTrue(got.startswith(PNG_SIG) and got.endswith(b"IEND\xaeB`\x82"), kind)
+            self.assertEqual(got, read(target), kind)  # the same bytes as into a file
+        leftovers = [n for n in os.listdir(d) if ".part" in n and not os.path.islink(
+            os.path.join(d, n))]
+        self.assertEqual(leftovers, [])
+
+    def test_two_renders_to_one_file_leave_one_whole_animation(self):
+        """Each writes its own temporary file and renames it whole: the file
+        is the one or the other, never the one with the other's bytes."""
+        apng = self.path("both.png")
+        procs = [subprocess.Popen([RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames",
+                                   str(n), "--apng", apng], stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.PIPE) for n in (12, 13)]
+        for p in procs:
+            err = p.communicate(timeout=300)[1]
+            self.assertEqual(p.returncode, 0, err)
+        declared, pngs, _ = apng_frames(read(apng))
+        self.assertIn(declared, (12, 13))
+        self.assertEqual(len(pngs), declared)
+        for f in pngs:
+            decode(f)
+        self.assertEqual([n for n in os.listdir(self.tmp) if ".part" in n], [])
+
     def test_frame_sizes_beyond_the_pixel_bound_are_refused_before_the_work(self):
         out = self.path("huge")
         rc, _, err = rw("render", "--out", out, "--size", "8192x8192")
