@@ -62,11 +62,14 @@ static const num_spec NUM_BODY_MASS = {"t", 0.0, 1000.0, true};
 static const num_spec NUM_BOGIE_MASS = {"t", 0.0, 200.0, true};
 static const num_spec NUM_AXLE_MASS = {"t", 0.0, 50.0, true};
 static const num_spec NUM_INERTIA = {"t m^2", 0.0, 1e5, true};
-static const num_spec NUM_RADIUS = {"m", 0.0, 2.0, true};
+/* a wheel of 1e-300 m gave a Hertz spring so soft that the wheelset sank
+ * 2e34 mm: rolling stock's wheels, with room for a model's */
+static const num_spec NUM_RADIUS = {"m", 0.1, 2.0, false};
 static const num_spec NUM_SPRING = {"kN/mm", 0.0, 1e4, true};
 static const num_spec NUM_DAMPER = {"kN s/m", 0.0, 1e4, false};
 static const num_spec NUM_FRICTION = {"kN", 0.0, 1e3, false};
-static const num_spec NUM_HERTZ = {"GN/m^1.5", 0.0, 1e4, true};
+/* steel on steel: 92 GN/m^1.5 for a 0.625 m wheel, a decade either way */
+static const num_spec NUM_HERTZ = {"GN/m^1.5", 1.0, 1e4, false};
 static const num_spec NUM_SHARE = {"a share", 0.0, 1.0, false};
 
 typedef struct mass_key {

@@ -562,7 +562,6 @@ class VehicleMassesTest(unittest.TestCase):
             ("mass_t = 13.4", "mass_t = 0", "[body] mass_t", "0"),
             ("mass_t = 4.53", "mass_t = -4.53", "[bogie] mass_t", "-4.53"),
             ("mass_t = 5.52", "mass_t = 0", "[wheelset] mass_t", "0"),
-            ("radius_m = 0.625", "radius_m = 0", "[wheelset] radius_m", "0"),
             ("stiffness_kN_per_mm = 2.275", "stiffness_kN_per_mm = 0",
              "[primary] stiffness_kN_per_mm", "0"),
             ("stiffness_kN_per_mm = 2.84", "stiffness_kN_per_mm = -2.84",
@@ -571,6 +570,16 @@ class VehicleMassesTest(unittest.TestCase):
         for old, new, key, value in cases:
             with self.subTest(key=key, value=value):
                 self.check_bad_value(old, new, key, value, "greater than 0")
+        # a wheel or a Hertz constant far outside rolling stock's: a radius of
+        # 1e-300 m used to sink the wheelset by 2e34 mm, with exit 0
+        for value in ("0", "1e-300", "0.05", "2.5"):
+            self.check_bad_value("radius_m = 0.625", "radius_m = " + value,
+                                 "[wheelset] radius_m", value, "0.1 to 2")
+        for value in ("1e-300", "0.5"):
+            line = "hertz_GN_per_m1_5 = " + value
+            path, text = self.quarter("hertz.ini", extra="[contact]\n" + line + "\n")
+            self.check_bad(["profile", "--vehicle", path], path, f"line {line_of(text, line)}",
+                           "[contact] hertz_GN_per_m1_5", f"'{value}'", "1 to 10000")
 
     def test_negative_damping_or_friction(self):
         self.check_bad_value("damping_kNs_per_m = 60", "damping_kNs_per_m = -1",
