@@ -18,34 +18,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static char dir[64]; /* a fresh directory for the files */
-
-static int make_dir(void **state)
-{
-	(void)state;
-	strcpy(dir, "/tmp/railwave-irr-XXXXXX");
-	return mkdtemp(dir) ? 0 : -1;
-}
-
-static int remove_dir(void **state)
-{
-	(void)state;
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-/* A file in dir with this text; its path in a static buffer. */
-static const char *file_with(const char *name, const char *text)
-{
-	static char path[128];
-	snprintf(path, sizeof path, "%s/%s", dir, name);
-	FILE *f = fopen(path, "w");
-	assert_non_null(f);
-	fputs(text, f);
-	assert_int_equal(fclose(f), 0);
-	return path;
-}
+#include "scratch.h"
 
 static int code_of(const char *name)
 {

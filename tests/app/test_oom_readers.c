@@ -27,36 +27,7 @@
 #include <string.h>
 #include <unistd.h>
 
-static char dir[64]; /* a fresh directory for the files */
-
-static int make_dir(void **state)
-{
-	(void)state;
-	strcpy(dir, "/tmp/railwave-oom-XXXXXX");
-	return mkdtemp(dir) ? 0 : -1;
-}
-
-static int remove_dir(void **state)
-{
-	(void)state;
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-/* dir/name holding text; its path, in one of a few static buffers. */
-static const char *file_with(const char *name, const char *text)
-{
-	static char paths[8][128];
-	static int next;
-	char *path = paths[next++ % 8];
-	snprintf(path, sizeof paths[0], "%s/%s", dir, name);
-	FILE *f = fopen(path, "w");
-	assert_non_null(f);
-	fputs(text, f);
-	assert_int_equal(fclose(f), 0);
-	return path;
-}
+#include "scratch.h"
 
 /* A preset's text as a file, so that the file reader is what runs. */
 static const char *preset_file(const char *kind, const char *name)

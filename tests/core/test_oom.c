@@ -212,20 +212,27 @@ static int fe_create_nonlinear(void)
 	return st;
 }
 
-static int fe_create_coupled(void)
+/* rw_fe_create_coupled of v on t with the rough coupling; a refusal
+ * returns no solver. */
+static int create_coupled_on(const rw_track *t, const rw_vehicle_def *v)
 {
-	rw_track t = jointed_track(25.0);
-	rw_vehicle_def v = vehicle_d();
 	rw_coupling_def c = rough_coupling();
 	rw_fe_def d = quick_def();
 	rw_fe *fe = (rw_fe *)&d;
 	oom_arm();
-	rw_status st = rw_fe_create_coupled(&fe, &t, &v, &c, &d);
+	rw_status st = rw_fe_create_coupled(&fe, t, v, &c, &d);
 	oom_disarm();
 	if (st != RW_OK)
 		assert_null(fe);
 	rw_fe_destroy(fe);
 	return st;
+}
+
+static int fe_create_coupled(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_vehicle_def v = vehicle_d();
+	return create_coupled_on(&t, &v);
 }
 
 /* On a nonlinear support the coupled statics iterate rail and vehicle
@@ -234,16 +241,7 @@ static int fe_create_coupled_nonlinear(void)
 {
 	rw_track t = varied_nonlinear_track();
 	rw_vehicle_def v = vehicle_a();
-	rw_coupling_def c = rough_coupling();
-	rw_fe_def d = quick_def();
-	rw_fe *fe = (rw_fe *)&d;
-	oom_arm();
-	rw_status st = rw_fe_create_coupled(&fe, &t, &v, &c, &d);
-	oom_disarm();
-	if (st != RW_OK)
-		assert_null(fe);
-	rw_fe_destroy(fe);
-	return st;
+	return create_coupled_on(&t, &v);
 }
 
 static int fe_set_loads(void)

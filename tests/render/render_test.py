@@ -32,18 +32,22 @@ RAILWAVE = None  # set from argv in main
 SIZE = (320, 180)
 
 
-def rw(*args, limit_bytes=None, timeout=120):
-    """Runs railwave; returns (exit status, stdout, stderr) as text."""
-    def limit():
-        if limit_bytes is not None:
-            resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
+def program_env():
     env = dict(os.environ)
     # Mesa's OSMesa keeps its framebuffers for the life of the process
     supp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render",
                         "lsan-osmesa.supp")
     env.setdefault("LSAN_OPTIONS", "suppressions=%s:print_suppressions=0" % supp)
+    return env
+
+
+def rw(*args, limit_bytes=None, timeout=120):
+    """Runs railwave; returns (exit status, stdout, stderr) as text."""
+    def limit():
+        if limit_bytes is not None:
+            resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
     p = subprocess.run([RAILWAVE, *args], capture_output=True, text=True, timeout=timeout,
-                       preexec_fn=limit, env=env)
+                       preexec_fn=limit, env=program_env())
     return p.returncode, p.stdout, p.stderr
 
 
@@ -424,14 +428,10 @@ class RenderTest(unittest.TestCase):
         def pre():
             if ignore:  # as nohup does for SIGHUP
                 signal.signal(sig, signal.SIG_IGN)
-        env = dict(os.environ)
-        supp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render",
-                            "lsan-osmesa.supp")
-        env.setdefault("LSAN_OPTIONS", "suppressions=%s:print_suppressions=0" % supp)
         frames = "40" if ignore else "3000"
         p = subprocess.Popen([RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames", frames,
                               *outputs], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                             text=True, env=env, preexec_fn=pre)
+                             text=True, env=program_env(), preexec_fn=pre)
         first = p.stderr.readline()  # the first progress line: a frame is written
         self.assertTrue(first.startswith("render: "), first)
         p.send_signal(sig)
@@ -505,7 +505,7 @@ class RenderTest(unittest.TestCase):
             fifo = os.path.join(d, kind + ".fifo")
             os.mkfifo(fifo)
             p = subprocess.Popen([RAILWAVE, *args, fifo], stdout=subprocess.DEVNULL,
-                                 stderr=subprocess.PIPE)
+                                 stderr=subprocess.PIPE, env=program_env())
             got = read(fifo)  # opens the reading end: the writer goes on
             err = p.communicate(timeout=120)[1]
             self.assertEqual(p.returncode, 0, err)
@@ -522,7 +522,7 @@ class RenderTest(unittest.TestCase):
         apng = self.path("both.png")
         procs = [subprocess.Popen([RAILWAVE, "render", "--size", "%dx%d" % SIZE, "--frames",
                                    str(n), "--apng", apng], stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.PIPE) for n in (12, 13)]
+                                  stderr=subprocess.PIPE, env=program_env()) for n in (12, 13)]
         for p in procs:
             err = p.communicate(timeout=300)[1]
             self.assertEqual(p.returncode, 0, err)
