@@ -19,6 +19,14 @@ add_project_arguments(cc.get_supported_arguments([
 # Sanitizer build: meson setup -Db_sanitize=address,undefined; a finding stops the test.
 if get_option('b_sanitize') != 'none'
   add_project_arguments('-fno-sanitize-recover=all', '-fno-omit-frame-pointer', language : 'c')
+  # -fsanitize=undefined leaves out float-cast-overflow (a double out of range
+  # cast to an integer, undefined behaviour): every size the program computes
+  # in floating point must be checked before it is converted, and this shows
+  # one that is not.
+  if get_option('b_sanitize').contains('undefined')
+    add_project_arguments('-fsanitize=float-cast-overflow', language : 'c')
+    add_project_link_arguments('-fsanitize=float-cast-overflow', language : 'c')
+  endif
 endif
 
 fs = import('fs')
