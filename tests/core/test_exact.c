@@ -242,6 +242,43 @@ static void metrics_refuse_a_nonlinear_support(void **state)
 	}
 }
 
+/* A smooth bump that counts its evaluations. */
+static long field_calls;
+static void counted_field(const void *ctx, double xi, rw_point *out)
+{
+	(void)ctx;
+	field_calls++;
+	const double g = exp(-xi * xi);
+	*out = (rw_point){1e-3 * g, -2e-3 * xi * g, 1e-3 * (4.0 * xi * xi - 2.0) * g,
+	                  1e-3 * (12.0 * xi - 8.0 * xi * xi * xi) * g, 24e6};
+}
+
+/* A grid too fine to count in a long (1e300 points) is refused before it is
+ * converted (the cast was undefined behaviour), and so is one that fits
+ * but is too much work; the field is not evaluated. */
+static void metrics_refuse_a_grid_too_fine_to_count(void **state)
+{
+	(void)state;
+	rw_loads v = single_wheel();
+	rw_track t = uniform_track(24e6, 0.0);
+	rw_beam beam = rw_track_beam_at(&t, 0.0);
+	const double samples[] = {1e-300, 1e-100, 1e-8};
+	rw_metrics m;
+	for (size_t i = 0; i < sizeof samples / sizeof samples[0]; i++) {
+		field_calls = 0;
+		assert_int_equal(rw_metrics_compute(counted_field, NULL, &t.def, &v, &beam, 10.0,
+		                                    -1.0, 1.0, samples[i], &m),
+		                 RW_ERR_RANGE);
+		assert_int_equal(field_calls, 0);
+	}
+	field_calls = 0;
+	assert_int_equal(
+	    rw_metrics_compute(counted_field, NULL, &t.def, &v, &beam, 10.0, -1.0, 1.0, 1e-3, &m),
+	    RW_OK);
+	assert_true(field_calls > 2000);
+	assert_close(m.max_deflection, 1e-3, 1e-9);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -253,6 +290,7 @@ int main(void)
 	    cmocka_unit_test(axle_formula_places_the_axles),
 	    cmocka_unit_test(paper_speeds_are_far_below_critical),
 	    cmocka_unit_test(metrics_refuse_a_nonlinear_support),
+	    cmocka_unit_test(metrics_refuse_a_grid_too_fine_to_count),
 	};
 	return cmocka_run_group_tests_name("exact steady state", tests, NULL, NULL);
 }

@@ -141,6 +141,30 @@ static void too_coarse_a_discretisation_is_refused(void **state)
 	assert_int_equal(rw_fe_create(&fe, &t, &v, &d), RW_ERR_COARSE);
 }
 
+/* A start too far out for the window's element indices (a long: 1e300 m
+ * over a 0.1 m element overflowed it, undefined behaviour) is refused;
+ * the bound itself is accepted. */
+static void a_start_beyond_reach_is_refused(void **state)
+{
+	(void)state;
+	rw_loads v = single_wheel();
+	rw_track t = uniform_track(24e6, 0.2);
+	rw_fe_def d = rw_fe_default_def();
+	d.speed = 30.0;
+	const double refused[] = {1e300, -1e300, 1.01 * RW_FE_MAX_START, NAN};
+	for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++) {
+		rw_fe *fe = NULL;
+		d.start = refused[i];
+		assert_int_equal(rw_fe_create(&fe, &t, &v, &d), RW_ERR_RANGE);
+		assert_null(fe);
+	}
+	rw_fe *fe = NULL;
+	d.start = -RW_FE_MAX_START;
+	assert_int_equal(rw_fe_create(&fe, &t, &v, &d), RW_OK);
+	assert_close(rw_fe_position(fe), -RW_FE_MAX_START, 0.0);
+	rw_fe_destroy(fe);
+}
+
 /* rw_fe_settle_need says before a step what settling takes: no less than
  * the shorter of 16 m/c (eight time constants of the damping) and the
  * window's length over the speed, the steps of dt to it, and whether they
@@ -425,6 +449,7 @@ int main(void)
 	    cmocka_unit_test(fe_matches_exact_at_three_speeds_within_1_percent),
 	    cmocka_unit_test(fe_error_falls_as_h_to_the_fourth),
 	    cmocka_unit_test(too_coarse_a_discretisation_is_refused),
+	    cmocka_unit_test(a_start_beyond_reach_is_refused),
 	    cmocka_unit_test(settling_beyond_its_budget_is_refused_before_a_step),
 	    cmocka_unit_test(fe_runs_two_kilometres_without_drift),
 	    cmocka_unit_test(speed_ramp_reaches_the_new_steady_state),

@@ -14,11 +14,15 @@ extern "C" {
 typedef struct rw_fe_def {
 	double element;   /* m; 0: automatic (accurate to well under 1 % of the peak) */
 	double dt;        /* s; 0: automatic */
-	double start;     /* m, leading wheel position at t = 0 */
+	double start;     /* m, leading wheel position at t = 0, |start| <= RW_FE_MAX_START */
 	double speed;     /* m/s at t = 0 */
 	double max_speed; /* m/s the moving window is sized for; 0: the start speed */
 	double accel;     /* m/s^2 at which set_speed ramps; 0: jumps at once */
 } rw_fe_def;
+
+/* m: the window's element indices (a long) and the random profile's grid
+ * points (int64_t) of any place within reach of this fit their types. */
+#define RW_FE_MAX_START 1e12
 
 RW_API rw_fe_def rw_fe_default_def(void);
 

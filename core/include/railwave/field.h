@@ -56,7 +56,9 @@ typedef void (*rw_field_fn)(const void *ctx, double xi, rw_point *out);
 
 /* Metrics of a field over [from, to] (xi, m), searched on a grid of `sample`
  * metres and refined to the solver's accuracy by root finding on w' and on
- * w - 1 % of the peak. speed in m/s, beam is the local track for v_cr. */
+ * w - 1 % of the peak. speed in m/s, beam is the local track for v_cr.
+ * RW_ERR_RANGE for a grid of more than RW_METRICS_MAX_SAMPLES points. */
+#define RW_METRICS_MAX_SAMPLES 1e8
 RW_API rw_status rw_metrics_compute(rw_field_fn field, const void *ctx, const rw_track_def *track,
                                     const rw_loads *vehicle, const rw_beam *beam, double speed,
                                     double from, double to, double sample, rw_metrics *out);

@@ -93,7 +93,10 @@ rw_fe_def rw_fe_default_def(void)
 static rw_status check_def(const rw_fe_def *d)
 {
 	if (rw_need_nonnegative(d->element, "element, m") ||
-	    rw_need_nonnegative(d->dt, "time step, s") || rw_need_finite(d->start, "start, m") ||
+	    rw_need_nonnegative(d->dt, "time step, s") ||
+	    (!(fabs(d->start) <= RW_FE_MAX_START) &&
+	     rw_range("start, m %g: must be within %g of 0 (the window's element indices)",
+	              d->start, RW_FE_MAX_START)) ||
 	    rw_need_nonnegative(d->speed, "speed, m/s") ||
 	    rw_need_nonnegative(d->max_speed, "max speed, m/s") ||
 	    rw_need_nonnegative(d->accel, "acceleration, m/s^2"))

@@ -108,6 +108,11 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 		return rw_range("metrics over %g to %g m every %g m: a finite range upward, a "
 		                "positive step",
 		                from, to, sample);
+	/* the grid's size compared before it is converted: a tiny sample
+	 * would overflow the long */
+	if (!(ceil((to - from) / sample) < RW_METRICS_MAX_SAMPLES))
+		return rw_range("metrics over %g to %g m every %g m: at most %g points", from, to,
+		                sample, RW_METRICS_MAX_SAMPLES);
 	const long n = (long)ceil((to - from) / sample) + 1;
 	const double h = (to - from) / (double)(n - 1);
 
