@@ -344,7 +344,11 @@ static int run_solve(const run_opts *o, const scenario *s, run_result *res, diag
 		return rc;
 	}
 	long steps = (long)ceil(duration / dt - 1e-9);
-	long every = lround(o->interval / dt);
+	/* an interval longer than the run is one row at each end; compared
+	 * before rounding, as --interval 1000 --dt 1e-20 does not fit a long
+	 * (lround gave LONG_MIN: a row every step) */
+	const double per_row = o->interval / dt;
+	long every = per_row >= (double)steps ? steps : lround(per_row);
 	if (every < 1)
 		every = 1;
 	res->cap = steps / every + 2;

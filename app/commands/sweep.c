@@ -632,9 +632,10 @@ static rw_status sweep_run_vehicle(const sweep_grid *g, rw_fe *fe, sweep_case *c
 	return st;
 }
 
-/* --model vehicle, before any case runs: every speed above 0 (the run is
- * a distance), and the slowest case of each vehicle and foundation (the
- * longest run) within the work a run may take. */
+/* --model vehicle or --realisations (the runs sweep_run_vehicle makes),
+ * before any case runs: every speed above 0 (the run is a distance), and
+ * the slowest case of each vehicle and foundation (the longest run) within
+ * the work a run may take, so that its step counts are known to fit. */
 static int sweep_check_vehicle_runs(const sweep_grid *g, diag *d)
 {
 	double slowest = HUGE_VAL;
@@ -642,8 +643,10 @@ static int sweep_check_vehicle_runs(const sweep_grid *g, diag *d)
 		slowest = fmin(slowest, g->speeds[i]);
 	if (!(slowest > 0.0))
 		return diag_usage(d,
-		                  "--speeds: 0 km/h with --model vehicle: the measured run of "
+		                  "--speeds: 0 km/h with %s: the measured run of "
 		                  "--distance %g m needs a speed above 0",
+		                  g->base->model == MODEL_VEHICLE ? "--model vehicle"
+		                                                  : "--realisations",
 		                  g->distance);
 	for (int vi = 0; vi < g->vehicle_count; vi++)
 		for (int fi = 0; fi < g->foundation_count; fi++) {
@@ -656,8 +659,11 @@ static int sweep_check_vehicle_runs(const sweep_grid *g, diag *d)
 			fd.dt = g->base->dt;
 			fd.speed = slowest;
 			rw_fe *fe = NULL;
-			if (rw_fe_create_coupled(&fe, &track, &g->vehicle_defs[vi],
-			                         &g->base->coupling, &fd) != RW_OK)
+			rw_status st = g->base->model == MODEL_VEHICLE
+			                   ? rw_fe_create_coupled(&fe, &track, &g->vehicle_defs[vi],
+			                                          &g->base->coupling, &fd)
+			                   : rw_fe_create(&fe, &track, &g->vehicles[vi].loads, &fd);
+			if (st != RW_OK)
 				continue; /* reported by the case */
 			char length[160];
 			const double settle = sweep_settle_time(fe);
@@ -1368,7 +1374,7 @@ static int sweep_build_grid(const sweep_opts *o, const scenario *base, sweep_gri
 	rc = sweep_build(o, base, g, d);
 	if (!rc)
 		rc = sweep_check_undamped(g, d);
-	if (!rc && base->model == MODEL_VEHICLE)
+	if (!rc && (base->model == MODEL_VEHICLE || g->monte_carlo))
 		rc = sweep_check_vehicle_runs(g, d);
 	return rc;
 }

@@ -311,6 +311,25 @@ class BadInputTest(unittest.TestCase):
         self.check_bad(["run", "--modulus-profile", "0:50", "--random-stiffness", "55:236:3:1"],
                        "--modulus-profile '0:50'", "--random-stiffness '55:236:3:1'")
 
+    def test_extreme_counts_are_refused_not_overflowed(self):
+        # Monte Carlo sweeps of constant loads had no up-front check: their
+        # step counts (lround of 2e20 and of infinity) did not fit a long,
+        # came out negative, and the sweep printed the static field with
+        # exit 0; a long one ran for hours
+        mc = ["sweep", "--method", "fe", "--realisations", "2", "--vehicles", "A",
+              "--random-stiffness", "20:30:5:1"]
+        cases = [
+            (mc + ["--speeds", "100", "--dt", "1e-20"],
+             "--dt 1e-20 s", "7.3e+20 time steps", "more than 1e+09"),
+            (mc + ["--speeds", "0:100:50"],
+             "--speeds: 0 km/h with --realisations", "needs a speed above 0"),
+            (mc + ["--speeds", "100", "--dt", "1e-6", "--distance", "1e5"],
+             "--distance 100000 m at 100 km/h", "3.6e+09 time steps"),
+        ]
+        for args, *needles in cases:
+            with self.subTest(args=args):
+                self.check_bad(args, *needles)
+
     def test_huge_row_count_is_short(self):
         line = self.check_bad(["profile", "--step", "1e-300"], "--step 1e-300", "4.5e+301")
         self.assertLess(len(line), 200)
@@ -730,6 +749,15 @@ class RunTest(unittest.TestCase):
         self.assertIn("'big.csv'", lines[0])
         self.assertIn(os.strerror(27), lines[0])  # EFBIG: File too large
         self.assertEqual(os.listdir(d), [])
+
+    def test_an_interval_longer_than_the_run_gives_a_row_at_each_end(self):
+        # 1000 s over a 1e-20 s step does not fit a long: lround gave
+        # LONG_MIN, so a row every step (101 rows instead of 2)
+        for dt in ("1e-20", "1e-3"):
+            code, out, err = rw("run", "--duration", "1e-18" if dt == "1e-20" else "0.01",
+                                "--dt", dt, "--interval", "1000")
+            self.assertEqual(code, 0, err)
+            self.assertEqual(len(rows(out)[1:]), 2, out)
 
     def test_interrupted_write_leaves_no_temporary_file(self):
         d = tempfile.mkdtemp(dir=self.s.path)
