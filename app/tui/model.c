@@ -590,7 +590,10 @@ long tui_model_advance(tui_model *m, long want, double deadline, double (*now_fn
 	/* the coupled vehicle is read after every step (a flat's impact lasts
 	 * a few of them: its peak must not fall between two readings) */
 	const bool coupled = rw_fe_vehicle(m->fe) != NULL;
-	const long chunk = coupled ? 1 : (long)fmax(1.0, floor(TUI_SAMPLE_DT / dt));
+	/* bounded before the conversion, and so that the deadline is looked at
+	 * often enough: --dt 1e-40 makes 2e37 steps a sample */
+	const long chunk =
+	    coupled ? 1 : (long)fmin(fmax(1.0, floor(TUI_SAMPLE_DT / dt)), TUI_CHUNK_MAX);
 	long done = 0;
 	*capped = false;
 	while (done < want) {

@@ -41,6 +41,7 @@
 #define TUI_TIME_SAMPLES 4096 /* ring of w under the chosen wheel */
 #define TUI_TIME_SPAN    4.0  /* s of simulated time shown */
 #define TUI_SAMPLE_DT    2e-3 /* s of simulated time between samples */
+#define TUI_CHUNK_MAX    256  /* steps between two looks at the clock, at most */
 #define TUI_SETTLE_S     1.0  /* s after a change before the speed curve records */
 
 /* The coupled vehicle's inputs (tui/coupled.c): steps and ranges, user

@@ -5,6 +5,8 @@
 #include <stdarg.h>
 #include <stdio.h>
 
+#define TUI_OWED_MAX 1e9 /* steps: far more than a frame's share of time runs */
+
 void tui_ui_hint(tui_ui *ui, bool warn, const char *fmt, ...)
 {
 	va_list ap;
@@ -35,7 +37,10 @@ long tui_clock_owed(tui_clock *c, double wall_dt, double dt)
 	if (c->paused)
 		return 0;
 	c->debt += c->rate * fmin(wall_dt, 0.25);
-	return (long)(c->debt / dt);
+	/* --dt 1e-40 owes 1e37 steps a frame: more than a long holds, and more
+	 * than the frame's time share runs anyway (tui_model_advance caps it) */
+	const double owed = c->debt / dt;
+	return !(owed > 0.0) ? 0 : owed < TUI_OWED_MAX ? (long)owed : (long)TUI_OWED_MAX;
 }
 
 void tui_clock_ran(tui_clock *c, long done, double dt, double wall_dt, bool capped)

@@ -428,6 +428,16 @@ class Explorer(unittest.TestCase):
         p.keys("q")
         self.assertEqual(p.wait_exit(), 0)
 
+    def test_a_tiny_time_step_runs_and_quits(self):
+        # --dt 1e-40 owes 1e37 steps a frame: the conversion to a long was
+        # undefined (the sanitizer build stopped on it), and a batch of 2^31
+        # steps between two looks at the clock would not let q through
+        p = self.start(100, 30, "--dt", "1e-40")
+        time.sleep(2.0)
+        self.assertIn("sim time", p.text())
+        p.keys("q")
+        self.assertEqual(p.wait_exit(), 0)
+
     def test_no_subcommand_on_a_terminal_opens_it(self):
         p = self.start(80, 24, sub=())
         p.keys("q")
