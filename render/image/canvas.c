@@ -33,12 +33,17 @@ void cv_clear(render_image *img, rgba c)
 	}
 }
 
-/* Pixel bounds of [a, b], clipped to [0, n). */
+/* Pixel bounds of [a, b], clipped to [0, n) before the conversion: a
+ * coordinate far off the image (1e300 overflowed the int, and in practice
+ * hid the whole shape) is its edge, and one not a number draws nothing. */
 static void cv_span(double a, double b, int n, int *lo, int *hi)
 {
-	int l = (int)floor(a), h = (int)ceil(b);
-	*lo = l < 0 ? 0 : l;
-	*hi = h > n ? n : h;
+	if (!(a <= b)) {
+		*lo = *hi = 0;
+		return;
+	}
+	*lo = a <= 0.0 ? 0 : a >= n ? n : (int)floor(a);
+	*hi = b >= n ? n : b <= 0.0 ? 0 : (int)ceil(b);
 }
 
 void cv_rect(render_image *img, double x0, double y0, double x1, double y1, rgba c)

@@ -29,6 +29,7 @@ static const unsigned long text_extra[] = {
 };
 #define TEXT_EXTRA  (sizeof text_extra / sizeof text_extra[0])
 #define TEXT_GLYPHS (95 + TEXT_EXTRA)
+#define TEXT_FAR_PX 1e6 /* beyond any image (8192 a side, supersampled) */
 
 typedef struct glyph {
 	int w, h;       /* bitmap size, px */
@@ -223,19 +224,24 @@ static void text_glyph(render_image *img, const text_font *f, const glyph *g, in
 		}
 }
 
+/* A pen position in whole pixels, bounded before the conversion: text placed
+ * far off the image (or at no number) stays off it, clear of int overflow
+ * in text_glyph's sums. */
+static int text_px(double v) { return (int)lround(fmin(fmax(v, -TEXT_FAR_PX), TEXT_FAR_PX)); }
+
 double text_draw(render_image *img, const text_font *f, int size, double x, double y, double align,
                  const char *s, rgba c)
 {
 	const text_size *ts = text_sz(f, size);
 	double w = text_width(f, size, s);
 	double pen = x - align * w;
-	int base = (int)lround(y);
+	int base = text_px(y);
 	while (*s) {
 		int slot = text_slot(text_next(&s));
 		if (slot < 0)
 			slot = '?' - 32;
 		const glyph *g = &ts->glyphs[slot];
-		text_glyph(img, f, g, (int)lround(pen), base, c);
+		text_glyph(img, f, g, text_px(pen), base, c);
 		pen += g->advance;
 	}
 	return w;
@@ -248,14 +254,14 @@ void text_draw_vertical(render_image *img, const text_font *f, int size, double 
 	double w = text_width(f, size, s);
 	/* pen runs upward from y + w/2; a glyph's column q maps to row -q */
 	double pen = y + 0.5 * w;
-	int base = (int)lround(x);
+	int base = text_px(x);
 	while (*s) {
 		int slot = text_slot(text_next(&s));
 		if (slot < 0)
 			slot = '?' - 32;
 		const glyph *g = &ts->glyphs[slot];
 		const uint8_t *bm = f->bitmaps + g->offset;
-		int py = (int)lround(pen);
+		int py = text_px(pen);
 		for (int r = 0; r < g->h; r++)
 			for (int q = 0; q < g->w; q++) {
 				uint8_t a = bm[r * g->w + q];

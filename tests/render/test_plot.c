@@ -6,6 +6,9 @@
  * figure the plot cannot draw is refused with a reason. */
 #include "render.h"
 
+#include "image/canvas.h"
+#include "image/text.h"
+
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -234,6 +237,52 @@ static void a_figure_that_cannot_be_drawn_is_refused(void **state)
 	destroy(f);
 }
 
+static bool image_is(const render_image *img, uint8_t v)
+{
+	for (int y = 0; y < img->height; y++)
+		for (int x = 0; x < 3 * img->width; x++)
+			if (img->px[(size_t)y * img->stride + (size_t)x] != v)
+				return false;
+	return true;
+}
+
+/* Shapes and text placed far off the image (the data of a plot far out of
+ * its box, 1e300 px): a coordinate overflowed the int on conversion, which
+ * in practice hid a rectangle that covers the image and drew text placed
+ * far below it at its top. Clipped to the edge now; not a number draws
+ * nothing. */
+static void coordinates_far_off_the_image_are_clipped(void **state)
+{
+	(void)state;
+	render_image img;
+	assert_int_equal(render_image_alloc(&img, 64, 48), RENDER_OK);
+	const rgba ink = rgba_make(0, 0, 0, 255);
+	cv_clear(&img, rgba_make(255, 255, 255, 255));
+	cv_rect(&img, -1e300, -1e300, 1e300, 1e300, ink);
+	assert_true(image_is(&img, 0));
+
+	cv_clear(&img, rgba_make(255, 255, 255, 255));
+	cv_rect(&img, NAN, 0.0, 10.0, 10.0, ink);
+	cv_line(&img, 1e300, 1e300, 2e300, 2e300, 2.0, ink);
+	cv_line(&img, -1e300, 20.0, -2e300, 30.0, 2.0, ink);
+	assert_true(image_is(&img, 255));
+
+	const int sizes[1] = {12};
+	text_font *f = NULL;
+	char err[256];
+	assert_int_equal(text_font_create(&f, RENDER_DEFAULT_FONT, sizes, 1, err, sizeof err),
+	                 RENDER_OK);
+	text_draw(&img, f, 0, 4.0, 1e300, 0.0, "far below", ink);
+	text_draw(&img, f, 0, -1e300, 20.0, 0.0, "far left", ink);
+	text_draw(&img, f, 0, NAN, NAN, 0.0, "nowhere", ink);
+	text_draw_vertical(&img, f, 0, 1e300, 20.0, "far right", ink);
+	assert_true(image_is(&img, 255));
+	text_draw(&img, f, 0, 4.0, 20.0, 0.0, "here", ink); /* the check can fail */
+	assert_false(image_is(&img, 255));
+	text_font_destroy(f);
+	render_image_free(&img);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -242,6 +291,7 @@ int main(void)
 	    cmocka_unit_test(points_that_are_not_finite_are_left_out),
 	    cmocka_unit_test(a_band_is_shaded_between_its_bounds),
 	    cmocka_unit_test(a_figure_that_cannot_be_drawn_is_refused),
+	    cmocka_unit_test(coordinates_far_off_the_image_are_clipped),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
