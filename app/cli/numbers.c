@@ -23,7 +23,10 @@ const num_spec NUM_ELEMENT = {"m", 0.0, 10.0, true};
 const num_spec NUM_DT = {"s", 0.0, 1.0, true};
 const num_spec NUM_POSITION = {"m", -1e7, 1e7, false};
 const num_spec NUM_JOINT_SPACING = {"m", 0.0, 1e4, true};
-const num_spec NUM_CORR = {"m", 0.0, 1e4, true};
+/* The window's element follows a quarter of it: a correlation length of
+ * 1e-300 m asked for 1e300 elements. Below a tenth of a sleeper spacing
+ * the field is no ballast's. */
+const num_spec NUM_CORR = {"m", 0.05, 1e4, false};
 const num_spec NUM_FACTOR = {"a factor", 0.0, 100.0, true};
 
 num_result num_parse(const char *text, const num_spec *spec, double *out)

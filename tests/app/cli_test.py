@@ -169,6 +169,10 @@ class BadInputTest(unittest.TestCase):
         self.check_bad(["profile", "--from", "2", "--to", "2"], "--from 2", "--to 2")
         self.check_bad(["sweep", "--speeds", "120:60:10"], "--speeds", "120", "60")
         self.check_bad(["run", "--random-stiffness", "200:55:3:1"], "--random-stiffness", "200")
+        # a correlation length far below a sleeper spacing: refused with its
+        # range, where it asked for a window of 1e300 elements
+        self.check_bad(["run", "--random-stiffness", "20:30:1e-300:1"], "CORR_M '1e-300'",
+                       "0.05 to 10000")
 
     def test_unknown_presets(self):
         self.check_bad(["profile", "--rail", "R99"], "'R99'", "R65", "UIC60")
