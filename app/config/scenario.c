@@ -611,14 +611,18 @@ int scenario_solver_error(const scenario *s, const rw_beam *beam, rw_status st, 
 		                "--method exact gives the steady state",
 		                rw_status_why(st), rw_ns_to_kns(beam->damping),
 		                rw_ms_to_kmh(s->speed), s->speed / rw_beam_critical_speed(beam));
-	case RW_ERR_TOO_LARGE:
+	case RW_ERR_TOO_LARGE: {
+		char element[64] = "automatic";
+		if (s->element > 0.0)
+			snprintf(element, sizeof element, "%g m", s->element);
 		return diag_set(d, code,
-		                "%s (damping %g kN*s/m^2, %g km/h, v/v_cr %.3g, element %g m): "
+		                "%s (damping %g kN*s/m^2, %g km/h, v/v_cr %.3g, element %s): "
 		                "give more damping, a lower speed or a larger --element, "
 		                "or use --method exact",
 		                rw_status_why(st), rw_ns_to_kns(beam->damping),
 		                rw_ms_to_kmh(s->speed), s->speed / rw_beam_critical_speed(beam),
-		                s->element);
+		                element);
+	}
 	default:
 		return diag_set(d, code, "%s", rw_status_why(st));
 	}
