@@ -63,6 +63,7 @@ app_cmd_src = app_presets_src + files(
   'cli/renderer.c',
   'cli/report.c',
   'config/scenario.c',
+  'config/scenario_file.c',
   'config/irregularity.c',
   'config/model.c',
   'commands/common.c',

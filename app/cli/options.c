@@ -33,6 +33,8 @@ static const struct option phys_options[] = {
 
 void phys_opts_init(phys_opts *o) { memset(o, 0, sizeof *o); }
 
+const struct option *phys_option_table(void) { return phys_options; }
+
 bool phys_is_option(int code) { return code >= OPT_RAIL && code < OPT_PHYS_END; }
 
 /* The long name of a shared option, for messages. */

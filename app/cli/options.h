@@ -68,6 +68,9 @@ typedef struct phys_opts {
 } phys_opts;
 
 void phys_opts_init(phys_opts *o);
+/* The shared options' getopt table (ending in a zero entry), for readers
+ * that check a name against it (the scenario file). */
+const struct option *phys_option_table(void);
 /* True when code is one of the shared option codes. */
 bool phys_is_option(int code);
 /* Stores one shared option; returns 0 or EXIT_USAGE with d filled. */

@@ -11,9 +11,9 @@
 #include "commands/commands.h"
 
 #include "cli/diag.h"
-#include "config/ini_read.h"
 #include "cli/options.h"
 #include "config/scenario.h"
+#include "config/scenario_file.h"
 #include "tui/keys.h"
 #include "tui/model.h"
 #include "tui/record.h"
@@ -35,7 +35,6 @@
 #define TUI_FPS           30.0
 #define TUI_STEP_SHARE    0.6  /* of a frame's time, at most, for the solver */
 #define TUI_OBSERVE_SHARE 0.75 /* ... and with the exact curve of the second view */
-#define TUI_SCENARIO_MAX  64   /* options in a scenario file */
 
 #define TUI_RECORD_POLL_S 0.1 /* progress refresh of a recording while paused */
 
@@ -64,12 +63,6 @@ typedef struct tui_opts {
 	double accel; /* m/s^2 */
 	tui_record_opts record;
 } tui_opts;
-
-/* The words of a scenario file, as command-line options. */
-typedef struct scenario_words {
-	int count;
-	char word[TUI_SCENARIO_MAX][320];
-} scenario_words;
 
 bool tui_on_terminal(void) { return isatty(STDIN_FILENO) && isatty(STDOUT_FILENO); }
 
@@ -126,21 +119,6 @@ static int tui_option(void *ctx, int c, const char *arg, int argc, char **argv, 
 	}
 }
 
-/* One "key = value" of a scenario file: the option --key=value. */
-static bool scenario_entry(ini_doc *doc, void *user, const char *section, const char *name,
-                           const char *value)
-{
-	scenario_words *w = user;
-	if (strcmp(section, "scenario") != 0)
-		return ini_doc_error(doc, "[%s]: expected the section [scenario]", section);
-	if (strcmp(name, "scenario") == 0)
-		return ini_doc_error(doc, "scenario: a scenario file cannot name another");
-	if (w->count >= TUI_SCENARIO_MAX)
-		return ini_doc_error(doc, "more than %d options", TUI_SCENARIO_MAX);
-	snprintf(w->word[w->count++], sizeof w->word[0], "--%s=%s", name, value);
-	return true;
-}
-
 /* The options, the scenario file's first so the command line wins: both
  * go through the one option table and its messages. */
 static int tui_parse(int argc, char **argv, tui_opts *o, scenario_words *words, bool *help, diag *d)
@@ -151,19 +129,13 @@ static int tui_parse(int argc, char **argv, tui_opts *o, scenario_words *words, 
 	int rc = options_parse("tui", argc, argv, &o->phys, tui_options, tui_option, o, help, d);
 	if (rc || *help || !o->scenario)
 		return rc;
-	char err[320];
-	words->count = 0;
-	if (!ini_read_file(o->scenario, scenario_entry, words, err, sizeof err))
-		return diag_usage(d, "--scenario '%s': %s", o->scenario, err);
-	char **all = calloc((size_t)(argc + words->count + 1), sizeof *all);
+	const char *file = o->scenario;
+	rc = scenario_file_read(file, "tui", tui_options, tui_option, o, words, d);
+	if (rc)
+		return rc;
+	char **all = scenario_file_argv(argc, argv, words);
 	if (!all)
 		return diag_fail(d, "out of memory");
-	all[0] = argv[0];
-	for (int i = 0; i < words->count; i++)
-		all[1 + i] = words->word[i];
-	for (int i = 1; i < argc; i++)
-		all[words->count + i] = argv[i];
-	const char *file = o->scenario;
 	double accel = TUI_ACCEL_DEFAULT;
 	memset(o, 0, sizeof *o);
 	o->accel = accel;

@@ -605,7 +605,7 @@ class Refusals(unittest.TestCase):
         self.addCleanup(os.unlink, f.name)
         code, out, err = self.run_rw("tui", "--scenario", f.name)
         self.assertEqual(code, 2)
-        self.assertIn("--speed 'fast'", err)
+        self.assertIn(f"--scenario '{f.name}': line 3: speed 'fast'", err)
         self.assertEqual(len(err.splitlines()), 1, err)
 
     def test_bad_record_options(self):

@@ -1,0 +1,87 @@
+/* railwave app: scenario files (parsed by inih through ini_read). */
+#include "config/scenario_file.h"
+
+#include "config/ini_read.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct scenario_read {
+	const struct option *extra;
+	scenario_words *words;
+} scenario_read;
+
+/* True when name is the whole name of an option in table that takes a
+ * value. */
+static bool scenario_in_table(const struct option *table, const char *name)
+{
+	for (const struct option *p = table; p && p->name; p++)
+		if (strcmp(p->name, name) == 0)
+			return p->has_arg == required_argument;
+	return false;
+}
+
+/* One "key = value" of a scenario file: the option --key=value. */
+static bool scenario_entry(ini_doc *doc, void *user, const char *section, const char *name,
+                           const char *value)
+{
+	scenario_read *r = user;
+	scenario_words *w = r->words;
+	if (strcmp(section, "scenario") != 0)
+		return ini_doc_error(doc, "[%s]: expected the section [scenario]", section);
+	if (strcmp(name, "scenario") == 0)
+		return ini_doc_error(doc, "scenario: a scenario file cannot name another");
+	if (!scenario_in_table(phys_option_table(), name) && !scenario_in_table(r->extra, name))
+		return ini_doc_error(
+		    doc,
+		    "'%s': not an option of the explorer (expected an option's whole "
+		    "name, such as speed or track; see railwave tui --help)",
+		    name);
+	if (w->count >= SCENARIO_FILE_MAX_OPTIONS)
+		return ini_doc_error(doc, "more than %d options", SCENARIO_FILE_MAX_OPTIONS);
+	int n = snprintf(w->word[w->count], sizeof w->word[0], "--%s=%s", name, value);
+	if (n < 0 || (size_t)n >= sizeof w->word[0])
+		return ini_doc_error(doc, "%s: value too long", name);
+	w->line[w->count++] = doc->line;
+	return true;
+}
+
+int scenario_file_read(const char *path, const char *command, const struct option *extra,
+                       option_fn fn, void *ctx, scenario_words *w, diag *d)
+{
+	char err[320];
+	w->count = 0;
+	scenario_read r = {extra, w};
+	if (!ini_read_file(path, scenario_entry, &r, err, sizeof err))
+		return diag_usage(d, "--scenario '%s': %s", path, err);
+	/* each value on its own, so a refusal can name its line */
+	for (int i = 0; i < w->count; i++) {
+		char *one[] = {(char *)command, w->word[i], NULL};
+		phys_opts phys;
+		bool help = false;
+		diag e;
+		diag_init(&e);
+		int rc = options_parse(command, 2, one, &phys, extra, fn, ctx, &help, &e);
+		if (rc) {
+			/* "--speed '1e9': ..." names the option: here it is a key */
+			const char *msg = strncmp(e.msg, "--", 2) == 0 ? e.msg + 2 : e.msg;
+			return diag_set(d, rc, "--scenario '%s': line %d: %s", path, w->line[i],
+			                msg);
+		}
+	}
+	return EXIT_OK;
+}
+
+char **scenario_file_argv(int argc, char **argv, scenario_words *w)
+{
+	char **all = calloc((size_t)(argc + w->count + 1), sizeof *all);
+	if (!all)
+		return NULL;
+	all[0] = argv[0];
+	for (int i = 0; i < w->count; i++)
+		all[1 + i] = w->word[i];
+	for (int i = 1; i < argc; i++)
+		all[w->count + i] = argv[i];
+	return all;
+}
