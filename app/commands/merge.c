@@ -11,6 +11,7 @@
 #include "cli/diag.h"
 #include "cli/output.h"
 #include "commands/commands.h"
+#include "commands/merge.h"
 #include "commands/sweep.h"
 
 #include <errno.h>
@@ -266,6 +267,41 @@ static int merge_stats(const char *path, const shard_file *a, shard_file **by_in
 	return rc;
 }
 
+int merge_shards(int n, const char *const *paths, const char *stats, textbuf *tb, diag *d)
+{
+	if (n > MERGE_MAX_FILES)
+		return diag_usage(d, "merge: %d files, more than %d", n, MERGE_MAX_FILES);
+	shard_file *s = calloc((size_t)n, sizeof *s);
+	shard_file **by_index = NULL;
+	int rc = s ? EXIT_OK : diag_fail(d, "merge: out of memory");
+	for (int i = 0; !rc && i < n; i++) {
+		s[i].path = paths[i];
+		rc = parse_shard(&s[i], d);
+	}
+	if (!rc && !(by_index = calloc((size_t)s[0].count, sizeof *by_index)))
+		rc = diag_fail(d, "merge: out of memory");
+	if (!rc)
+		rc = check_set(s, n, by_index, d);
+	if (!rc) {
+		textbuf_printf(tb, "%.*s", (int)s[0].header_len, s[0].header);
+		for (long u = 0; u < s[0].units; u++) {
+			const shard_file *f = by_index[u % s[0].count];
+			const char *row = f->rows[u / s[0].count];
+			const char *e = strchr(row, '\n');
+			textbuf_printf(tb, "%.*s", (int)(e - row + 1), row);
+		}
+		if (stats)
+			rc = merge_stats(stats, &s[0], by_index, d);
+	}
+	for (int i = 0; s && i < n; i++) {
+		free(s[i].data);
+		free(s[i].rows);
+	}
+	free(s);
+	free(by_index);
+	return rc;
+}
+
 int cmd_merge(int argc, char **argv, diag *d)
 {
 	static const struct option opts[] = {
@@ -297,41 +333,11 @@ int cmd_merge(int argc, char **argv, diag *d)
 	int n = argc - optind;
 	if (n < 1)
 		return diag_usage(d, "merge: no shard files given (see railwave merge --help)");
-	if (n > MERGE_MAX_FILES)
-		return diag_usage(d, "merge: %d files, more than %d", n, MERGE_MAX_FILES);
-	shard_file *s = calloc((size_t)n, sizeof *s);
-	shard_file **by_index = NULL;
-	int rc = s ? EXIT_OK : diag_fail(d, "merge: out of memory");
-	for (int i = 0; !rc && i < n; i++) {
-		s[i].path = argv[optind + i];
-		rc = parse_shard(&s[i], d);
-	}
-	if (!rc && !(by_index = calloc((size_t)s[0].count, sizeof *by_index)))
-		rc = diag_fail(d, "merge: out of memory");
+	textbuf tb;
+	textbuf_init(&tb);
+	int rc = merge_shards(n, (const char *const *)argv + optind, stats, &tb, d);
 	if (!rc)
-		rc = check_set(s, n, by_index, d);
-	if (!rc) {
-		textbuf tb;
-		textbuf_init(&tb);
-		tb.failed = false;
-		textbuf_printf(&tb, "%.*s", (int)s[0].header_len, s[0].header);
-		for (long u = 0; u < s[0].units; u++) {
-			const shard_file *f = by_index[u % s[0].count];
-			const char *row = f->rows[u / s[0].count];
-			const char *e = strchr(row, '\n');
-			textbuf_printf(&tb, "%.*s", (int)(e - row + 1), row);
-		}
-		if (stats)
-			rc = merge_stats(stats, &s[0], by_index, d);
-		if (!rc)
-			rc = out ? output_file(&tb, out, "--out", d) : output_stdout(&tb, d);
-		textbuf_free(&tb);
-	}
-	for (int i = 0; s && i < n; i++) {
-		free(s[i].data);
-		free(s[i].rows);
-	}
-	free(s);
-	free(by_index);
+		rc = out ? output_file(&tb, out, "--out", d) : output_stdout(&tb, d);
+	textbuf_free(&tb);
 	return rc;
 }
