@@ -21,6 +21,23 @@ if get_option('b_sanitize') != 'none'
   add_project_arguments('-fno-sanitize-recover=all', '-fno-omit-frame-pointer', language : 'c')
 endif
 
+# -Dfuzz=enabled: libFuzzer targets (tests/fuzz/), clang only. Every target
+# is then instrumented for the fuzzer's coverage; with the sanitizers on
+# (b_sanitize) a finding stops the fuzzer. clang's sanitizers leave their
+# symbols to the program, so shared libraries link without --no-undefined
+# (b_lundef=false). tests/fuzz/run sets the build up so.
+have_fuzz = false
+if get_option('fuzz').enabled()
+  if cc.get_id() != 'clang' or not cc.has_argument('-fsanitize=fuzzer-no-link')
+    error('-Dfuzz=enabled needs clang with libFuzzer: CC=clang meson setup build-fuzz -Dfuzz=enabled -Db_sanitize=address,undefined -Db_lundef=false')
+  endif
+  if not get_option('b_sanitize').contains('address') or get_option('b_lundef')
+    error('-Dfuzz=enabled wants the sanitizers: add -Db_sanitize=address,undefined -Db_lundef=false')
+  endif
+  have_fuzz = true
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : 'c')
+endif
+
 fs = import('fs')
 m_dep = cc.find_library('m', required : true)
 threads_dep = dependency('threads')

@@ -189,3 +189,6 @@ if python.found() and get_option('b_sanitize') == 'none'
     is_parallel : false,
     timeout : 300)
 endif
+
+# The fuzz targets' corpora, replayed (and the targets, with -Dfuzz=enabled).
+subdir('fuzz')
