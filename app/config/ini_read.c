@@ -46,47 +46,101 @@ bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const str
 	return ini_doc_error(doc, "%s '%s': %s", name, value, why);
 }
 
-/* A line longer than inih's buffer would reach the parser in pieces and
- * shift every later line number: refuse it instead. */
-static void ini_source_check_length(ini_source *src, char *str, int num)
+/* A line longer than INI_LINE_MAX_CHARS (or than inih's buffer, which
+ * would hand it over in pieces and shift every later line number) is
+ * refused. len is the line's length with its line break, if any. */
+static bool ini_source_check_length(ini_source *src, const char *str, size_t len)
 {
-	size_t len = strlen(str);
-	if ((int)len == num - 1 && str[len - 1] != '\n' && !src->too_long) {
-		src->too_long = true;
-		src->too_long_line = src->doc->line;
-	}
+	size_t chars = len;
+	if (chars && str[chars - 1] == '\n')
+		chars--;
+	if (chars && str[chars - 1] == '\r')
+		chars--;
+	if (chars <= INI_LINE_MAX_CHARS)
+		return true;
+	src->too_long = true;
+	src->too_long_line = src->doc->line;
+	return false;
 }
 
-/* fgets for files, one line per call. */
+/* Copies at most cap - 1 bytes of a name into out, as inih keeps it. */
+static void ini_seen_copy(char *out, size_t cap, const char *from, size_t len)
+{
+	if (len > cap - 1)
+		len = cap - 1;
+	memcpy(out, from, len);
+	out[len] = '\0';
+}
+
+/* What inih will make of a line, looked at before it does (inih tells no
+ * handler where a section starts): a "[section]" given before is refused,
+ * and so is an indented line after a key, which inih would take as the
+ * key's value continued and hand to the handler as the key given again. */
+static bool ini_source_check_line(ini_source *src, const char *str)
+{
+	ini_doc *doc = src->doc;
+	if (doc->line == 1 && strncmp(str, "\xEF\xBB\xBF", 3) == 0)
+		str += 3; /* a byte order mark, which inih skips */
+	const char *p = str + strspn(str, " \t\r\n\v\f");
+	if (*p == '\0' || *p == ';' || *p == '#')
+		return true;
+	if (p > str && doc->after_key)
+		return ini_doc_error(doc,
+		                     "an indented line after '%s': a value continued on "
+		                     "another line is not read (remove the blanks before it)",
+		                     doc->last_key);
+	const char *end = *p == '[' ? strchr(p + 1, ']') : NULL;
+	if (!end)
+		return true;
+	doc->after_key = false;
+	char name[INI_SEEN_NAME];
+	ini_seen_copy(name, sizeof name, p + 1, (size_t)(end - p - 1));
+	for (int i = 0; i < doc->section_count; i++)
+		if (strcmp(doc->sections[i], name) == 0)
+			return ini_doc_error(doc, "[%s] given twice (first on line %d)", name,
+			                     doc->section_lines[i]);
+	if (doc->section_count < INI_SEEN_SECTIONS) {
+		memcpy(doc->sections[doc->section_count], name, sizeof name);
+		doc->section_lines[doc->section_count++] = doc->line;
+	}
+	return true;
+}
+
+/* One line of a file, as fgets would read it, but counting its bytes so
+ * that a NUL byte cannot cut it short unseen. */
 static char *ini_file_reader(char *str, int num, void *stream)
 {
 	ini_source *src = stream;
 	/* only the first error is reported: stop reading there */
 	if (src->doc->error_line || src->too_long || src->too_big)
 		return NULL;
-	if (!fgets(str, num, src->file))
+	size_t len = 0;
+	int c = 0;
+	while (len < (size_t)num - 1 && c != '\n' && (c = getc(src->file)) != EOF)
+		str[len++] = (char)c;
+	if (len == 0)
 		return NULL;
-	src->bytes += (long)strlen(str);
+	str[len] = '\0';
+	src->bytes += (long)len;
 	if (src->bytes > INI_MAX_FILE_BYTES) {
 		src->too_big = true;
 		return NULL;
 	}
 	src->doc->line++;
-	ini_source_check_length(src, str, num);
-	if (src->too_long && src->too_long_line == src->doc->line) {
-		/* skip the rest of the long line */
-		int c;
-		while ((c = fgetc(src->file)) != EOF && c != '\n') {
-		}
+	if (!ini_source_check_length(src, str, len))
+		return NULL;
+	if (memchr(str, '\0', len)) {
+		ini_doc_error(src->doc, "a NUL byte in the line (expected text)");
+		return NULL;
 	}
-	return str;
+	return ini_source_check_line(src, str) ? str : NULL;
 }
 
 /* fgets for a string, one line per call. */
 static char *ini_text_reader(char *str, int num, void *stream)
 {
 	ini_source *src = stream;
-	if (!src->text || *src->text == '\0')
+	if (!src->text || *src->text == '\0' || src->doc->error_line || src->too_long)
 		return NULL;
 	const char *nl = strchr(src->text, '\n');
 	size_t len = nl ? (size_t)(nl - src->text) + 1 : strlen(src->text);
@@ -94,9 +148,36 @@ static char *ini_text_reader(char *str, int num, void *stream)
 	memcpy(str, src->text, take);
 	str[take] = '\0';
 	src->doc->line++;
-	ini_source_check_length(src, str, num);
 	src->text += len;
-	return str;
+	if (!ini_source_check_length(src, str, len))
+		return NULL;
+	return ini_source_check_line(src, str) ? str : NULL;
+}
+
+/* A key given twice in one section is refused, unless the handler took it
+ * as one that repeats. */
+static bool ini_doc_check_key(ini_doc *doc, const char *section, const char *name)
+{
+	if (doc->repeatable)
+		return true;
+	for (int i = 0; i < doc->key_count; i++) {
+		const ini_seen_key *k = &doc->keys[i];
+		if (strcmp(k->section, section) == 0 && strcmp(k->name, name) == 0) {
+			if (section[0])
+				return ini_doc_error(doc,
+				                     "%s given twice in [%s] (first on line %d)",
+				                     name, section, k->line);
+			return ini_doc_error(doc, "%s given twice (first on line %d)", name,
+			                     k->line);
+		}
+	}
+	if (doc->key_count < INI_SEEN_KEYS) {
+		ini_seen_key *k = &doc->keys[doc->key_count++];
+		ini_seen_copy(k->section, sizeof k->section, section, strlen(section));
+		ini_seen_copy(k->name, sizeof k->name, name, strlen(name));
+		k->line = doc->line;
+	}
+	return true;
 }
 
 static int ini_trampoline(void *user, const char *section, const char *name, const char *value)
@@ -104,7 +185,12 @@ static int ini_trampoline(void *user, const char *section, const char *name, con
 	ini_doc *doc = user;
 	if (doc->error_line)
 		return 0; /* only the first error is reported */
-	return doc->handler(doc, doc->user, section, name, value) ? 1 : 0;
+	doc->repeatable = false;
+	doc->after_key = true;
+	ini_seen_copy(doc->last_key, sizeof doc->last_key, name, strlen(name));
+	if (!doc->handler(doc, doc->user, section, name, value))
+		return 0;
+	return ini_doc_check_key(doc, section, name) ? 1 : 0;
 }
 
 /* Turns inih's result and the handler's first error into one message. */
@@ -112,7 +198,7 @@ static bool ini_finish(int rc, const ini_source *src, const ini_doc *doc, char *
 {
 	if (src->too_long) {
 		snprintf(err, cap, "line %d: line too long (at most %d characters)",
-		         src->too_long_line, INI_MAX_LINE - 3);
+		         src->too_long_line, INI_LINE_MAX_CHARS);
 		return false;
 	}
 	if (rc == 0 && doc->error_line == 0)

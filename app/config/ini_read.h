@@ -11,6 +11,7 @@
 
 #include "config/assets.h"
 
+#include <ini.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -21,12 +22,38 @@ typedef struct ini_doc ini_doc;
 typedef bool (*ini_doc_handler)(ini_doc *doc, void *user, const char *section, const char *name,
                                 const char *value);
 
+/* The longest line read, in characters without its line break ("\n" or
+ * "\r\n"): what inih's buffer of INI_MAX_LINE bytes holds with either. */
+#define INI_LINE_MAX_CHARS (INI_MAX_LINE - 3)
+
+/* What a document has given so far, so that a section or key given twice is
+ * refused (inih would let the last one win). inih keeps 49 characters of a
+ * name; so do these. The readers accept far fewer keys than the room here
+ * (a track's 256 segments are the most); a file of more sections than this
+ * holds has none a reader knows. */
+#define INI_SEEN_NAME     50
+#define INI_SEEN_SECTIONS 64
+#define INI_SEEN_KEYS     320
+typedef struct ini_seen_key {
+	char section[INI_SEEN_NAME], name[INI_SEEN_NAME];
+	int line;
+} ini_seen_key;
+
 struct ini_doc {
 	int line;        /* the line inih is handling now */
 	int error_line;  /* first line a handler rejected; 0: none */
 	char error[256]; /* why */
 	ini_doc_handler handler;
 	void *user;
+	/* a handler sets this for an entry whose key may be given again (a
+	 * wheel of [wheels]); cleared before every entry */
+	bool repeatable;
+	bool after_key; /* since the last section: an indented line continues a value */
+	char last_key[INI_SEEN_NAME];
+	int section_count, key_count;
+	char sections[INI_SEEN_SECTIONS][INI_SEEN_NAME];
+	int section_lines[INI_SEEN_SECTIONS];
+	ini_seen_key keys[INI_SEEN_KEYS];
 };
 
 /* Records the first error at the current line; returns false. */
@@ -50,9 +77,11 @@ FILE *config_open_regular(const char *path, long max_bytes, const char *too_larg
 
 /* Both return true on success. On failure err holds one line without the
  * file's name ("line 7: ..." or "cannot open: No such file or directory");
- * the caller names the file. ini_read_file refuses anything but a regular
- * file (a device or a pipe would never end) and files over
- * INI_MAX_FILE_BYTES, and stops reading at the first error. */
+ * the caller names the file. Both refuse a line longer than
+ * INI_LINE_MAX_CHARS and a section, or a key within a section, given twice
+ * (naming the line of the first); ini_read_file also refuses a NUL byte,
+ * anything but a regular file (a device or a pipe would never end) and
+ * files over INI_MAX_FILE_BYTES, and stops reading at the first error. */
 bool ini_read_file(const char *path, ini_doc_handler handler, void *user, char *err, size_t cap);
 /* A --vehicle or --track value: the built-in preset of `kind` it names
  * (*preset), or NULL when it names a file. An unknown preset name is an

@@ -249,6 +249,7 @@ static bool vehicle_handler(ini_doc *doc, void *user, const char *section, const
 		if (p->mass_section)
 			return ini_doc_error(doc, VEHICLE_WHEELS_MASSES, p->mass_section);
 		p->in_wheels = true;
+		doc->repeatable = true; /* one wheel_m_kN line per wheel */
 		return vehicle_key_wheel(doc, p, name, value);
 	}
 	const char *mass_section = vehicle_mass_section(section);

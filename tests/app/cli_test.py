@@ -290,6 +290,90 @@ class BadInputTest(unittest.TestCase):
         self.check_bad(["profile", "--track", "transition"], "transition", "uniform")
 
 
+class IniStrictnessTest(unittest.TestCase):
+    """INI files: what inih would let pass silently is refused with its line."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.s = Scratch()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.s.close()
+
+    check_bad = BadInputTest.check_bad
+
+    def write(self, name, data):
+        p = os.path.join(self.s.path, name)
+        with open(p, "wb") as f:
+            f.write(data if isinstance(data, bytes) else data.encode())
+        return p
+
+    def test_key_given_twice(self):
+        # inih let the last one win: the vehicle was named b
+        veh = self.write("twice.ini", "[vehicle]\nname = a\nname = b\n[wheels]\n"
+                                      "wheel_m_kN = 0 : 100\n")
+        self.check_bad(["profile", "--vehicle", veh], veh, "line 3:", "name given twice",
+                       "[vehicle]", "first on line 2")
+        trk = self.write("twice-track.ini", "[track]\nmodulus_MPa = 30\nrail = R65\n"
+                                            "modulus_MPa = 60\n")
+        self.check_bad(["profile", "--track", trk], trk, "line 4:", "modulus_MPa given twice",
+                       "first on line 2")
+        seg = self.write("twice-segment.ini", "[segments]\n50 = 40\n70 = 30\n50 = 41\n")
+        self.check_bad(["run", "--track", seg], seg, "line 4:", "50 given twice",
+                       "[segments]", "first on line 2")
+
+    def test_section_given_twice(self):
+        # the second [body] would have overwritten the first one's keys
+        veh = self.write("twice-section.ini", "[body]\nmass_t = 10\n[bogie]\nmass_t = 2\n"
+                                              "[body]\npitch_inertia_tm2 = 5\n")
+        self.check_bad(["profile", "--vehicle", veh], veh, "line 5:", "[body] given twice",
+                       "first on line 1")
+        # even with nothing between them, and after a byte order mark
+        trk = self.write("twice-track-section.ini", "\ufeff[track]\n[track]\nrail = R65\n")
+        self.check_bad(["profile", "--track", trk], trk, "line 2:", "[track] given twice",
+                       "first on line 1")
+
+    def test_wheels_repeat_their_key(self):
+        # one wheel_m_kN line per wheel is the format, not a duplicate
+        veh = self.write("pair.ini", "[vehicle]\nname = pair\n[wheels]\n"
+                                     "wheel_m_kN = 0 : 100\nwheel_m_kN = -1.8 : 120\n")
+        code, out, err = rw("profile", "--vehicle", veh, "--format", "json")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(len(json.loads(out)["inputs"]["wheels"]), 2)
+
+    def test_nul_byte_in_a_line(self):
+        # fgets stopped at the NUL: "name = a" was read and the rest dropped
+        veh = self.write("nul.ini", b"[vehicle]\nname = a\x00b\n[wheels]\n"
+                                    b"wheel_m_kN = 0 : 100\n")
+        self.check_bad(["profile", "--vehicle", veh], veh, "line 2:", "a NUL byte in the line")
+        trk = self.write("nul-comment.ini", b"[track]\n; \x00\nmodulus_MPa = 30\n")
+        self.check_bad(["profile", "--track", trk], trk, "line 2:", "a NUL byte")
+
+    def test_line_length_limit_is_what_the_message_says(self):
+        def line(n, end="\n"):
+            text = "; " + "x" * (n - 2)
+            self.assertEqual(len(text), n)
+            return "[track]" + end + text + end + "rail = R65" + end
+        for end in ("\n", "\r\n"):
+            with self.subTest(line_break=repr(end)):
+                longest = self.write("longest.ini", line(197, end))
+                code, _, err = rw("profile", "--track", longest)
+                self.assertEqual(code, 0, err)
+                shortest = self.write("too-long.ini", line(198, end))
+                self.check_bad(["profile", "--track", shortest], shortest, "line 2:",
+                               "line too long (at most 197 characters)")
+        # the last line, without a line break
+        last = self.write("too-long-last.ini", "[track]\n; " + "x" * 196)
+        self.check_bad(["profile", "--track", last], last, "line 2:", "at most 197")
+
+    def test_indented_line_continues_no_value(self):
+        # inih read the indented line as modulus_MPa's value continued
+        trk = self.write("indented.ini", "[track]\nmodulus_MPa = 30\n  rail = UIC60\n")
+        self.check_bad(["profile", "--track", trk], trk, "line 3:", "indented line",
+                       "'modulus_MPa'")
+
+
 class HelpTest(unittest.TestCase):
     def test_help_of_each_subcommand(self):
         for sub in ["profile", "run", "sweep", "presets"]:
