@@ -608,6 +608,36 @@ class Refusals(unittest.TestCase):
         self.assertIn(f"--scenario '{f.name}': line 3: speed 'fast'", err)
         self.assertEqual(len(err.splitlines()), 1, err)
 
+    def scenario(self, text):
+        with tempfile.NamedTemporaryFile("w", suffix=".ini", delete=False) as f:
+            f.write(text)
+        self.addCleanup(os.unlink, f.name)
+        return f.name
+
+    def check_scenario_refused(self, text, *needles):
+        path = self.scenario(text)
+        code, out, err = self.run_rw("tui", "--scenario", path)
+        self.assertEqual(code, 2, err)
+        self.assertEqual(out, "")
+        self.assertEqual(len(err.splitlines()), 1, err)
+        for n in (f"--scenario '{path}'",) + needles:
+            self.assertIn(n, err)
+
+    def test_scenario_keys_are_whole_option_names(self):
+        # getopt_long took "sp" for --speed and "tr" for --track
+        self.check_scenario_refused("[scenario]\ntrack = soft\nsp = 150\n", "line 3:", "'sp'",
+                                    "whole name")
+        self.check_scenario_refused("[scenario]\ntr = soft\n", "line 2:", "'tr'")
+        # and options that take no value are no keys
+        self.check_scenario_refused("[scenario]\nhelp = 1\n", "line 2:", "'help'")
+
+    def test_scenario_errors_name_the_line(self):
+        self.check_scenario_refused("[scenario]\ntrack = soft\nspeed = 1e9\n",
+                                    "line 3: speed '1e9'", "10000")
+        self.check_scenario_refused("; a comment\n[scenario]\n\nvehicle = \n", "line 4: vehicle ''")
+        self.check_scenario_refused("[scenario]\nspeed = 100\nspeed = 120\n", "line 3:",
+                                    "speed given twice", "first on line 2")
+
     def test_bad_record_options(self):
         full = tempfile.TemporaryDirectory(prefix="railwave-tui-full-")
         self.addCleanup(full.cleanup)
