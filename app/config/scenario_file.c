@@ -2,6 +2,7 @@
 #include "config/scenario_file.h"
 
 #include "config/ini_read.h"
+#include "config/scenario.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -55,7 +56,10 @@ int scenario_file_read(const char *path, const char *command, const struct optio
 	scenario_read r = {extra, w};
 	if (!ini_read_file(path, scenario_entry, &r, err, sizeof err))
 		return diag_usage(d, "--scenario '%s': %s", path, err);
-	/* each value on its own, so a refusal can name its line */
+	/* each value on its own, so a refusal can name its line: read as an
+	 * option, then resolved (a preset's name, a file, a list of loads);
+	 * what only a combination of options refuses is refused later,
+	 * naming the options */
 	for (int i = 0; i < w->count; i++) {
 		char *one[] = {(char *)command, w->word[i], NULL};
 		phys_opts phys;
@@ -63,6 +67,10 @@ int scenario_file_read(const char *path, const char *command, const struct optio
 		diag e;
 		diag_init(&e);
 		int rc = options_parse(command, 2, one, &phys, extra, fn, ctx, &help, &e);
+		if (!rc) {
+			scenario alone;
+			rc = scenario_resolve(&phys, &alone, &e);
+		}
 		if (rc) {
 			/* "--speed '1e9': ..." names the option: here it is a key */
 			const char *msg = strncmp(e.msg, "--", 2) == 0 ? e.msg + 2 : e.msg;

@@ -26,8 +26,10 @@ typedef struct scenario_words {
 /* Reads the scenario file path into w: the keys checked against the shared
  * physical options and extra (a zero-terminated table of options that take
  * a value), each value through options_parse(command, ..., fn, ctx), which
- * may store into ctx. Returns 0 or EXIT_USAGE with d naming the file and
- * line ("--scenario 'F': line 3: speed '1e9': ..."). */
+ * may store into ctx, and the physical ones resolved alone (so a vehicle
+ * preset that does not exist is refused with its line). Returns 0 or
+ * EXIT_USAGE with d naming the file and line ("--scenario 'F': line 3:
+ * speed '1e9': ..."). */
 int scenario_file_read(const char *path, const char *command, const struct option *extra,
                        option_fn fn, void *ctx, scenario_words *w, diag *d);
 

@@ -637,6 +637,14 @@ class Refusals(unittest.TestCase):
         self.check_scenario_refused("; a comment\n[scenario]\n\nvehicle = \n", "line 4: vehicle ''")
         self.check_scenario_refused("[scenario]\nspeed = 100\nspeed = 120\n", "line 3:",
                                     "speed given twice", "first on line 2")
+        # a value refused only once resolved: a preset that does not exist
+        self.check_scenario_refused("[scenario]\ntrack = soft\nvehicle = nosuch\n",
+                                    "line 3: vehicle 'nosuch'", "unknown vehicle preset")
+        # options that only refuse each other are named as options
+        path = self.scenario("[scenario]\nvehicle = C\nloads = 0:100\n")
+        code, _, err = self.run_rw("tui", "--scenario", path)
+        self.assertEqual(code, 2, err)
+        self.assertIn("--loads", err)
 
     def test_bad_record_options(self):
         full = tempfile.TemporaryDirectory(prefix="railwave-tui-full-")
