@@ -2,7 +2,8 @@
  * the parsing the program uses (options_parse and each command's table and
  * handlers), then the scenario resolved from the options as the command
  * resolves it before computing (files and presets loaded, variations and
- * the model applied; sweep builds its grid). Nothing is solved.
+ * the model applied; sweep builds its grid of constant loads). Nothing is
+ * solved.
  *
  * The input is the words of argv, split at NUL bytes or line breaks; the
  * first word names the command (profile when it names none). */
@@ -58,6 +59,18 @@ static void fuzz_sweep(int argc, char **argv)
 	bool help;
 	if (sweep_parse(argc, argv, &o, &help, &d) || help)
 		return;
+	if (o.model.model == MODEL_VEHICLE) {
+		/* the grid's check builds the coupled solver of every vehicle and
+		 * foundation (its rail profile too): 0.1 s of work optimised,
+		 * seconds under the sanitizers, and no parsing; the first run
+		 * found it as a slow unit */
+		static scenario s;
+		irregularity_def irr = {0};
+		if (!scenario_resolve(&o.phys, &s, &d))
+			scenario_apply_model(&s, &o.phys, &o.model, &irr, &d);
+		irregularity_def_free(&irr);
+		return;
+	}
 	sweep_result res;
 	sweep_prepare(&o, &res, &d);
 	sweep_result_free(&res);
