@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <ini.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -154,15 +155,27 @@ static char *ini_text_reader(char *str, int num, void *stream)
 	return ini_source_check_line(src, str) ? str : NULL;
 }
 
+/* FNV-1a of a whole key: inih hands a handler the whole name (a segment's
+ * position may be long), and only its first characters are kept. */
+static uint64_t ini_name_hash(const char *name)
+{
+	uint64_t h = 14695981039346656037u;
+	for (const unsigned char *p = (const unsigned char *)name; *p; p++)
+		h = (h ^ *p) * 1099511628211u;
+	return h;
+}
+
 /* A key given twice in one section is refused, unless the handler took it
  * as one that repeats. */
 static bool ini_doc_check_key(ini_doc *doc, const char *section, const char *name)
 {
 	if (doc->repeatable)
 		return true;
+	uint64_t hash = ini_name_hash(name);
 	for (int i = 0; i < doc->key_count; i++) {
 		const ini_seen_key *k = &doc->keys[i];
-		if (strcmp(k->section, section) == 0 && strcmp(k->name, name) == 0) {
+		if (k->hash == hash && strcmp(k->section, section) == 0 &&
+		    strncmp(k->name, name, sizeof k->name - 1) == 0) {
 			if (section[0])
 				return ini_doc_error(doc,
 				                     "%s given twice in [%s] (first on line %d)",
@@ -175,6 +188,7 @@ static bool ini_doc_check_key(ini_doc *doc, const char *section, const char *nam
 		ini_seen_key *k = &doc->keys[doc->key_count++];
 		ini_seen_copy(k->section, sizeof k->section, section, strlen(section));
 		ini_seen_copy(k->name, sizeof k->name, name, strlen(name));
+		k->hash = hash;
 		k->line = doc->line;
 	}
 	return true;

@@ -14,6 +14,7 @@
 #include <ini.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 
 typedef struct ini_doc ini_doc;
@@ -28,7 +29,8 @@ typedef bool (*ini_doc_handler)(ini_doc *doc, void *user, const char *section, c
 
 /* What a document has given so far, so that a section or key given twice is
  * refused (inih would let the last one win). inih keeps 49 characters of a
- * name; so do these. The readers accept far fewer keys than the room here
+ * section's name; so do these, and of a key (which inih hands over whole)
+ * its hash too. The readers accept far fewer keys than the room here
  * (a track's 256 segments are the most); a file of more sections than this
  * holds has none a reader knows. */
 #define INI_SEEN_NAME     50
@@ -36,6 +38,7 @@ typedef bool (*ini_doc_handler)(ini_doc *doc, void *user, const char *section, c
 #define INI_SEEN_KEYS     320
 typedef struct ini_seen_key {
 	char section[INI_SEEN_NAME], name[INI_SEEN_NAME];
+	uint64_t hash; /* of the whole name */
 	int line;
 } ini_seen_key;
 

@@ -322,6 +322,11 @@ class IniStrictnessTest(unittest.TestCase):
         seg = self.write("twice-segment.ini", "[segments]\n50 = 40\n70 = 30\n50 = 41\n")
         self.check_bad(["run", "--track", seg], seg, "line 4:", "50 given twice",
                        "[segments]", "first on line 2")
+        # inih keeps 49 characters of a name; keys that differ after them differ
+        zeros = "0" * 55
+        long = self.write("long-keys.ini", f"[segments]\n{zeros}10 = 40\n{zeros}20 = 41\n")
+        code, _, err = rw("run", "--track", long, "--distance", "5")
+        self.assertEqual(code, 0, err)
 
     def test_section_given_twice(self):
         # the second [body] would have overwritten the first one's keys
