@@ -17,6 +17,9 @@ int cmd_merge(int argc, char **argv, diag *d);
 int cmd_presets(int argc, char **argv, diag *d);
 int cmd_modes(int argc, char **argv, diag *d);
 int cmd_render(int argc, char **argv, diag *d);
+/* render's command line read and checked as cmd_render does before its
+ * first frame (the scenario resolved too), nothing made: for the fuzzer. */
+int render_check_args(int argc, char **argv, diag *d);
 /* The terminal explorer, app/tui/main.c. */
 int cmd_tui(int argc, char **argv, diag *d);
 

@@ -789,65 +789,93 @@ done:
 	return rc;
 }
 
-int cmd_render(int argc, char **argv, diag *d)
+/* What render does before its first frame, from its command line: the
+ * options read and checked, the frame count and run length, and the
+ * scenario resolved (files read, presets, variations, the model) into s
+ * and irr (free irr whatever the result). Nothing is made or written. */
+static int render_setup(int argc, char **argv, render_opts *o, bool *help, int *frames,
+                        double *duration, scenario *s, irregularity_def *irr, diag *d)
 {
-	render_opts o;
-	memset(&o, 0, sizeof o);
-	o.fps = 30.0;
-	o.width = 1920;
-	o.height = 1080;
-	o.supersample = 2.0;
-	o.camera = RENDER_CAMERA_SIDE;
-	o.slow_motion = 1.0;
-	model_opts_init(&o.model);
+	memset(o, 0, sizeof *o);
+	memset(irr, 0, sizeof *irr);
+	o->fps = 30.0;
+	o->width = 1920;
+	o->height = 1080;
+	o->supersample = 2.0;
+	o->camera = RENDER_CAMERA_SIDE;
+	o->slow_motion = 1.0;
+	model_opts_init(&o->model);
 	struct option own[32], table[64];
 	options_join(own, sizeof own / sizeof own[0], variation_option_table(), render_own_options);
 	options_join(table, sizeof table / sizeof table[0], own, model_option_table());
-	bool help = false;
-	int rc = options_parse("render", argc, argv, &o.phys, table, render_option, &o, &help, d);
-	if (rc)
+	*help = false;
+	int rc = options_parse("render", argc, argv, &o->phys, table, render_option, o, help, d);
+	if (rc || *help)
 		return rc;
-	if (help) {
-		render_help(stdout);
-		return EXIT_OK;
-	}
-	if (o.has_duration && o.has_frames)
-		return diag_usage(d, "--duration %g with --frames %g: give one of them", o.duration,
-		                  o.frames);
-	if (!o.out && !o.apng && !o.gif && !o.mp4)
+	if (o->has_duration && o->has_frames)
+		return diag_usage(d, "--duration %g with --frames %g: give one of them", o->duration,
+		                  o->frames);
+	if (!o->out && !o->apng && !o->gif && !o->mp4)
 		return diag_usage(d, "render: give --out DIR, --apng FILE, --gif FILE and/or --mp4 "
 		                     "FILE (see railwave render --help)");
-	rc = render_check_formats(&o, d);
+	rc = render_check_formats(o, d);
 	if (rc)
 		return rc;
 	/* frames per simulated second */
-	double rate = o.fps * o.slow_motion;
+	double rate = o->fps * o->slow_motion;
 	double frames_d =
-	    o.has_frames
-	        ? o.frames
-	        : floor((o.has_duration ? o.duration : RENDER_DEFAULT_DURATION_S) * rate + 1e-9) +
+	    o->has_frames
+	        ? o->frames
+	        : floor((o->has_duration ? o->duration : RENDER_DEFAULT_DURATION_S) * rate + 1e-9) +
 	              1.0;
 	if (frames_d > RENDER_MAX_FRAMES)
 		return diag_usage(d,
 		                  "render: %.0f frames, more than %d (shorten --duration or "
 		                  "lower --fps)",
 		                  frames_d, RENDER_MAX_FRAMES);
-	if (o.vehicle_exaggeration > 0.0 && o.model.model != MODEL_VEHICLE)
+	if (o->vehicle_exaggeration > 0.0 && o->model.model != MODEL_VEHICLE)
 		return diag_usage(d, "--vehicle-exaggeration %g: needs --model vehicle",
-		                  o.vehicle_exaggeration);
-	int frames = (int)frames_d;
-	double duration = (frames - 1) / rate;
+		                  o->vehicle_exaggeration);
+	*frames = (int)frames_d;
+	*duration = (*frames - 1) / rate;
+	rc = scenario_resolve(&o->phys, s, d);
+	if (!rc)
+		rc = scenario_apply_variation(s, &o->var, d);
+	if (!rc)
+		rc = scenario_apply_model(s, &o->phys, &o->model, irr, d);
+	return rc;
+}
+
+int render_check_args(int argc, char **argv, diag *d)
+{
+	render_opts o;
+	irregularity_def irr;
 	scenario *s = malloc(sizeof *s);
 	if (!s)
 		return diag_fail(d, "out of memory");
+	bool help;
+	int frames;
+	double duration;
+	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, &irr, d);
+	irregularity_def_free(&irr);
+	free(s);
+	return rc;
+}
+
+int cmd_render(int argc, char **argv, diag *d)
+{
+	render_opts o;
 	irregularity_def irr;
-	memset(&irr, 0, sizeof irr);
-	rc = scenario_resolve(&o.phys, s, d);
-	if (!rc)
-		rc = scenario_apply_variation(s, &o.var, d);
-	if (!rc)
-		rc = scenario_apply_model(s, &o.phys, &o.model, &irr, d);
-	if (!rc) {
+	scenario *s = malloc(sizeof *s);
+	if (!s)
+		return diag_fail(d, "out of memory");
+	bool help;
+	int frames = 0;
+	double duration = 0.0;
+	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, &irr, d);
+	if (!rc && help)
+		render_help(stdout);
+	if (!rc && !help) {
 		/* SIGXFSZ is ignored in main: a file-size limit fails the write */
 		stop_signals_catch(render_on_signal, NULL);
 		rc = render_execute(&o, s, &irr, frames, duration, d);

@@ -1,14 +1,15 @@
-/* Fuzz target: the command line of profile, run, sweep and modes, through
- * the parsing the program uses (options_parse and each command's table and
- * handlers), then the scenario resolved from the options as the command
+/* Fuzz target: the command line of profile, run, sweep, modes and render,
+ * through the parsing the program uses (options_parse and each command's
+ * table and handlers), then the scenario resolved from the options as the command
  * resolves it before computing (files and presets loaded, variations and
- * the model applied; sweep builds its grid of constant loads). Nothing is
- * solved.
+ * the model applied; sweep builds its grid of constant loads; render checks
+ * its frames, sizes and outputs). Nothing is solved or written.
  *
  * The input is the words of argv, split at NUL bytes or line breaks; the
  * first word names the command (profile when it names none). */
 #include "fuzz.h"
 
+#include "commands/commands.h"
 #include "commands/modes.h"
 #include "commands/profile.h"
 #include "commands/run.h"
@@ -85,6 +86,14 @@ static void fuzz_modes(int argc, char **argv)
 	modes_parse(argc, argv, &o, &help, &d);
 }
 
+/* render's own options, checked up to its first frame (no file made) */
+static void fuzz_render(int argc, char **argv)
+{
+	static diag d;
+	diag_init(&d);
+	render_check_args(argc, argv, &d);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	static const struct {
@@ -95,6 +104,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	    {"run", fuzz_run},
 	    {"sweep", fuzz_sweep},
 	    {"modes", fuzz_modes},
+	    {"render", fuzz_render},
 	};
 	char *text = malloc(size + 1);
 	if (!text)
