@@ -70,6 +70,22 @@ class Scratch:
         self.dir.cleanup()
 
 
+class ScratchTest(unittest.TestCase):
+    """A scratch directory for the class (self.s) and check_bad."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.s = Scratch()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.s.close()
+
+    def check_bad(self, args, *needles):
+        """Exit 2, one line on stderr naming each needle, empty stdout."""
+        return BadInputTest.check_bad(self, args, *needles)
+
+
 class BadInputTest(unittest.TestCase):
     """Every bad input: exit 2, one line on stderr naming the value, empty stdout."""
 
@@ -348,18 +364,8 @@ class BadInputTest(unittest.TestCase):
         self.check_bad(["profile", "--track", "transition"], "transition", "uniform")
 
 
-class IniStrictnessTest(unittest.TestCase):
+class IniStrictnessTest(ScratchTest):
     """INI files: what inih would let pass silently is refused with its line."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.s = Scratch()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.s.close()
-
-    check_bad = BadInputTest.check_bad
 
     def write(self, name, data):
         p = os.path.join(self.s.path, name)
@@ -634,18 +640,8 @@ def line_of(text, key):
     return next(i for i, ln in enumerate(text.splitlines(), 1) if ln.startswith(key))
 
 
-class VehicleMassesTest(unittest.TestCase):
+class VehicleMassesTest(ScratchTest):
     """The [body] ... [motor] sections of vehicle files, and the presets' masses."""
-
-    check_bad = BadInputTest.check_bad
-
-    @classmethod
-    def setUpClass(cls):
-        cls.s = Scratch()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.s.close()
 
     def quarter(self, name, old=None, new=None, load="axle_load_kN = 230", extra=""):
         text = QUARTER.format(load=load) + extra
@@ -818,15 +814,7 @@ class VehicleMassesTest(unittest.TestCase):
                 self.assertAlmostEqual(printed, weight, delta=0.05)
 
 
-class RunTest(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.s = Scratch()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.s.close()
-
+class RunTest(ScratchTest):
     def test_file_size_limit_fails_the_write_and_leaves_nothing(self):
         d = tempfile.mkdtemp(dir=self.s.path)
 
