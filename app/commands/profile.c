@@ -181,7 +181,12 @@ static int profile_fe(const profile_opts *o, scenario *s, const rw_track *track,
 		return scenario_solver_error(s, beam, st, d);
 	int rc = EXIT_OK;
 	double need, steps, budget;
-	if (rw_fe_settle_need(fe, &need, &steps, &budget) != RW_OK) {
+	st = rw_fe_settle_need(fe, &need, &steps, &budget);
+	if (st != RW_OK && st != RW_ERR_SETTLE_BUDGET) { /* the modes out of memory */
+		rw_fe_destroy(fe);
+		return scenario_solver_error(s, beam, st, d);
+	}
+	if (st == RW_ERR_SETTLE_BUDGET) {
 		/* known before a step is taken: say why instead of computing
 		 * for the budget's 10 s and failing then */
 		rw_fe_view view;

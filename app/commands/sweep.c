@@ -580,7 +580,7 @@ static double sweep_settle_time(const rw_fe *fe)
 	int n = rw_vehicle_modes(rw_fe_vehicle(fe), modes, RW_MAX_VEHICLE_DOFS);
 	if (n == 0)
 		return (double)NAN; /* out of memory (railwave/vehicle.h) */
-	double rate = HUGE_VAL; /* 1/s */
+	double rate = HUGE_VAL;     /* 1/s */
 	for (int i = 0; i < n && i < RW_MAX_VEHICLE_DOFS; i++)
 		rate = fmin(rate, 2.0 * M_PI * modes[i].frequency * modes[i].damping_ratio);
 	double t = rate > 0.0 ? 4.0 / rate : HUGE_VAL;
@@ -904,6 +904,18 @@ static int sweep_check_cases(const sweep_grid *g, diag *d)
 			                             g->base->dt, d);
 		}
 		const char *msg = rw_status_message(c->status);
+		if (c->status == RW_ERR_SETTLE_BUDGET) {
+			char dt[64] = "the automatic step";
+			if (g->base->dt > 0.0)
+				snprintf(dt, sizeof dt, "--dt %g s", g->base->dt);
+			return diag_usage(d,
+			                  "sweep case vehicle %s, %s %g MPa, %g km/h: %s with %s "
+			                  "(railwave profile --method fe with this case gives the "
+			                  "figures): give a larger --dt, more --damping or a lower "
+			                  "speed, or use --method exact",
+			                  g->vehicles[c->vehicle].loads.name, f->season,
+			                  rw_pa_to_mpa(f->modulus), kmh, msg, dt);
+		}
 		if (!rw_status_is_input(c->status))
 			return diag_fail(
 			    d, "sweep case vehicle %s, %s %g MPa, %g km/h: %s; nothing was printed",

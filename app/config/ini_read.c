@@ -50,6 +50,7 @@ bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const str
 /* A line longer than INI_LINE_MAX_CHARS (or than inih's buffer, which
  * would hand it over in pieces and shift every later line number) is
  * refused. len is the line's length with its line break, if any. */
+/* str: the whole line, len bytes of it (not only what fits inih's buffer) */
 static bool ini_source_check_length(ini_source *src, const char *str, size_t len)
 {
 	size_t chars = len;
@@ -149,8 +150,10 @@ static char *ini_text_reader(char *str, int num, void *stream)
 	memcpy(str, src->text, take);
 	str[take] = '\0';
 	src->doc->line++;
+	/* the whole line, from the text: str holds only what fits */
+	bool fits = ini_source_check_length(src, src->text, len);
 	src->text += len;
-	if (!ini_source_check_length(src, str, len))
+	if (!fits)
 		return NULL;
 	return ini_source_check_line(src, str) ? str : NULL;
 }

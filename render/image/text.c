@@ -102,8 +102,10 @@ static render_status text_rasterise(text_font *f, FT_Face face, bool fill, size_
 		for (int i = 0; i < (int)TEXT_GLYPHS; i++) {
 			glyph *g = &ts->glyphs[i];
 			FT_UInt gi = FT_Get_Char_Index(face, text_codepoint(i));
-			if (FT_Load_Glyph(face, gi, FT_LOAD_RENDER | FT_LOAD_TARGET_LIGHT))
-				return RENDER_ERR_FONT;
+			FT_Error e = FT_Load_Glyph(face, gi, FT_LOAD_RENDER | FT_LOAD_TARGET_LIGHT);
+			if (e)
+				return e == FT_Err_Out_Of_Memory ? RENDER_ERR_NOMEM
+				                                 : RENDER_ERR_FONT;
 			FT_GlyphSlot slot = face->glyph;
 			if (slot->bitmap.pixel_mode != FT_PIXEL_MODE_GRAY)
 				return RENDER_ERR_FONT;
@@ -140,10 +142,10 @@ render_status text_font_create(text_font **out, const char *path, const int *siz
 	for (int i = 0; i < count; i++)
 		f->sizes[i].px = sizes[i] < 6 ? 6 : sizes[i];
 	FT_Library lib;
-	if (FT_Init_FreeType(&lib)) {
+	if (FT_Init_FreeType(&lib)) { /* it allocates, and opens nothing */
 		free(f);
-		snprintf(err, cap, "cannot initialise FreeType");
-		return RENDER_ERR_FONT;
+		snprintf(err, cap, "cannot initialise FreeType: out of memory");
+		return RENDER_ERR_NOMEM;
 	}
 	FT_Face face;
 	FT_Error fe = FT_New_Face(lib, path, 0, &face);
@@ -156,6 +158,10 @@ render_status text_font_create(text_font **out, const char *path, const int *siz
 		                  : fe == FT_Err_Cannot_Open_Resource ? "cannot be opened"
 		                  : fe == FT_Err_Invalid_File_Format  ? "a damaged font file"
 		                                                      : "FreeType cannot read it";
+		if (fe == FT_Err_Out_Of_Memory) {
+			snprintf(err, cap, "loading the font '%s': out of memory", path);
+			return RENDER_ERR_NOMEM;
+		}
 		snprintf(err, cap, "cannot load the font '%s': %s (FreeType error %d)%s", path, why,
 		         (int)fe,
 		         strcmp(path, RENDER_DEFAULT_FONT) == 0 ? "; install fonts-dejavu-core"

@@ -314,6 +314,11 @@ class BadInputTest(unittest.TestCase):
         line = self.check_bad(["profile", "--method", "fe", "--dt", "1e-9"], "--dt",
                               "1e-09 s", "no less than 0.0345 s", "3.45e+07 time steps")
         self.assertIn("--method exact", line)
+        # a sweep refuses its case the same way at once, naming the step
+        self.check_bad(["sweep", "--method", "fe", "--dt", "1e-9", "--speeds", "100",
+                        "--vehicles", "A", "--seasons", "summer"],
+                       "sweep case vehicle A, summer 24 MPa, 100 km/h",
+                       "more time steps than the solver's budget with --dt 1e-09 s")
         # undamped near the critical speed: the gentle start alone is 50 s
         self.check_bad(["profile", "--method", "fe", "--damping", "0", "--speed", "2300"],
                        "the automatic step", "no less than 51.8 s")

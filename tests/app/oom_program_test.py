@@ -87,6 +87,26 @@ class ProgramOutOfMemory(unittest.TestCase):
             f.write(src.read())
         self.every_allocation(["profile", "--vehicle", vehicle, "--speed", "100"])
 
+    def test_coupled_fe_profile(self):
+        # the settle's plan needs the vehicle's modes: out of memory there is
+        # exit 1, not the budget's refusal with "nan s" (exit 2)
+        self.every_allocation(["profile", "--model", "vehicle", "--method", "fe", "--vehicle",
+                               "quarter"])
+
+    def test_scenario_file_out_of_memory_is_not_bad_input(self):
+        # the explorer reads its scenario before it looks for a terminal
+        scenario = os.path.join(self.dir, "s.ini")
+        with open(scenario, "w") as f:
+            f.write("[scenario]\nspeed = 120\n")
+        said = 0
+        for k in range(1, 40):
+            r = self.run_with(["tui", "--scenario", scenario], k)
+            err = r.stderr.decode(errors="replace")
+            if "memory" in err:
+                said += 1
+                self.assertEqual(r.returncode, 1, "allocation %d: %s" % (k, err))
+        self.assertGreater(said, 0)
+
     def test_coupled_run_on_a_measured_profile(self):
         out = os.path.join(self.dir, "run.csv")
         self.every_allocation(["run", "--model", "vehicle", "--vehicle", "D", "--speed", "60",
