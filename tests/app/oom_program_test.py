@@ -98,6 +98,9 @@ class ProgramOutOfMemory(unittest.TestCase):
         scenario = os.path.join(self.dir, "s.ini")
         with open(scenario, "w") as f:
             f.write("[scenario]\nspeed = 120\n")
+        if b"built without the terminal explorer" in self.run_with(["tui", "--scenario",
+                                                                     scenario]).stderr:
+            self.skipTest("built without the explorer")
         said = 0
         for k in range(1, 40):
             r = self.run_with(["tui", "--scenario", scenario], k)
