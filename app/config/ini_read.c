@@ -49,8 +49,8 @@ bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const str
 
 /* A line longer than INI_LINE_MAX_CHARS (or than inih's buffer, which
  * would hand it over in pieces and shift every later line number) is
- * refused. len is the line's length with its line break, if any. */
-/* str: the whole line, len bytes of it (not only what fits inih's buffer) */
+ * refused. str is the whole line, len its bytes with its line break, if
+ * any (not only what fits inih's buffer). */
 static bool ini_source_check_length(ini_source *src, const char *str, size_t len)
 {
 	size_t chars = len;
