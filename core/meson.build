@@ -39,6 +39,7 @@ core_headers = files(
   'include/railwave/steady.h',
   'include/railwave/fe.h',
   'include/railwave/units.h',
+  'include/railwave/limits.h',
 )
 install_headers(core_headers, version_h, subdir : 'railwave')
 

@@ -21,6 +21,7 @@
  *   railwave/steady.h   the exact steady state on uniform track
  *   railwave/fe.h       the time-domain finite-element solver
  *   railwave/units.h    user units <-> SI (header only)
+ *   railwave/limits.h   the bounds of the inputs (header only)
  */
 #ifndef RAILWAVE_H
 #define RAILWAVE_H
@@ -29,6 +30,7 @@
 #include "railwave/fe.h"
 #include "railwave/field.h"
 #include "railwave/irregular.h"
+#include "railwave/limits.h"
 #include "railwave/status.h"
 #include "railwave/steady.h"
 #include "railwave/track.h"
