@@ -16,6 +16,7 @@
  */
 #include "railwave/alloc.h"
 #include "railwave/irregular.h"
+#include "railwave/limits.h"
 #include "railwave/loads.h"
 
 #include "excite/fra.h"
@@ -26,17 +27,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Wheel harmonics above this order have wavelengths under 8 cm on a 1.25 m
- * wheel, shorter than the contact patch filters and the rail's elements
- * resolve; out-of-round wheels are measured up to order 20 or so. The
- * command line (app/config/irregularity.c) uses the same bound. */
-#define MAX_HARMONIC_ORDER 50
+/* The bounds of the wheel harmonics' order and of a measured profile's
+ * gaps are railwave/limits.h's (RW_HARMONIC_ORDER_MAX: above order 50 the
+ * wavelengths are under 8 cm on a 1.25 m wheel, shorter than the contact
+ * patch filters and the rail's elements resolve; RW_PROFILE_GAP_MAX:
+ * linear interpolation over a longer gap would invent a straight rail
+ * where nothing was measured). */
 /* m either side of a joint that its dip spans. */
 #define JOINT_HALF_LENGTH 1.0
-/* m, the longest gap of a measured profile: linear interpolation over a
- * longer one would invent a straight rail where nothing was measured. The
- * command line uses the same bound. */
-#define PROFILE_MAX_GAP 1.0
 
 /* The FRA classes' A_v, cm^2 rad/m (class 1 to 6), and the shared k and
  * Omega_c; see rw_fra_psd for the source. */
@@ -286,10 +284,10 @@ static rw_status check_profile(const rw_irregularity_def *d)
 			                i + 1, d->profile_x[i], d->profile_z[i]);
 		if (i > 0) {
 			double gap = d->profile_x[i] - d->profile_x[i - 1];
-			if (!(gap > 0.0 && gap <= PROFILE_MAX_GAP))
+			if (!(gap > 0.0 && gap <= RW_PROFILE_GAP_MAX))
 				return rw_range("measured profile points %d and %d are %g m apart: "
 				                "increasing, at most %g m apart",
-				                i, i + 1, gap, PROFILE_MAX_GAP);
+				                i, i + 1, gap, RW_PROFILE_GAP_MAX);
 		}
 	}
 	return RW_OK;
@@ -301,9 +299,9 @@ static rw_status check_def(const rw_irregularity_def *d, const rw_joints *j)
 		return rw_range("%d wheel harmonics: 0 to %d", d->harmonic_count, RW_MAX_HARMONICS);
 	for (int i = 0; i < d->harmonic_count; i++) {
 		const rw_harmonic *h = &d->harmonics[i];
-		if (h->order < 1 || h->order > MAX_HARMONIC_ORDER)
+		if (h->order < 1 || h->order > RW_HARMONIC_ORDER_MAX)
 			return rw_range("wheel harmonic %d of order %d: 1 to %d", i + 1, h->order,
-			                MAX_HARMONIC_ORDER);
+			                RW_HARMONIC_ORDER_MAX);
 		if (rw_need_finite(h->amplitude, "wheel harmonic amplitude, m") ||
 		    rw_need_finite(h->phase, "wheel harmonic phase, rad"))
 			return RW_ERR_RANGE;
