@@ -6,6 +6,7 @@ core_src = files(
   'src/model/rail.c',
   'src/model/track.c',
   'src/model/loads.c',
+  'src/model/random.c',
   'src/vehicle/def.c',
   'src/vehicle/multibody.c',
   'src/vehicle/statics.c',
@@ -40,6 +41,7 @@ core_headers = files(
   'include/railwave/fe.h',
   'include/railwave/units.h',
   'include/railwave/limits.h',
+  'include/railwave/random.h',
 )
 install_headers(core_headers, version_h, subdir : 'railwave')
 

@@ -162,6 +162,27 @@ static void bad_track_inputs_are_refused(void **state)
 	assert_null(fe);
 }
 
+/* splitmix64 is Vigna's reference generator: from the state 1234567 its
+ * first five outputs are those of his splitmix64.c (recomputed from the
+ * definition in Python, an independent implementation), and output i of
+ * a stream read directly is the (i + 1)-th of stepping through it, for i
+ * up to 1000 and across the wrap of the 64-bit state. */
+static void splitmix64_gives_the_reference_sequence(void **state)
+{
+	(void)state;
+	const uint64_t ref[5] = {6457827717110365317u, 3203168211198807973u, 9817491932198370423u,
+	                         4593380528125082431u, 16408922859458223821u};
+	uint64_t s = 1234567;
+	for (int i = 0; i < 5; i++)
+		assert_true(rw_splitmix64(&s) == ref[i]);
+	const uint64_t seeds[2] = {42, UINT64_MAX - 5};
+	for (int k = 0; k < 2; k++) {
+		s = seeds[k];
+		for (uint64_t i = 0; i <= 1000; i++)
+			assert_true(rw_splitmix64(&s) == rw_splitmix64_at(seeds[k], i));
+	}
+}
+
 static void every_status_has_its_own_message(void **state)
 {
 	(void)state;
@@ -192,6 +213,7 @@ int main(void)
 	    cmocka_unit_test(random_field_has_the_correlation_length_asked_for),
 	    cmocka_unit_test(joint_profile_follows_the_zone),
 	    cmocka_unit_test(bad_track_inputs_are_refused),
+	    cmocka_unit_test(splitmix64_gives_the_reference_sequence),
 	    cmocka_unit_test(every_status_has_its_own_message),
 	};
 	return cmocka_run_group_tests_name("track and vehicle inputs", tests, NULL, NULL);

@@ -22,6 +22,7 @@
  *   railwave/fe.h       the time-domain finite-element solver
  *   railwave/units.h    user units <-> SI (header only)
  *   railwave/limits.h   the bounds of the inputs (header only)
+ *   railwave/random.h   splitmix64, the seeded generator of the random inputs
  */
 #ifndef RAILWAVE_H
 #define RAILWAVE_H
@@ -31,6 +32,7 @@
 #include "railwave/field.h"
 #include "railwave/irregular.h"
 #include "railwave/limits.h"
+#include "railwave/random.h"
 #include "railwave/status.h"
 #include "railwave/steady.h"
 #include "railwave/track.h"

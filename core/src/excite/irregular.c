@@ -17,6 +17,7 @@
 #include "railwave/alloc.h"
 #include "railwave/irregular.h"
 #include "railwave/limits.h"
+#include "railwave/random.h"
 #include "railwave/loads.h"
 
 #include "excite/fra.h"
@@ -138,22 +139,14 @@ void rw_fra_lines(int track_class, double *omega, double *amplitude)
 	}
 }
 
-/* splitmix64, as in model/track.c: its output is the same on every
- * platform, so a seed names one profile everywhere. */
-static uint64_t splitmix64(uint64_t *s)
-{
-	uint64_t z = (*s += 0x9E3779B97F4A7C15u);
-	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
-	z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
-	return z ^ (z >> 31);
-}
-
 void rw_fra_phases(uint64_t seed, double *phase)
 {
-	/* another stream than the track's random field of the same seed */
+	/* splitmix64 (railwave/random.h), so that a seed names one profile
+	 * everywhere; another stream than the track's random field of the
+	 * same seed */
 	uint64_t s = seed ^ 0x6672612070726f66u;
 	for (int i = 0; i < RW_FRA_MODES; i++)
-		phase[i] = 2.0 * M_PI * ((double)(splitmix64(&s) >> 11) * 0x1p-53);
+		phase[i] = 2.0 * M_PI * ((double)(rw_splitmix64(&s) >> 11) * 0x1p-53);
 }
 
 static rw_status fra_init(fra_state *f, int track_class, uint64_t seed)

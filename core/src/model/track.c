@@ -119,17 +119,9 @@ static rw_status check_def(const rw_track_def *d)
 	return RW_OK;
 }
 
-/* splitmix64: a tiny, well-tested generator whose output is the same on
- * every platform, so a seed names one track everywhere. */
-static uint64_t splitmix64(uint64_t *s)
-{
-	uint64_t z = (*s += 0x9E3779B97F4A7C15u);
-	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
-	z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
-	return z ^ (z >> 31);
-}
-
-static double uniform01(uint64_t *s) { return ((double)(splitmix64(s) >> 11) + 0.5) * 0x1p-53; }
+/* splitmix64 (railwave/random.h): its output is the same on every
+ * platform, so a seed names one track everywhere. */
+static double uniform01(uint64_t *s) { return ((double)(rw_splitmix64(s) >> 11) + 0.5) * 0x1p-53; }
 
 rw_status rw_track_init(rw_track *t, const rw_track_def *def)
 {
