@@ -164,32 +164,8 @@ void rw_fe_limits(const rw_track *track, double max_speed, double h, double *h_m
 	*dt_max = dm;
 }
 
-typedef struct reach {
-	double ahead, behind; /* m */
-	double shortest_wave; /* m */
-} reach;
-
-/* How far the steady response reaches at speed v, with at least 5 % of
- * critical damping assumed so an undamped design speed still gives a size. */
-static void response_reach(const rw_beam *weak, double v, reach *r)
-{
-	rw_beam b = *weak;
-	b.damping = fmax(b.damping, 0.05 * rw_beam_critical_damping(&b));
-	rw_steady st;
-	if (rw_steady_init(&st, &b, v) != RW_OK) {
-		r->ahead = r->behind = 20.0 * rw_beam_char_length(&b);
-		r->shortest_wave = rw_beam_char_length(&b);
-		return;
-	}
-	rw_steady_decay(&st, 1e-4, &r->ahead, &r->behind);
-	double kmax = 0.0;
-	for (int i = 0; i < 4; i++)
-		kmax = fmax(kmax, fabs(st.root_re[i]));
-	r->shortest_wave = kmax > 0.0 ? 2.0 * M_PI * st.length / kmax : HUGE_VAL;
-}
-
-rw_status rw_window_lay_out(rw_window *w, const rw_track *track, double length, double vmax,
-                            double element, double step, double x)
+rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window_reach *reach,
+                            double length, double vmax, double element, double step, double x)
 {
 	memset(w, 0, sizeof *w);
 	w->track = track;
@@ -197,13 +173,10 @@ rw_status rw_window_lay_out(rw_window *w, const rw_track *track, double length, 
 	const rw_beam weak = rw_window_weakest_beam(&track->def);
 	const double len = rw_beam_char_length(&weak);
 	w->design_speed = vmax;
-	reach r0, r1;
-	response_reach(&weak, 0.0, &r0);
-	response_reach(&weak, vmax, &r1);
-	const double ahead = fmax(r0.ahead, r1.ahead), behind = fmax(r0.behind, r1.behind);
+	const double ahead = reach->ahead, behind = reach->behind;
 
 	const rw_random *rnd = &track->def.random;
-	double h = fmin(0.1, fmin(len / 10.0, r1.shortest_wave / 20.0));
+	double h = fmin(0.1, fmin(len / 10.0, reach->shortest_wave / 20.0));
 	if (rnd->enabled)
 		h = fmin(h, rnd->corr / 4.0);
 	w->h = element > 0.0 ? element : h;

@@ -81,12 +81,24 @@ typedef struct rw_nodal {
  * the response and so the window, the element and the step. */
 rw_beam rw_window_weakest_beam(const rw_track_def *d);
 
+/* How far the response to a load reaches (m, to where it has decayed to
+ * what the window may cut off) ahead and behind, at every speed up to the
+ * design speed, and its shortest wave at the design speed (m): what sizes
+ * the window and its automatic element. The solver that lays the window
+ * out finds them (solve/, from the exact steady state of the weakest
+ * beam). */
+typedef struct rw_window_reach {
+	double ahead, behind;
+	double shortest_wave;
+} rw_window_reach;
+
 /* Sizes the window for a vehicle `length` m long at speeds up to vmax
- * (m/s) on track, with element h and step dt (0: automatic), and places it
- * with the leading load at x. RW_ERR_COARSE when h or dt are beyond
- * rw_fe_limits, RW_ERR_TOO_LARGE when it would have too many elements. */
-rw_status rw_window_lay_out(rw_window *w, const rw_track *track, double length, double vmax,
-                            double h, double dt, double x);
+ * (m/s) on track, for the response's reach, with element h and step dt (0:
+ * automatic), and places it with the leading load at x. RW_ERR_COARSE
+ * when h or dt are beyond rw_fe_limits, RW_ERR_TOO_LARGE when it would
+ * have too many elements. */
+rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window_reach *reach,
+                            double length, double vmax, double h, double dt, double x);
 /* Allocates the matrices and fills the element ring and the damping layers
  * (after lay_out). */
 rw_status rw_window_alloc(rw_window *w);

@@ -328,19 +328,53 @@ static void transfer_state(rw_fe *fe, const rw_fe *old)
 	fe->u[n - 2] = fe->u[n - 1] = fe->vel[n - 2] = fe->vel[n - 1] = 0.0;
 }
 
+/* How far the steady response reaches at speed v, with at least 5 % of
+ * critical damping assumed so an undamped design speed still gives a size. */
+static void steady_reach(const rw_beam *weak, double v, rw_window_reach *r)
+{
+	rw_beam b = *weak;
+	b.damping = fmax(b.damping, 0.05 * rw_beam_critical_damping(&b));
+	rw_steady st;
+	if (rw_steady_init(&st, &b, v) != RW_OK) {
+		r->ahead = r->behind = 20.0 * rw_beam_char_length(&b);
+		r->shortest_wave = rw_beam_char_length(&b);
+		return;
+	}
+	rw_steady_decay(&st, 1e-4, &r->ahead, &r->behind);
+	double kmax = 0.0;
+	for (int i = 0; i < 4; i++)
+		kmax = fmax(kmax, fabs(st.root_re[i]));
+	r->shortest_wave = kmax > 0.0 ? 2.0 * M_PI * st.length / kmax : HUGE_VAL;
+}
+
+/* The window's reach on the weakest beam of the track: the farther of at
+ * rest and at vmax, the shortest wave at vmax. */
+static rw_window_reach window_reach(const rw_track *track, double vmax)
+{
+	const rw_beam weak = rw_window_weakest_beam(&track->def);
+	rw_window_reach r0, r1;
+	steady_reach(&weak, 0.0, &r0);
+	steady_reach(&weak, vmax, &r1);
+	rw_window_reach r = {fmax(r0.ahead, r1.ahead), fmax(r0.behind, r1.behind),
+	                     r1.shortest_wave};
+	return r;
+}
+
 /* Lays the window out for the loads (and the coupled vehicle's excitations,
  * whose automatic step may be shorter than the rail's). */
 static rw_status lay_out(rw_fe *fe, const rw_fe_def *def, double vmax)
 {
 	const double length = rw_loads_length(&fe->loads);
-	rw_status st =
-	    rw_window_lay_out(&fe->win, &fe->track, length, vmax, def->element, def->dt, fe->x);
+	const rw_window_reach reach = window_reach(&fe->track, vmax);
+	rw_status st = rw_window_lay_out(&fe->win, &fe->track, &reach, length, vmax, def->element,
+	                                 def->dt, fe->x);
 	if (st != RW_OK || !fe->cp || def->dt > 0.0)
 		return st;
 	const double limit = rw_coupled_dt_limit(fe->cp, &fe->track, vmax);
 	if (fe->win.dt <= limit)
 		return RW_OK;
-	return rw_window_lay_out(&fe->win, &fe->track, length, vmax, def->element, limit, fe->x);
+	return rw_window_lay_out(&fe->win, &fe->track, &reach, length, vmax, def->element, limit,
+	                         fe->x);
 }
 
 /* Builds fe for track and loads at the time, place and speed of `old`, or

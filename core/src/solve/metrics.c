@@ -10,6 +10,9 @@
 
 #include <math.h>
 
+/* The steady field's metrics look no further than this from the loads, m. */
+#define STEADY_REACH 2000.0
+
 /* The foundation's reaction per metre at a point: the support's static
  * law q(w) at the local modulus (k w on a linear support, exactly). A
  * field holds no rates, so a dry friction is not in it. */
@@ -224,4 +227,29 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 	out->critical_speed = rw_beam_critical_speed(beam);
 	out->speed_ratio = speed / out->critical_speed;
 	return RW_OK;
+}
+
+rw_status rw_steady_metrics(const rw_steady *st, const rw_track_def *track, const rw_loads *v,
+                            rw_metrics *out)
+{
+	if (v->wheel_count <= 0)
+		return RW_ERR_NO_WHEELS;
+	/* the closed form is a linear support's: its field under a nonlinear
+	 * one would be reported with the wrong pressure */
+	if (track->support.law != RW_SUPPORT_LINEAR || track->support.friction != 0.0)
+		return RW_ERR_NONLINEAR;
+	double ahead, behind;
+	rw_steady_decay(st, 1e-6, &ahead, &behind);
+	/* Light damping near or above the critical speed lets the waves reach
+	 * very far: the metrics look no further than STEADY_REACH (the involved
+	 * length is then a lower bound). */
+	ahead = fmin(ahead, STEADY_REACH);
+	behind = fmin(behind, STEADY_REACH);
+	double smax = 1.0;
+	for (int i = 0; i < 4; i++)
+		smax = fmax(smax, hypot(st->root_re[i], st->root_im[i]));
+	const double sample = fmax(st->length / (16.0 * smax), (ahead + behind) / 2e5);
+	rw_steady_view view = {st, v};
+	return rw_metrics_compute(rw_steady_field, &view, track, v, &st->beam, st->speed,
+	                          -rw_loads_length(v) - behind, ahead, sample, out);
 }

@@ -11,14 +11,17 @@
 
 #include "model/check.h"
 
+#include "vehicle/contact.h"
+#include "vehicle/multibody.h"
+#include "vehicle/statics.h"
+
 #include <assert.h>
 #include <complex.h>
 #include <math.h>
+#include <stdlib.h>
 
 /* I is a float complex; J keeps every product in double. */
 #define J ((double complex)I)
-
-#define STEADY_REACH 2000.0 /* m */
 
 /* Durand-Kerner on the monic quartic z^4 + c[3] z^3 + ... + c[0], then Newton
  * polishing. Degree four and roots of order one (in units of L) keep it well
@@ -150,27 +153,47 @@ void rw_steady_field(const void *ctx, double xi, rw_point *out)
 	rw_steady_eval(view->steady, view->vehicle, xi, out);
 }
 
-rw_status rw_steady_metrics(const rw_steady *st, const rw_track_def *track, const rw_loads *v,
-                            rw_metrics *out)
+/* The rail's steady compliance at the wheels, moving together, and the
+ * vehicle's equilibrium on it (vehicle/statics.c). */
+rw_status rw_steady_vehicle_loads(const rw_steady *steady, const rw_vehicle_def *def,
+                                  rw_contact_law contact, rw_loads *out)
 {
-	if (v->wheel_count <= 0)
-		return RW_ERR_NO_WHEELS;
-	/* the closed form is a linear support's: its field under a nonlinear
-	 * one would be reported with the wrong pressure */
-	if (track->support.law != RW_SUPPORT_LINEAR || track->support.friction != 0.0)
-		return RW_ERR_NONLINEAR;
-	double ahead, behind;
-	rw_steady_decay(st, 1e-6, &ahead, &behind);
-	/* Light damping near or above the critical speed lets the waves reach
-	 * very far: the metrics look no further than STEADY_REACH (the involved
-	 * length is then a lower bound). */
-	ahead = fmin(ahead, STEADY_REACH);
-	behind = fmin(behind, STEADY_REACH);
-	double smax = 1.0;
-	for (int i = 0; i < 4; i++)
-		smax = fmax(smax, hypot(st->root_re[i], st->root_im[i]));
-	const double sample = fmax(st->length / (16.0 * smax), (ahead + behind) / 2e5);
-	rw_steady_view view = {st, v};
-	return rw_metrics_compute(rw_steady_field, &view, track, v, &st->beam, st->speed,
-	                          -rw_loads_length(v) - behind, ahead, sample, out);
+	rw_vehicle *v;
+	rw_status st = rw_vehicle_create(&v, def);
+	if (st != RW_OK)
+		return st;
+	const int nw = v->wheels;
+	double s[RW_MAX_WHEELS * RW_MAX_WHEELS], free_[RW_MAX_WHEELS], f[RW_MAX_WHEELS];
+	rw_contact law[RW_MAX_WHEELS];
+	double *z = rw_alloc_zero((size_t)v->n, sizeof *z);
+	if (!z) {
+		rw_vehicle_destroy(v);
+		return RW_ERR_NOMEM;
+	}
+	/* the steady rail's compliance: wheel j's deflection under a unit load
+	 * at wheel k, all moving together */
+	for (int k = 0; k < nw; k++) {
+		f[k] = v->static_load[k];
+		rw_loads unit;
+		rw_wheel w = {v->wheel_offset[k], 1.0};
+		rw_loads_from_wheels(&unit, "unit", &w, 1);
+		unit.wheels[0].offset = v->wheel_offset[k]; /* not moved to 0 */
+		for (int j = 0; j < nw; j++) {
+			rw_point p;
+			rw_steady_eval(steady, &unit, v->wheel_offset[j], &p);
+			s[j * nw + k] = p.w;
+		}
+		free_[k] = 0.0;
+		law[k] = rw_contact_make(contact, v->hertz, v->static_load[k]);
+	}
+	st = rw_vehicle_equilibrium(v, law, s, free_, z, f);
+	if (st == RW_OK) {
+		rw_wheel w[RW_MAX_WHEELS];
+		for (int j = 0; j < nw; j++)
+			w[j] = (rw_wheel){v->wheel_offset[j], f[j]};
+		st = rw_loads_from_wheels(out, def->name, w, nw);
+	}
+	rw_free(z);
+	rw_vehicle_destroy(v);
+	return st;
 }
