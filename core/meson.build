@@ -15,6 +15,7 @@ core_src = files(
   'src/numeric/twisted.c',
   'src/numeric/dense.c',
   'src/numeric/newton.c',
+  'src/numeric/anderson.c',
   'src/numeric/element.c',
   'src/beam/window.c',
   'src/beam/support.c',

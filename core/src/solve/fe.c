@@ -56,6 +56,7 @@
 
 #include "beam/support.h"
 #include "beam/window.h"
+#include "numeric/anderson.h"
 #include "numeric/band.h"
 #include "numeric/element.h"
 #include "numeric/newmark.h"
@@ -114,19 +115,16 @@ static void free_state(rw_fe *fe)
 static rw_status alloc_state(rw_fe *fe)
 {
 	const size_t vec = (size_t)fe->win.n + 2 * RW_BAND_PAD;
-	double **vecs[9 + 3 * RW_SUPPORT_DEPTH] = {
-	    &fe->u, &fe->vel, &fe->y, &fe->f, &fe->qn, &fe->qold, &fe->g, &fe->mix_f, &fe->mix_q};
-	int count = fe->nonlinear ? 9 : 4;
-	for (int k = 0; fe->nonlinear && k < RW_SUPPORT_DEPTH; k++) {
-		vecs[count++] = &fe->mix_df[k];
-		vecs[count++] = &fe->mix_dq[k];
-		vecs[count++] = &fe->mix_p[k];
-	}
-	fe->mem = rw_alloc_zero((size_t)count * vec, sizeof(double));
+	double **vecs[7] = {&fe->u, &fe->vel, &fe->y, &fe->f, &fe->qn, &fe->qold, &fe->g};
+	const int count = fe->nonlinear ? 7 : 4;
+	const size_t mix = fe->nonlinear ? rw_anderson_size(fe->win.n, RW_SUPPORT_DEPTH) : 0;
+	fe->mem = rw_alloc_zero((size_t)count * vec + mix, sizeof(double));
 	if (!fe->mem)
 		return RW_ERR_NOMEM;
 	for (int i = 0; i < count; i++)
 		*vecs[i] = fe->mem + (size_t)i * vec + RW_BAND_PAD;
+	if (fe->nonlinear)
+		rw_anderson_init(&fe->mix, fe->win.n, RW_SUPPORT_DEPTH, fe->mem + (size_t)count * vec);
 	return RW_OK;
 }
 
@@ -166,72 +164,9 @@ void rw_fe_support_predict(rw_fe *fe, double *f)
 	}
 }
 
-static double dot(const double *a, const double *b, int n)
-{
-	double s = 0.0;
-	for (int i = 0; i < n; i++)
-		s += a[i] * b[i];
-	return s;
-}
-
-/* The mixing's coefficients: least squares of the plain correction f by
- * the last m changes of it (Gram matrix, at most RW_SUPPORT_DEPTH), the
- * oldest dropped while the matrix is too near singular to trust. Returns
- * how many it uses; slot[] says where each is. */
-static int mix_coefficients(const rw_fe *fe, int it, const double *f, double *gamma, int *slot)
-{
-	const int n = fe->win.n, depth = fe->depth;
-	int m = it < depth ? it : depth;
-	for (; m > 0; m--) {
-		double a[RW_SUPPORT_DEPTH * RW_SUPPORT_DEPTH], b[RW_SUPPORT_DEPTH];
-		for (int r = 0; r < m; r++)
-			slot[r] = (it - 1 - r) % depth; /* newest first */
-		for (int r = 0; r < m; r++) {
-			b[r] = dot(fe->mix_df[slot[r]], f, n);
-			for (int c = 0; c <= r; c++)
-				a[r * m + c] = a[c * m + r] =
-				    dot(fe->mix_df[slot[r]], fe->mix_df[slot[c]], n);
-		}
-		/* Cholesky, refusing pivots that lose more than 1e-10 of their
-		 * diagonal: the changes are then nearly dependent */
-		bool ok = true;
-		for (int r = 0; r < m && ok; r++) {
-			for (int c = 0; c <= r; c++) {
-				double v = a[r * m + c];
-				for (int k = 0; k < c; k++)
-					v -= a[r * m + k] * a[c * m + k];
-				if (c < r) {
-					a[r * m + c] = v / a[c * m + c];
-				} else if (v > 1e-10 * a[r * m + r]) {
-					a[r * m + r] = sqrt(v);
-				} else {
-					ok = false;
-					break;
-				}
-			}
-		}
-		if (!ok)
-			continue;
-		for (int r = 0; r < m; r++) {
-			double v = b[r];
-			for (int k = 0; k < r; k++)
-				v -= a[r * m + k] * gamma[k];
-			gamma[r] = v / a[r * m + r];
-		}
-		for (int r = m - 1; r >= 0; r--) {
-			double v = gamma[r];
-			for (int k = r + 1; k < m; k++)
-				v -= a[k * m + r] * gamma[k];
-			gamma[r] = v / a[r * m + r];
-		}
-		return m;
-	}
-	return 0;
-}
-
 bool rw_fe_support_iterate(rw_fe *fe, int it)
 {
-	const int n = fe->win.n, depth = fe->depth;
+	const int n = fe->win.n, depth = fe->mix.depth;
 	const double c2 = 2.0 / fe->win.dt;
 	double *y = fe->y, *qn = fe->qn, *g = fe->g;
 	rw_support_forces(&fe->nl, &fe->win, fe->u, fe->vel, g);
@@ -245,36 +180,25 @@ bool rw_fe_support_iterate(rw_fe *fe, int it)
 		return true;
 	rw_twisted_solve(&fe->win.tw, y);
 	const bool done = rw_fe_peak_w(fe, y) <= RW_SUPPORT_TOL * rw_fe_peak_w(fe, fe->u);
-	int m = 0, slot[RW_SUPPORT_DEPTH];
-	double gamma[RW_SUPPORT_DEPTH];
+	int m = 0, slot[RW_ANDERSON_MAX_DEPTH];
+	double gamma[RW_ANDERSON_MAX_DEPTH];
 	if (!done && depth > 0) {
-		if (it > 0) {
-			const int s = (it - 1) % depth;
-			for (int i = 0; i < n; i++) {
-				fe->mix_df[s][i] = y[i] - fe->mix_f[i];
-				fe->mix_dq[s][i] = g[i] - fe->mix_q[i];
-			}
-		}
-		memcpy(fe->mix_f, y, (size_t)n * sizeof *y);
-		memcpy(fe->mix_q, g, (size_t)n * sizeof *g);
-		m = mix_coefficients(fe, it, y, gamma, slot);
+		rw_anderson_record(&fe->mix, it, y, g);
+		m = rw_anderson_coefficients(&fe->mix, it, y, gamma, slot);
 	}
 	/* the guess Q_mix = Q(u) - sum gamma dQ, and the state under it:
 	 * u += f - sum gamma (p + df), p the past iterations' changes (A^-1 of
 	 * dQ is -(p + df)) */
 	for (int i = 0; i < n; i++) {
 		double q = g[i], d = y[i];
-		for (int k = 0; k < m; k++) {
-			q -= gamma[k] * fe->mix_dq[slot[k]][i];
-			d -= gamma[k] * (fe->mix_p[slot[k]][i] + fe->mix_df[slot[k]][i]);
-		}
+		rw_anderson_mix(&fe->mix, m, gamma, slot, i, &q, &d);
 		qn[i] = q;
 		y[i] = d;
 		fe->u[i] += d;
 		fe->vel[i] += c2 * d;
 	}
 	if (!done && depth > 0)
-		memcpy(fe->mix_p[it % depth], y, (size_t)n * sizeof *y);
+		rw_anderson_applied(&fe->mix, it, y);
 	return done;
 }
 
@@ -406,7 +330,6 @@ static rw_status build(rw_fe **out, const rw_track *track, const rw_loads *loads
 	fe->nl = rw_support_model_of(&track->def);
 	fe->nonlinear = !rw_support_is_linear(&fe->nl);
 	fe->nl_max_iter = RW_SUPPORT_MAX_ITER;
-	fe->depth = RW_SUPPORT_DEPTH;
 	/* hardening needs a softer start than the track's softest modulus
 	 * (rw_track_init checks it too; the copy here may have been changed) */
 	if (fe->nl.law == RW_SUPPORT_HARDENING &&

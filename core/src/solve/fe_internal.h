@@ -8,6 +8,7 @@
 
 #include "beam/support.h"
 #include "beam/window.h"
+#include "numeric/anderson.h"
 
 #include <math.h>
 
@@ -51,9 +52,7 @@ struct rw_fe {
 	rw_support_model nl;
 	double *qn, *qold, *g;
 	bool history;
-	int depth;
-	double *mix_df[RW_SUPPORT_DEPTH], *mix_dq[RW_SUPPORT_DEPTH], *mix_p[RW_SUPPORT_DEPTH];
-	double *mix_f, *mix_q;
+	rw_anderson mix;
 	int nl_max_iter;
 	long nl_steps, nl_iters;
 	int nl_most, nl_statics;
