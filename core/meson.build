@@ -18,7 +18,7 @@ core_src = files(
   'src/numeric/anderson.c',
   'src/numeric/element.c',
   'src/beam/window.c',
-  'src/beam/support.c',
+  'src/beam/support_law.c',
   'src/solve/metrics.c',
   'src/solve/steady.c',
   'src/solve/fe.c',

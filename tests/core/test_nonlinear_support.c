@@ -6,7 +6,7 @@
  * takes out, and the refusals. */
 #include "testutil.h"
 
-#include "beam/support.h"
+#include "beam/support_law.h"
 #include "numeric/band.h"
 #include "solve/fe_internal.h"
 

@@ -81,7 +81,7 @@ rw_status rw_window_assemble(rw_window *w, bool static_only)
 	double kb[16], me[16];
 	rw_element_bending(d->rail.ei, w->h, kb);
 	rw_element_mass(d->rail.mass + d->added_mass, w->h, me);
-	/* a uniform damping (the support's friction's, beam/support.h) in the
+	/* a uniform damping (the support's friction's, beam/support_law.h) in the
 	 * step matrix alone: the mass matrix's pattern, scaled */
 	const double extra = w->extra_damping / (d->rail.mass + d->added_mass);
 	memset(w->krow, 0, (size_t)n * RW_BAND_ROW * sizeof(double));

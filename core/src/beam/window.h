@@ -11,7 +11,7 @@
  * The window owns the matrices of one Newmark average-acceleration step:
  * -2K and 4/dt M (to build the right-hand side) and the factor of
  * K + 4/dt^2 M + 2/dt C (C with a support's friction's share, see
- * beam/support.h). Track element matrices live in a ring indexed by
+ * beam/support_law.h). Track element matrices live in a ring indexed by
  * the global element number, so a shift computes one new element; on
  * uniform track the window's matrices are the same after a shift (the
  * damping layers move with it) and the factor is kept, on a varying one it
@@ -25,7 +25,7 @@
 
 #include "railwave/railwave.h"
 
-#include "beam/support.h"
+#include "beam/support_law.h"
 #include "numeric/band.h"
 
 #include <stdbool.h>
@@ -63,7 +63,7 @@ typedef struct rw_window {
 	double *elem_k, *elem_c; /* per element (ring by global index), 16 each */
 	double *elem_s;          /* damping layers, per window element, 16 each */
 
-	/* A nonlinear support (beam/support.h): the Gauss points of the track
+	/* A nonlinear support (beam/support_law.h): the Gauss points of the track
 	 * elements (ring as elem_k; NULL when linear), and the friction's
 	 * damping the step matrix carries, N s/m^2 (0 without friction). */
 	rw_support_quad *quad;

@@ -9,12 +9,18 @@
 
 #define NEWTON_MAX_HALVE 30
 
-rw_status rw_newton_solve(const rw_newton *nt, rw_newton_fn fn, const void *ctx, double *x)
+rw_status rw_newton_solve(const rw_newton *nt, rw_newton_fn fn, const void *ctx, double *x,
+                          int *iters)
 {
 	const int n = nt->n;
 	double *trial = nt->trial, *step = nt->step;
 	double merit = fn(ctx, x, nt->res, nt->jac);
+	int unused;
+	if (!iters)
+		iters = &unused;
+	*iters = 0;
 	for (int it = 0; it < nt->max_iter; it++) {
+		*iters = it + 1;
 		if (!isfinite(merit))
 			return RW_ERR_NONFINITE;
 		if (!rw_dense_lu(n, nt->jac, nt->piv))

@@ -27,9 +27,13 @@ typedef struct rw_newton {
 
 /* Solves from the guess in x (overwritten by the solution) with a
  * backtracking line search on the merit; done when a full step changes
- * every unknown by less than its tolerance. RW_ERR_NOT_CONVERGED when it
- * does not within max_iter, or the Jacobian is singular;
- * RW_ERR_NONFINITE when the residual is. */
-rw_status rw_newton_solve(const rw_newton *nt, rw_newton_fn fn, const void *ctx, double *x);
+ * every unknown by less than its tolerance (that last step is taken).
+ * RW_ERR_NOT_CONVERGED when it does not within max_iter, or the Jacobian
+ * is singular; RW_ERR_NONFINITE when the residual is. *iters (when not
+ * NULL): the iterations it ran (each factors the Jacobian once), the last,
+ * whose step was within the tolerance, included: 1 when the guess was the
+ * solution. */
+rw_status rw_newton_solve(const rw_newton *nt, rw_newton_fn fn, const void *ctx, double *x,
+                          int *iters);
 
 #endif

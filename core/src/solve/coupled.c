@@ -17,7 +17,7 @@
  * columns. Statics at the start are the same problem with K in place of
  * the step matrices.
  *
- * On a nonlinear support (beam/support.h) the rail's step carries the
+ * On a nonlinear support (beam/support_law.h) the rail's step carries the
  * remainder's nodal forces Q(n) + Q(n+1) as solve/fe.c's does, and the
  * step iterates: each iteration corrects the rail by A_r^-1 of the change
  * of Q, redoes the contact forces against the corrected free rail (the
@@ -35,7 +35,7 @@
 
 #include "solve/fe_internal.h"
 
-#include "beam/support.h"
+#include "beam/support_law.h"
 #include "beam/window.h"
 #include "numeric/band.h"
 #include "numeric/dense.h"
@@ -148,7 +148,7 @@ static rw_status newton(struct rw_coupled *cp, rw_newton_fn fn, const void *ctx,
 	                .step = cp->step,
 	                .trial = cp->trial,
 	                .piv = cp->piv};
-	return rw_newton_solve(&nt, fn, ctx, x);
+	return rw_newton_solve(&nt, fn, ctx, x, NULL);
 }
 
 /* The friction dampers' forces on the degrees of freedom at rates zd,

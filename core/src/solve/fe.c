@@ -11,7 +11,7 @@
  * the forward substitution and updates the state in the backward one. No
  * allocation in the step loop.
  *
- * A nonlinear support (beam/support.h) keeps the same step matrix A and
+ * A nonlinear support (beam/support_law.h) keeps the same step matrix A and
  * moves what its law adds to the linear foundation, the remainder Q(u, v),
  * to the right-hand side as consistent nodal forces: F - Q(n) - Q(n+1).
  * Q(n+1) is not known, so the step iterates (modified Newton: A is not
@@ -54,7 +54,7 @@
 
 #include "solve/fe_internal.h"
 
-#include "beam/support.h"
+#include "beam/support_law.h"
 #include "beam/window.h"
 #include "numeric/anderson.h"
 #include "numeric/band.h"

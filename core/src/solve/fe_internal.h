@@ -6,7 +6,7 @@
 
 #include "railwave/railwave.h"
 
-#include "beam/support.h"
+#include "beam/support_law.h"
 #include "beam/window.h"
 #include "numeric/anderson.h"
 
@@ -39,7 +39,7 @@ struct rw_fe {
 	double *u, *vel, *y, *f; /* padded vectors of the window's n */
 	rw_nodal f0;             /* the loads' nodal forces at the last step */
 
-	/* A nonlinear support (beam/support.h), when `nonlinear`: the
+	/* A nonlinear support (beam/support_law.h), when `nonlinear`: the
 	 * remainder's nodal forces the right-hand side holds for step n + 1
 	 * (qn; Q(n) at the start of a step), Q(n - 1) for the next step's
 	 * predictor (qold; `history` once it holds one), scratch for an

@@ -6,7 +6,7 @@
 
 #include "model/check.h"
 
-#include "beam/support.h"
+#include "beam/support_law.h"
 
 #include <math.h>
 

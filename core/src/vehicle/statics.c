@@ -114,7 +114,7 @@ rw_status rw_vehicle_equilibrium(const rw_vehicle *v, const rw_contact *law, con
 	}
 	problem p = {v, law, s, slack, 1.0 / mean};
 	if (st == RW_OK)
-		st = rw_newton_solve(&nt, residual, &p, x);
+		st = rw_newton_solve(&nt, residual, &p, x, NULL);
 	if (st == RW_OK) {
 		memcpy(z, x, (size_t)n * sizeof *z);
 		memcpy(f, x + n, (size_t)nw * sizeof *f);

@@ -23,8 +23,8 @@
  *     k0 w for w <= 0, k w - (k - k0) w0 / 2 for w >= w0.
  * Both are continuous with their tangent, and monotone.
  */
-#ifndef RW_BEAM_SUPPORT_H
-#define RW_BEAM_SUPPORT_H
+#ifndef RW_BEAM_SUPPORT_LAW_H
+#define RW_BEAM_SUPPORT_LAW_H
 
 #include "railwave/railwave.h"
 

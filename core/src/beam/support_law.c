@@ -1,7 +1,7 @@
 /* The support's law on the rail's window: the laws, their remainder over
  * the linear foundation, and its consistent nodal forces and tangent by
  * Gauss quadrature (see support.h). */
-#include "beam/support.h"
+#include "beam/support_law.h"
 
 #include "beam/window.h"
 #include "numeric/band.h"
