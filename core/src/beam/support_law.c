@@ -1,6 +1,6 @@
 /* The support's law on the rail's window: the laws, their remainder over
  * the linear foundation, and its consistent nodal forces and tangent by
- * Gauss quadrature (see support.h). */
+ * Gauss quadrature (see support_law.h). */
 #include "beam/support_law.h"
 
 #include "beam/window.h"
@@ -113,7 +113,8 @@ double rw_support_pressure(const rw_support *s, double weight, double k, double 
 /* The local coordinates of the Gauss points of a whole element. */
 static double plain_s(int g) { return 0.5 + 0.5 * gauss_x[g]; }
 
-void rw_support_quad_make(const rw_track *track, double xa, double h, rw_support_quad *q)
+void rw_support_quad_make(const rw_track *track, const rw_rail_ops *rail, double xa, double h,
+                          rw_support_quad *q)
 {
 	double br[RW_ELEMENT_MAX_BREAKS];
 	int nb = rw_track_breaks(track, xa, xa + h, br, RW_ELEMENT_MAX_BREAKS);
@@ -138,43 +139,30 @@ void rw_support_quad_make(const rw_track *track, double xa, double h, rw_support
 			q->wt[i] = 0.5 * (b - a) * gauss_w[g];
 			q->k[i] = rw_track_modulus_at(track, xa + q->s[i] * h);
 			q->kmax = fmax(q->kmax, q->k[i]);
+			rail->shape(&track->def, q->s[i], h, q->n[i]);
 		}
 	}
 }
 
-/* Hermite shape functions at s (numeric/element.c's). */
-static void shape(double s, double h, double n[4])
-{
-	const double s2 = s * s, s3 = s2 * s;
-	n[0] = 1.0 - 3.0 * s2 + 2.0 * s3;
-	n[1] = h * (s - 2.0 * s2 + s3);
-	n[2] = 3.0 * s2 - 2.0 * s3;
-	n[3] = h * (s3 - s2);
-}
-
-/* The shapes at the Gauss points of a whole element of length h, which
- * almost every element is: computed once a sweep over the window. */
+/* The rail's shapes at the Gauss points of a whole element, which almost
+ * every element is: taken once a sweep over the window, where the ring's
+ * points of one element (q->n) would be one more stream to read. */
 typedef struct plain_shapes {
 	double n[4][4];
 } plain_shapes;
 
-static plain_shapes plain_shapes_of(double h)
+static plain_shapes plain_shapes_of(const rw_window *w)
 {
 	plain_shapes t;
 	for (int g = 0; g < 4; g++)
-		shape(plain_s(g), h, t.n[g]);
+		rw_window_shape(w, plain_s(g), t.n[g]);
 	return t;
 }
 
 /* The shapes at piece p's points. */
-static const double (*piece_shapes(const rw_support_quad *q, int p, double h,
-                                   const plain_shapes *plain, double tmp[4][4]))[4]
+static const double (*piece_shapes(const rw_support_quad *q, int p, const plain_shapes *plain))[4]
 {
-	if (q->pieces == 1)
-		return plain->n;
-	for (int g = 0; g < 4; g++)
-		shape(q->s[4 * p + g], h, tmp[g]);
-	return (const double(*)[4])tmp;
+	return q->pieces == 1 ? plain->n : (const double(*)[4])q->n[4 * p];
 }
 
 /* True when the remainder is zero at every point of the element, known
@@ -196,25 +184,33 @@ static bool element_is_quiet(const rw_support_model *m, const rw_support_quad *q
 	return zero;
 }
 
-static void element_forces(const rw_support_model *m, const rw_support_quad *q, double h,
+/* Adds the forces of piece p, whose points' shapes are n. */
+static inline void piece_forces(const rw_support_model *m, const rw_support_quad *q, int p,
+                                const double (*n)[4], const double *ue, const double *ve,
+                                double out[4])
+{
+	double r[4];
+	for (int g = 0; g < 4; g++) {
+		const double *ng = n[g];
+		const double w = ng[0] * ue[0] + ng[1] * ue[1] + ng[2] * ue[2] + ng[3] * ue[3];
+		const double wdot =
+		    ve ? ng[0] * ve[0] + ng[1] * ve[1] + ng[2] * ve[2] + ng[3] * ve[3] : 0.0;
+		r[g] = q->wt[4 * p + g] * remainder_at(m, q->k[4 * p + g], w, wdot, NULL);
+	}
+	for (int a = 0; a < 4; a++)
+		out[a] += r[0] * n[0][a] + r[1] * n[1][a] + r[2] * n[2][a] + r[3] * n[3][a];
+}
+
+static void element_forces(const rw_support_model *m, const rw_support_quad *q,
                            const plain_shapes *plain, const double *ue, const double *ve,
                            double out[4])
 {
-	for (int p = 0; p < q->pieces; p++) {
-		double tmp[4][4], r[4];
-		const double(*n)[4] = piece_shapes(q, p, h, plain, tmp);
-		for (int g = 0; g < 4; g++) {
-			const double *ng = n[g];
-			const double w =
-			    ng[0] * ue[0] + ng[1] * ue[1] + ng[2] * ue[2] + ng[3] * ue[3];
-			const double wdot =
-			    ve ? ng[0] * ve[0] + ng[1] * ve[1] + ng[2] * ve[2] + ng[3] * ve[3]
-			       : 0.0;
-			r[g] = q->wt[4 * p + g] * remainder_at(m, q->k[4 * p + g], w, wdot, NULL);
-		}
-		for (int a = 0; a < 4; a++)
-			out[a] += r[0] * n[0][a] + r[1] * n[1][a] + r[2] * n[2][a] + r[3] * n[3][a];
+	if (q->pieces == 1) {
+		piece_forces(m, q, 0, plain->n, ue, ve, out);
+		return;
 	}
+	for (int p = 0; p < q->pieces; p++)
+		piece_forces(m, q, p, (const double(*)[4])q->n[4 * p], ue, ve, out);
 }
 
 void rw_support_element_forces(const rw_support_model *m, const rw_window *w, int e,
@@ -224,15 +220,15 @@ void rw_support_element_forces(const rw_support_model *m, const rw_window *w, in
 	const double *ue = u + 2 * e, *ve = v ? v + 2 * e : NULL;
 	if (element_is_quiet(m, q, w->h, ue, ve))
 		return;
-	const plain_shapes plain = plain_shapes_of(w->h);
-	element_forces(m, q, w->h, &plain, ue, ve, out);
+	const plain_shapes plain = plain_shapes_of(w);
+	element_forces(m, q, &plain, ue, ve, out);
 }
 
 bool rw_support_forces(const rw_support_model *m, const rw_window *w, const double *u,
                        const double *v, double *out)
 {
 	const int n = w->n;
-	const plain_shapes plain = plain_shapes_of(w->h);
+	const plain_shapes plain = plain_shapes_of(w);
 	memset(out, 0, (size_t)n * sizeof *out);
 	bool any = false;
 	for (int e = 0; e < w->elems; e++) {
@@ -241,7 +237,7 @@ bool rw_support_forces(const rw_support_model *m, const rw_window *w, const doub
 		if (element_is_quiet(m, q, w->h, ue, ve))
 			continue;
 		double f[4] = {0.0, 0.0, 0.0, 0.0};
-		element_forces(m, q, w->h, &plain, ue, ve, f);
+		element_forces(m, q, &plain, ue, ve, f);
 		any = any || f[0] != 0.0 || f[1] != 0.0 || f[2] != 0.0 || f[3] != 0.0;
 		for (int a = 0; a < 4; a++)
 			out[2 * e + a] += f[a];
@@ -254,7 +250,7 @@ void rw_support_add_tangent(const rw_support_model *m, const rw_window *w, const
                             double *rows)
 {
 	const double h = w->h;
-	const plain_shapes plain = plain_shapes_of(h);
+	const plain_shapes plain = plain_shapes_of(w);
 	for (int e = 0; e < w->elems; e++) {
 		const rw_support_quad *q = rw_window_quad(w, e);
 		const double *ue = u + 2 * e;
@@ -263,8 +259,7 @@ void rw_support_add_tangent(const rw_support_model *m, const rw_window *w, const
 		double t[16] = {0.0};
 		bool any = false;
 		for (int p = 0; p < q->pieces; p++) {
-			double tmp[4][4];
-			const double(*n)[4] = piece_shapes(q, p, h, &plain, tmp);
+			const double(*n)[4] = piece_shapes(q, p, &plain);
 			for (int g = 0; g < 4; g++) {
 				const double *ng = n[g];
 				const double wp =

@@ -45,11 +45,12 @@
 #define RW_SUPPORT_MAX_POINTS (4 * RW_SUPPORT_MAX_PIECES)
 
 typedef struct rw_support_quad {
-	int pieces;                       /* 4 points each */
-	double kmax;                      /* N/m^2, the largest k at the points */
-	double s[RW_SUPPORT_MAX_POINTS];  /* local coordinate in [0, 1] */
-	double wt[RW_SUPPORT_MAX_POINTS]; /* weight, m (they sum to h) */
-	double k[RW_SUPPORT_MAX_POINTS];  /* the modulus there, N/m^2 */
+	int pieces;                         /* 4 points each */
+	double kmax;                        /* N/m^2, the largest k at the points */
+	double s[RW_SUPPORT_MAX_POINTS];    /* local coordinate in [0, 1] */
+	double wt[RW_SUPPORT_MAX_POINTS];   /* weight, m (they sum to h) */
+	double k[RW_SUPPORT_MAX_POINTS];    /* the modulus there, N/m^2 */
+	double n[RW_SUPPORT_MAX_POINTS][4]; /* the rail's shape functions there */
 } rw_support_quad;
 
 /* The law's constants, from the track's definition. */
@@ -62,6 +63,7 @@ typedef struct rw_support_model {
 } rw_support_model;
 
 struct rw_window;
+struct rw_rail_ops;
 
 rw_support_model rw_support_model_of(const rw_track_def *d);
 /* True when the model adds nothing to the linear foundation. */
@@ -71,8 +73,10 @@ bool rw_support_is_linear(const rw_support_model *m);
  * linear. Friction, which needs the rate, is not part of it. */
 double rw_support_pressure(const rw_support *s, double weight, double k, double w);
 
-/* The Gauss points of the element [xa, xa + h] on track. */
-void rw_support_quad_make(const rw_track *track, double xa, double h, rw_support_quad *q);
+/* The Gauss points of the element [xa, xa + h] on track, with the rail's
+ * shape functions there. */
+void rw_support_quad_make(const rw_track *track, const struct rw_rail_ops *rail, double xa,
+                          double h, rw_support_quad *q);
 
 /* The remainder's consistent nodal forces (N) of the window's field u and
  * rates v (NULL: at rest) into out (the window's n entries, overwritten;

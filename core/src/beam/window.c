@@ -1,20 +1,17 @@
-/* The rail's moving window of Hermite cubic elements: its size, its
- * element matrices, their assembly and factorisation, and the loads on it.
- * k(x) and c(x) are integrated by Gauss quadrature split at the track's
- * kinks and jumps. */
+/* The rail's moving window of elements: its size, the assembly of the
+ * rail's and the foundation's element matrices (beam/structure.h) and
+ * their factorisation, the shift by one element, and the loads on it. */
 #include "beam/window.h"
 #include "model/check.h"
 
 #include "railwave/alloc.h"
 
+#include "beam/structure.h"
 #include "numeric/element.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-static double track_k(const void *t, double x) { return rw_track_modulus_at(t, x); }
-static double track_c(const void *t, double x) { return rw_track_damping_at(t, x); }
 
 typedef struct sponge_ctx {
 	double back_end, front_start; /* m, window coordinates */
@@ -47,14 +44,11 @@ static double *slot_c(const rw_window *w, long g) { return w->elem_c + 16 * rw_w
 static void compute_track_element(rw_window *w, long global_elem)
 {
 	double xa = (double)global_elem * w->h;
-	double br[RW_ELEMENT_MAX_BREAKS];
-	int nb = rw_track_breaks(w->track, xa, xa + w->h, br, RW_ELEMENT_MAX_BREAKS);
-	if (nb > RW_ELEMENT_MAX_BREAKS)
-		nb = RW_ELEMENT_MAX_BREAKS;
-	rw_element_integrate(track_k, w->track, br, nb, xa, w->h, slot_k(w, global_elem));
-	rw_element_integrate(track_c, w->track, br, nb, xa, w->h, slot_c(w, global_elem));
+	w->foundation->element(w->track, w->rail, xa, w->h, slot_k(w, global_elem),
+	                       slot_c(w, global_elem));
 	if (w->quad)
-		rw_support_quad_make(w->track, xa, w->h, w->quad + rw_window_slot(w, global_elem));
+		rw_support_quad_make(w->track, w->rail, xa, w->h,
+		                     w->quad + rw_window_slot(w, global_elem));
 }
 
 /* The front node is clamped at zero: the element added ahead at a shift
@@ -79,10 +73,11 @@ rw_status rw_window_assemble(rw_window *w, bool static_only)
 	const double a0 = 4.0 / (w->dt * w->dt), a1 = 2.0 / w->dt;
 	const rw_track_def *d = &w->track->def;
 	double kb[16], me[16];
-	rw_element_bending(d->rail.ei, w->h, kb);
-	rw_element_mass(d->rail.mass + d->added_mass, w->h, me);
-	/* a uniform damping (the support's friction's, beam/support_law.h) in the
-	 * step matrix alone: the mass matrix's pattern, scaled */
+	w->rail->matrices(d, w->h, kb, me);
+	/* a uniform damping (the support's friction's, beam/support_law.h) in
+	 * the step matrix alone: the pattern of the consistent mass of rail
+	 * and track, scaled (the integral of N_a N_b, for a rail whose mass
+	 * matrix is m times that) */
 	const double extra = w->extra_damping / (d->rail.mass + d->added_mass);
 	memset(w->krow, 0, (size_t)n * RW_BAND_ROW * sizeof(double));
 	memset(w->mrow, 0, (size_t)n * RW_BAND_ROW * sizeof(double));
@@ -169,6 +164,8 @@ rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window
 {
 	memset(w, 0, sizeof *w);
 	w->track = track;
+	w->rail = rw_rail_of(&track->def);
+	w->foundation = rw_foundation_of(&track->def);
 	w->uniform = rw_track_is_uniform(track);
 	const rw_beam weak = rw_window_weakest_beam(&track->def);
 	const double len = rw_beam_char_length(&weak);
@@ -215,7 +212,8 @@ static void window_sponge(rw_window *w)
 	sponge_ctx s = {w->sponge_back, total - w->sponge_front, w->sponge_back, w->sponge_front,
 	                w->sponge_c};
 	for (int e = 0; e < w->elems; e++)
-		rw_element_integrate(sponge, &s, NULL, 0, e * w->h, w->h, w->elem_s + 16 * e);
+		rw_element_integrate(sponge, &s, w->rail->shape, &w->track->def, NULL, 0, e * w->h,
+		                     w->h, w->elem_s + 16 * e);
 }
 
 rw_status rw_window_alloc(rw_window *w)
@@ -284,6 +282,21 @@ bool rw_window_locate(const rw_window *w, double x, int *e, double *s)
 	return true;
 }
 
+bool rw_window_interpolate(const rw_window *w, const double *u, double x, double out[4])
+{
+	int e;
+	double s;
+	if (!rw_window_locate(w, x, &e, &s))
+		return false;
+	w->rail->eval(&w->track->def, u + 2 * e, s, w->h, out);
+	return true;
+}
+
+void rw_window_load_inside(const rw_window *w, double a, double p, double x, double out[4])
+{
+	w->rail->load_inside(&w->track->def, w->h, a, p, x, out);
+}
+
 void rw_window_point_loads(const rw_window *w, const double *x, const double *p, int count,
                            rw_nodal *out)
 {
@@ -295,7 +308,7 @@ void rw_window_point_loads(const rw_window *w, const double *x, const double *p,
 		if (e < 0.0 || e >= w->elems)
 			continue;
 		double nshape[4];
-		rw_element_shape(local - e, w->h, nshape);
+		rw_window_shape(w, local - e, nshape);
 		for (int a = 0; a < 4; a++) {
 			out->idx[out->count] = 2 * (int)e + a;
 			out->val[out->count] = p[j] * nshape[a];
@@ -313,12 +326,12 @@ void rw_window_eval(const rw_window *w, const double *u, const double *x, const 
 	double s, acc[4];
 	if (!rw_window_locate(w, at, &e, &s))
 		return;
-	rw_element_eval(u + 2 * e, s, w->h, acc);
+	w->rail->eval(&w->track->def, u + 2 * e, s, w->h, acc);
 	const double xa = rw_window_x0(w) + e * w->h;
 	for (int j = 0; j < count; j++) {
 		double a = x[j] - xa;
 		if (a >= 0.0 && a < w->h)
-			rw_element_clamped_load(w->track->def.rail.ei, w->h, a, p[j], at - xa, acc);
+			rw_window_load_inside(w, a, p[j], at - xa, acc);
 	}
 	out->w = acc[0];
 	out->dw = acc[1];

@@ -1,6 +1,7 @@
 /* The rail's moving window of finite elements, internal to the core.
  *
- * Hermite cubic elements (w and w' at each node) on a mesh fixed on the
+ * Elements of the track's rail on its foundation (beam/structure.h: w and
+ * a rotation at each node) on a mesh fixed on the
  * track; a window of it follows the vehicle, dropping one element behind
  * and adding one ahead whenever the vehicle has crossed one, so the vehicle
  * can run forever. It reaches as far as the steady response decays to 1e-4
@@ -25,6 +26,7 @@
 
 #include "railwave/railwave.h"
 
+#include "beam/structure.h"
 #include "beam/support_law.h"
 #include "numeric/band.h"
 
@@ -41,8 +43,10 @@
 #define RW_WINDOW_MAX_ELEMENTS 50000
 
 typedef struct rw_window {
-	const rw_track *track; /* the owner's copy; must outlive the window */
-	bool uniform;          /* k and c the same everywhere: the factor is kept */
+	const rw_track *track;               /* the owner's copy; must outlive the window */
+	const rw_rail_ops *rail;             /* the track's rail and foundation */
+	const rw_foundation_ops *foundation; /* (beam/structure.h) */
+	bool uniform;                        /* k and c the same everywhere: the factor is kept */
 
 	double h;  /* element length, m */
 	double dt; /* s */
@@ -140,6 +144,17 @@ static inline bool rw_window_due(const rw_window *w, double x)
 /* The element holding track position x and the local coordinate s in it;
  * false outside the window. */
 bool rw_window_locate(const rw_window *w, double x, int *e, double *s);
+/* The rail's shape functions at s of an element. */
+static inline void rw_window_shape(const rw_window *w, double s, double n[4])
+{
+	w->rail->shape(&w->track->def, s, w->h, n);
+}
+/* Adds to out (w, w', w'', w''') at x (m from an element's left end) what
+ * a point load p at a inside that element adds to the nodes' field. */
+void rw_window_load_inside(const rw_window *w, double a, double p, double x, double out[4]);
+/* w, w', w'', w''' of the nodal field u alone at track position x;
+ * false (out untouched) outside the window. */
+bool rw_window_interpolate(const rw_window *w, const double *u, double x, double out[4]);
 /* Nodal forces of `count` point loads p[i] (N, downward) at track positions
  * x[i]; loads outside the window are left out. */
 void rw_window_point_loads(const rw_window *w, const double *x, const double *p, int count,

@@ -15,7 +15,7 @@
 
 #include <stddef.h>
 
-#define RW_ANDERSON_MAX_DEPTH 4
+#define RW_ANDERSON_MAX_DEPTH 2
 
 typedef struct rw_anderson {
 	int n, depth; /* vectors of n; 0 <= depth <= RW_ANDERSON_MAX_DEPTH */
@@ -44,7 +44,8 @@ static inline void rw_anderson_mix(const rw_anderson *a, int m, const double *ga
                                    const int *slot, int i, double *g_i, double *f_i)
 {
 	double q = *g_i, d = *f_i;
-	for (int k = 0; k < m; k++) {
+	/* (the bound lets the compiler unroll: m is at most that) */
+	for (int k = 0; k < m && k < RW_ANDERSON_MAX_DEPTH; k++) {
 		q -= gamma[k] * a->dq[slot[k]][i];
 		d -= gamma[k] * (a->p[slot[k]][i] + a->df[slot[k]][i]);
 	}

@@ -77,8 +77,9 @@ void rw_element_mass(double m, double h, double e[16])
 }
 
 /* integral of g(x) N_a N_b over [xa, xa + h], split at the breaks of g. */
-void rw_element_integrate(rw_density_fn g, const void *ctx, const double *breaks, int nbreaks,
-                          double xa, double h, double e[16])
+void rw_element_integrate(rw_density_fn g, const void *ctx, rw_shape_fn shape,
+                          const void *shape_ctx, const double *breaks, int nbreaks, double xa,
+                          double h, double e[16])
 {
 	memset(e, 0, 16 * sizeof(double));
 	double cut[RW_ELEMENT_MAX_BREAKS + 2];
@@ -95,7 +96,7 @@ void rw_element_integrate(rw_density_fn g, const void *ctx, const double *breaks
 			double x = 0.5 * (a + b) + 0.5 * (b - a) * gauss_x[q];
 			double wq = 0.5 * (b - a) * gauss_w[q] * g(ctx, x);
 			double n[4];
-			rw_element_shape((x - xa) / h, h, n);
+			shape(shape_ctx, (x - xa) / h, h, n);
 			for (int i = 0; i < 4; i++)
 				for (int j = 0; j < 4; j++)
 					e[4 * i + j] += wq * n[i] * n[j];
