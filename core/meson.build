@@ -25,7 +25,7 @@ core_src = files(
   'src/solve/metrics.c',
   'src/solve/steady.c',
   'src/solve/fe.c',
-  'src/solve/coupled.c',
+  'src/solve/coupled_vehicle_step.c',
 )
 
 subdir('include/railwave') # version.h

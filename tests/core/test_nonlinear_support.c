@@ -8,7 +8,7 @@
 
 #include "beam/support_law.h"
 #include "numeric/band.h"
-#include "solve/fe_internal.h"
+#include "solve/fe_solver.h"
 
 #include <stdlib.h>
 #include <string.h>

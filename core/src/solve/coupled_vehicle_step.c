@@ -33,7 +33,7 @@
 
 #include "model/check.h"
 
-#include "solve/fe_internal.h"
+#include "solve/fe_solver.h"
 
 #include "beam/support_law.h"
 #include "beam/window.h"

@@ -1,8 +1,8 @@
 /* The time-domain solver's state, internal to the core: shared by the
  * constant-load stepping (solve/fe.c) and the coupled vehicle's
  * (solve/coupled.c). */
-#ifndef RW_SOLVE_FE_INTERNAL_H
-#define RW_SOLVE_FE_INTERNAL_H
+#ifndef RW_SOLVE_FE_SOLVER_H
+#define RW_SOLVE_FE_SOLVER_H
 
 #include "railwave/railwave.h"
 
