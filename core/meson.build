@@ -24,8 +24,15 @@ core_src = files(
   'src/beam/support_law.c',
   'src/solve/metrics.c',
   'src/solve/steady.c',
-  'src/solve/fe.c',
+  'src/solve/rail_state.c',
+  'src/solve/rail_support.c',
+  'src/solve/constant_loads.c',
+  'src/solve/coupled_vehicle.c',
   'src/solve/coupled_vehicle_step.c',
+  'src/solve/coupled_vehicle_statics.c',
+  'src/solve/fe.c',
+  'src/solve/settle.c',
+  'src/solve/fe_access.c',
 )
 
 subdir('include/railwave') # version.h

@@ -67,6 +67,13 @@ static rw_fe *coupled_at(const rw_track *t, const rw_vehicle_def *v, double spee
 	return fe;
 }
 
+static rw_fe_stats stats_of(const rw_fe *fe)
+{
+	rw_fe_stats s;
+	rw_fe_stats_get(fe, &s);
+	return s;
+}
+
 static double weight_per_metre(const rw_track_def *d)
 {
 	return (d->rail.mass + d->added_mass) * RW_GRAVITY;
@@ -330,7 +337,7 @@ static void static_deflection_on_nonlinear_supports_matches_differences(void **s
 		              "%.5f mm (%.5f, off %.2g); %d Newton iterations\n",
 		              (int)cases[i].law, cases[i].load / 1e3, 1e3 * p.w, 1e3 * w,
 		              fabs(p.w - w) / w, 1e3 * fe_up, 1e3 * up, fabs(fe_up - up) / up,
-		              fe->nl_statics);
+		              stats_of(fe).statics_iters);
 		assert_close(p.w, w, tol_w);
 		assert_close(fe_up, up, tol_up);
 		if (cases[i].law == RW_SUPPORT_HARDENING) { /* the law matters: softer than k */
@@ -383,10 +390,10 @@ static void hardening_rail_rolling_slowly_stays_on_its_static_solution(void **st
 	rw_fe_destroy(rest);
 
 	rw_fe *fe = loads_at(&t, &v, 1.0);
-	const long base = fe->win.base;
+	const long base = fe->rail.win.base;
 	const int steps = (int)lround(2.0 / rw_fe_dt(fe));
 	assert_int_equal(rw_fe_step(fe, steps), RW_OK);
-	assert_true(fe->win.base - base >= 19);
+	assert_true(fe->rail.win.base - base >= 19);
 	const double x = rw_fe_position(fe);
 	/* the static solution with the wheel where it is now, on the same mesh */
 	rw_fe_def sd = rw_fe_default_def();
@@ -399,7 +406,8 @@ static void hardening_rail_rolling_slowly_stays_on_its_static_solution(void **st
 	print_message("rolling at 1 m/s: %.7f mm, static there %.7f mm (%.2g); %.2f iterations "
 	              "a step, at most %d\n",
 	              1e3 * a.w, 1e3 * b.w, fabs(a.w - b.w) / b.w,
-	              (double)fe->nl_iters / (double)fe->nl_steps, fe->nl_most);
+	              (double)stats_of(fe).support_iters / (double)stats_of(fe).support_steps,
+	              stats_of(fe).support_most);
 	assert_close(a.w, b.w, 1e-5 * b.w);
 	rw_fe_destroy(fe);
 	rw_fe_destroy(there);
@@ -425,24 +433,24 @@ static void the_remainder_carried_across_shifts_is_the_new_windows(void **state)
 		rw_track t = make_track(d);
 		rw_loads v = single_wheel();
 		rw_fe *fe = loads_at(&t, &v, 60 / 3.6);
-		assert_true(fe->win.uniform == !jointed);
-		const long base = fe->win.base;
-		double *q = calloc((size_t)fe->win.n, sizeof *q);
+		assert_true(fe->rail.win.uniform == !jointed);
+		const long base = fe->rail.win.base;
+		double *q = calloc((size_t)fe->rail.win.n, sizeof *q);
 		assert_non_null(q);
 		const double tangent =
 		    d.modulus + d.support.friction / (2.0 * RW_SUPPORT_VREF) * 2.0 / rw_fe_dt(fe);
 		double worst = 0.0;
-		while (fe->win.base - base < 25) {
+		while (fe->rail.win.base - base < 25) {
 			assert_int_equal(rw_fe_step(fe, 1), RW_OK);
-			rw_support_forces(&fe->nl, &fe->win, fe->u, fe->vel, q);
-			const double bound =
-			    4.0 * tangent * fe->win.h * RW_SUPPORT_TOL * rw_fe_peak_w(fe, fe->u);
-			for (int i = 0; i < fe->win.n; i++) {
-				worst = fmax(worst, fabs(q[i] - fe->qn[i]) / bound);
-				if (!(fabs(q[i] - fe->qn[i]) <= bound))
+			rw_support_forces(&fe->rail.nl, &fe->rail.win, fe->rail.u, fe->rail.vel, q);
+			const double bound = 4.0 * tangent * fe->rail.win.h * RW_SUPPORT_TOL *
+			                     rw_rail_state_peak(&fe->rail, fe->rail.u);
+			for (int i = 0; i < fe->rail.win.n; i++) {
+				worst = fmax(worst, fabs(q[i] - fe->rail.qn[i]) / bound);
+				if (!(fabs(q[i] - fe->rail.qn[i]) <= bound))
 					fail_msg("step %ld, dof %d: carried %.9g N, the field's "
 					         "%.9g N",
-					         fe->nl_steps, i, fe->qn[i], q[i]);
+					         fe->rail.nl_steps, i, fe->rail.qn[i], q[i]);
 			}
 		}
 		print_message("%s track: carried remainder within %.2g of the bound\n",
@@ -467,7 +475,7 @@ static void coupled_statics_on_a_tensionless_support_carry_the_weight(void **sta
 	rw_fe_wheel_state(fe, 0, &ws);
 	const double weight = 0.5 * RW_GRAVITY * (q.body_mass + q.bogie_mass + q.wheelset_mass);
 	assert_close(ws.force, weight, 1e-8 * weight);
-	assert_true(fe->nl_statics >= 2); /* the rail did lift off: the law was used */
+	assert_true(stats_of(fe).statics_iters >= 2); /* the rail did lift off: the law was used */
 	rw_loads v = one_wheel(ws.force);
 	rw_fe *ref = loads_at(&t, &v, 0.0);
 	double peak = 0.0, err = 0.0;
@@ -489,8 +497,8 @@ static void coupled_statics_on_a_tensionless_support_carry_the_weight(void **sta
 static double lowest_node(const rw_fe *fe)
 {
 	double m = 0.0;
-	for (int i = 0; i < fe->win.n; i += 2)
-		m = fmin(m, fe->u[i]);
+	for (int i = 0; i < fe->rail.win.n; i += 2)
+		m = fmin(m, fe->rail.u[i]);
 	return m;
 }
 
@@ -521,11 +529,11 @@ static void tensionless_equals_linear_where_the_rail_never_lifts(void **state)
 			lowest = fmin(lowest, lowest_node(a));
 		}
 		assert_true(lowest > -0.95 * wg);
-		assert_int_equal(a->win.n, b->win.n);
-		assert_int_equal(a->win.base, b->win.base);
-		const double peak = rw_fe_peak_w(a, a->u);
-		for (int i = 0; i < a->win.n; i++)
-			assert_close(b->u[i], a->u[i], RW_SUPPORT_TOL * peak);
+		assert_int_equal(a->rail.win.n, b->rail.win.n);
+		assert_int_equal(a->rail.win.base, b->rail.win.base);
+		const double peak = rw_rail_state_peak(&a->rail, a->rail.u);
+		for (int i = 0; i < a->rail.win.n; i++)
+			assert_close(b->rail.u[i], a->rail.u[i], RW_SUPPORT_TOL * peak);
 		rw_wheel_state wa, wb;
 		rw_fe_wheel_state(a, 0, &wa);
 		rw_fe_wheel_state(b, 0, &wb);
@@ -583,18 +591,18 @@ static void tensionless_rail_lifts_off_held_down_by_its_weight(void **state)
  * loads' nodal forces F (constant at rest). */
 static double energy(const rw_fe *fe)
 {
-	const int n = fe->win.n;
+	const int n = fe->rail.win.n;
 	double *y = malloc((size_t)n * sizeof *y);
 	assert_non_null(y);
 	double e = 0.0;
-	rw_band_matvec(n, fe->win.mrow, fe->vel, y); /* 4/dt M v */
+	rw_band_matvec(n, fe->rail.win.mrow, fe->rail.vel, y); /* 4/dt M v */
 	for (int i = 0; i < n; i++)
-		e += 0.125 * fe->win.dt * fe->vel[i] * y[i];
-	rw_band_matvec(n, fe->win.krow, fe->u, y); /* -2 K u */
+		e += 0.125 * fe->rail.win.dt * fe->rail.vel[i] * y[i];
+	rw_band_matvec(n, fe->rail.win.krow, fe->rail.u, y); /* -2 K u */
 	for (int i = 0; i < n; i++)
-		e -= 0.25 * fe->u[i] * y[i];
-	for (int i = 0; i < fe->f0.count; i++)
-		e -= fe->f0.val[i] * fe->u[fe->f0.idx[i]];
+		e -= 0.25 * fe->rail.u[i] * y[i];
+	for (int i = 0; i < fe->rail.f0.count; i++)
+		e -= fe->rail.f0.val[i] * fe->rail.u[fe->rail.f0.idx[i]];
 	free(y);
 	return e;
 }
@@ -651,7 +659,7 @@ static void dry_friction_only_takes_energy_out(void **state)
 
 /* A step that does not reach the tolerance stops with
  * RW_ERR_NOT_CONVERGED. Nothing in the inputs makes the iteration diverge
- * (its contraction is below 1/2 by construction, solve/fe.c), so the cap
+ * (its contraction is below 1/2 by construction, core/src/solve/README.md), so the cap
  * is lowered to one iteration: a step on a lifting rail needs three. */
 static void a_step_that_does_not_converge_says_so(void **state)
 {
@@ -662,7 +670,7 @@ static void a_step_that_does_not_converge_says_so(void **state)
 	for (int model = 0; model < 2; model++) {
 		rw_fe *fe = model ? coupled_at(&t, &q, 60 / 3.6) : loads_at(&t, &v, 60 / 3.6);
 		assert_int_equal(rw_fe_step(fe, 10), RW_OK);
-		fe->nl_max_iter = 1;
+		fe->rail.max_iter = 1;
 		assert_int_equal(rw_fe_step(fe, 10), RW_ERR_NOT_CONVERGED);
 		rw_fe_destroy(fe);
 	}

@@ -167,6 +167,31 @@ RW_API rw_irregularity *rw_fe_irregularity(const rw_fe *fe);
  * their irregularities eta(s); 0 under constant loads. */
 RW_API double rw_fe_rolled(const rw_fe *fe);
 
+/* What a run's iterations did, counted since rw_fe_create (a rebuild
+ * keeps the counts; rw_fe_set_coupling keeps the rail's and starts the new
+ * vehicle's contacts afresh): what a user needs to trust a run on a
+ * nonlinear support or with a coupled vehicle. */
+typedef struct rw_fe_stats {
+	long steps;         /* time steps taken (by rw_fe_step and rw_fe_settle) */
+	long support_steps; /* of them, those that iterated a nonlinear support (0 on
+	                       a linear one) */
+	long support_iters; /* their iterations, each one evaluation of the support's
+	                       law over the window and one solve, the last (within
+	                       RW_SUPPORT_TOL) included */
+	int support_most;   /* the most iterations one step took */
+	int statics_iters;  /* Newton iterations of the latest static equilibrium on a
+	                       nonlinear support (0 on a linear one or a friction
+	                       alone) */
+	long contact_solves; /* a coupled vehicle: Newton solves of its contact forces
+	                        (one a step, more on a nonlinear support); 0 under
+	                        constant loads */
+	long contact_iters;  /* their iterations, each factoring the contacts'
+	                        Jacobian once, the last (within RW_CONTACT_TOL)
+	                        included */
+	int contact_most;    /* the most iterations one solve took */
+} rw_fe_stats;
+RW_API void rw_fe_stats_get(const rw_fe *fe, rw_fe_stats *out);
+
 /* The current field without copying: nodes at x0 + i h, i < nodes,
  * dof[2i] = w (m), dof[2i + 1] = w' (1). Valid until the next step. */
 typedef struct rw_fe_view {

@@ -26,7 +26,7 @@ static const double gauss_w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521
 /* The friction's damping moved into the step matrix, as a share of its
  * tangent at rest F / vref: half of it puts the remainder's tangent in
  * [-c_f, c_f] instead of [0, 2 c_f], which halves the contraction factor
- * of the step's iteration (solve/fe.c). */
+ * of the step's iteration (solve/README.md). */
 #define SHIFT_SHARE 0.5
 
 rw_support_model rw_support_model_of(const rw_track_def *d)

@@ -10,7 +10,7 @@
  * remainder of exactly zero there and a law k0 w exactly the linear
  * foundation k0). c_f is the friction's damping moved into the step matrix
  * (rw_window.extra_damping) to make the step's iteration contract; see
- * solve/fe.c.
+ * solve/README.md.
  *
  * The laws, with k the local modulus, m g the track's weight per metre
  * ((rail + added mass) g) and w_g = m g / k its sag:
@@ -29,14 +29,6 @@
 #include "railwave/railwave.h"
 
 #include <stdbool.h>
-
-/* The step's iteration stops when the change of the deflection in an
- * iteration is at most RW_SUPPORT_TOL (railwave/track.h) of the peak
- * deflection in the window; after this many it gives up. */
-#define RW_SUPPORT_MAX_ITER 60
-/* The most past iterations the step's Anderson mixing combines
- * (solve/fe.c). */
-#define RW_SUPPORT_DEPTH 2
 
 /* Gauss points of one element: 4 on each piece between breaks, at most
  * RW_SUPPORT_MAX_PIECES pieces (further breaks inside one element are

@@ -292,11 +292,6 @@ bool rw_window_interpolate(const rw_window *w, const double *u, double x, double
 	return true;
 }
 
-void rw_window_load_inside(const rw_window *w, double a, double p, double x, double out[4])
-{
-	w->rail->load_inside(&w->track->def, w->h, a, p, x, out);
-}
-
 void rw_window_point_loads(const rw_window *w, const double *x, const double *p, int count,
                            rw_nodal *out)
 {

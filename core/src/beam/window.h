@@ -18,7 +18,7 @@
  * damping layers move with it) and the factor is kept, on a varying one it
  * is reassembled and refactored. `version` counts the factorisations, so
  * what is derived from the factor (the compliance at the wheels) can tell
- * when it is stale. Solvers (solve/fe.c, solve/coupled.c) own the state
+ * when it is stale. The solver (solve/rail_state.h) owns the state
  * vectors; the window owns no state but its position.
  */
 #ifndef RW_BEAM_WINDOW_H
@@ -151,7 +151,11 @@ static inline void rw_window_shape(const rw_window *w, double s, double n[4])
 }
 /* Adds to out (w, w', w'', w''') at x (m from an element's left end) what
  * a point load p at a inside that element adds to the nodes' field. */
-void rw_window_load_inside(const rw_window *w, double a, double p, double x, double out[4]);
+static inline void rw_window_load_inside(const rw_window *w, double a, double p, double x,
+                                         double out[4])
+{
+	w->rail->load_inside(&w->track->def, w->h, a, p, x, out);
+}
 /* w, w', w'', w''' of the nodal field u alone at track position x;
  * false (out untouched) outside the window. */
 bool rw_window_interpolate(const rw_window *w, const double *u, double x, double out[4]);

@@ -1,7 +1,8 @@
 /* The fused Newmark step over a twisted factor, internal to the core: in a
  * header so that it is compiled into the loop that calls it (as a function
  * of its own it took a fifth more instructions per step: the caller's
- * knowledge of its arrays does not cross a call). */
+ * knowledge of its arrays does not cross a call), always, even where a
+ * file calls it twice (the compiler would keep it out of line then). */
 #ifndef RW_NUMERIC_NEWMARK_H
 #define RW_NUMERIC_NEWMARK_H
 
@@ -33,10 +34,16 @@ static inline double rhs_row(int i, const double *restrict krow, const double *r
  * independent work hides in the latency of the two recurrences); the
  * backward pass updates u and v as each increment appears. The last three
  * values of each recurrence ride in registers. */
-static inline void rw_twisted_newmark(const rw_twisted *t, const double *restrict krow,
-                                      const double *restrict mrow, double *restrict u,
-                                      double *restrict v, const double *restrict f,
-                                      double *restrict y, double c2)
+#if defined(__GNUC__)
+#define RW_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define RW_ALWAYS_INLINE inline
+#endif
+
+static RW_ALWAYS_INLINE void rw_twisted_newmark(const rw_twisted *t, const double *restrict krow,
+                                                const double *restrict mrow, double *restrict u,
+                                                double *restrict v, const double *restrict f,
+                                                double *restrict y, double c2)
 {
 	const int n = t->n, m = t->m;
 	const double *lt = t->lt, *lb = t->lb + 3, *dinv = t->dinv;
