@@ -18,6 +18,7 @@ if cmocka_dep.found()
     'banded solvers' : 'core/test_band.c',
     'nonlinear support' : 'core/test_nonlinear_support.c',
     'out of memory at every allocation' : 'core/test_oom.c',
+    'iteration statistics' : 'core/test_stats.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
