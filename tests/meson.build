@@ -19,6 +19,7 @@ if cmocka_dep.found()
     'nonlinear support' : 'core/test_nonlinear_support.c',
     'out of memory at every allocation' : 'core/test_oom.c',
     'iteration statistics' : 'core/test_stats.c',
+    'moving window' : 'core/test_window.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
