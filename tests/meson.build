@@ -20,6 +20,7 @@ if cmocka_dep.found()
     'out of memory at every allocation' : 'core/test_oom.c',
     'iteration statistics' : 'core/test_stats.c',
     'moving window' : 'core/test_window.c',
+    'Hermite beam element' : 'core/test_element.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
