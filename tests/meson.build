@@ -21,6 +21,7 @@ if cmocka_dep.found()
     'iteration statistics' : 'core/test_stats.c',
     'moving window' : 'core/test_window.c',
     'Hermite beam element' : 'core/test_element.c',
+    'dense matrices' : 'core/test_dense.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
