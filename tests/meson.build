@@ -22,6 +22,7 @@ if cmocka_dep.found()
     'moving window' : 'core/test_window.c',
     'Hermite beam element' : 'core/test_element.c',
     'dense matrices' : 'core/test_dense.c',
+    'Newton iteration' : 'core/test_newton.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
