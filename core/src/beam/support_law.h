@@ -1,27 +1,8 @@
 /* The support's law (railwave/track.h's rw_support) on the rail's window,
- * internal to the core.
- *
- * The window's matrices carry the linear foundation k(x) w. A nonlinear
- * support adds the remainder
- *   r(w, w') = q(w) - k w + F tanh(w' / RW_SUPPORT_VREF) - c_f w'
- * as consistent nodal forces, integrated by 4-point Gauss-Legendre on each
- * piece of an element between the track's kinks and jumps (the points the
- * window integrates k at, so that a law equal to k w somewhere gives a
- * remainder of exactly zero there and a law k0 w exactly the linear
- * foundation k0). c_f is the friction's damping moved into the step matrix
- * (rw_window.extra_damping) to make the step's iteration contract; see
- * solve/README.md.
- *
- * The laws, with k the local modulus, m g the track's weight per metre
- * ((rail + added mass) g) and w_g = m g / k its sag:
- *   tensionless: q = k w for w >= -w_g + w_g/20, q = -m g for
- *     w <= -w_g - w_g/20 (the ballast carries nothing, the weight holds the
- *     rail down), and between them the quadratic that joins the two with a
- *     continuous tangent (the corner rounded over w_g/10, centred on it);
- *   hardening: the tangent k_t = k0 + (k - k0) S(w / w0), S(s) = 3 s^2 - 2 s^3
- *     on [0, 1], 0 below and 1 above; q its integral from q(0) = 0:
- *     k0 w for w <= 0, k w - (k - k0) w0 / 2 for w >= w0.
- * Both are continuous with their tangent, and monotone.
+ * internal to the core: the tensionless and hardening laws and the dry
+ * friction, what they add to the linear foundation k w that the window's
+ * matrices carry (the remainder), as consistent nodal forces and as a
+ * tangent. The laws and the method: beam/README.md.
  */
 #ifndef RW_BEAM_SUPPORT_LAW_H
 #define RW_BEAM_SUPPORT_LAW_H

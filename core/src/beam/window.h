@@ -1,25 +1,8 @@
-/* The rail's moving window of finite elements, internal to the core.
- *
- * Elements of the track's rail on its foundation (beam/structure.h: w and
- * a rotation at each node) on a mesh fixed on the
- * track; a window of it follows the vehicle, dropping one element behind
- * and adding one ahead whenever the vehicle has crossed one, so the vehicle
- * can run forever. It reaches as far as the steady response decays to 1e-4
- * on each side, and beyond that carries damping layers that absorb what a
- * transient sends out; its front node is clamped at zero, so the element
- * added ahead joins two nodes at rest and brings no energy with it.
- *
- * The window owns the matrices of one Newmark average-acceleration step:
- * -2K and 4/dt M (to build the right-hand side) and the factor of
- * K + 4/dt^2 M + 2/dt C (C with a support's friction's share, see
- * beam/support_law.h). Track element matrices live in a ring indexed by
- * the global element number, so a shift computes one new element; on
- * uniform track the window's matrices are the same after a shift (the
- * damping layers move with it) and the factor is kept, on a varying one it
- * is reassembled and refactored. `version` counts the factorisations, so
- * what is derived from the factor (the compliance at the wheels) can tell
- * when it is stale. The solver (solve/rail_state.h) owns the state
- * vectors; the window owns no state but its position.
+/* The rail's moving window of finite elements, internal to the core: a
+ * window of the track's rail on its foundation (beam/structure.h) that
+ * follows the vehicle by whole elements, with damping layers at its ends,
+ * and owns the matrices and the factor of a Newmark step. How it works:
+ * beam/README.md.
  */
 #ifndef RW_BEAM_WINDOW_H
 #define RW_BEAM_WINDOW_H

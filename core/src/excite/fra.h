@@ -1,16 +1,7 @@
 /* The FRA random profile's synthesis (internal): its grid, its line
  * spectrum and its phases, declared here so that the core's tests can check
  * the synthesis against the PSD it stands for, not only the profile it
- * gives.
- *
- * The profile is a sum of RW_FRA_MODES cosines, one per bin of a
- * logarithmic grid of wavenumbers over the band RW_FRA_LAMBDA_MAX to
- * RW_FRA_LAMBDA_MIN: logarithmic because the PSD falls as Omega^-2 to
- * Omega^-4, so that equal ratios, not equal widths, carry comparable
- * detail, and because incommensurate wavenumbers keep the profile from
- * repeating (equal widths dOmega would repeat it every 2 pi / dOmega). Each
- * cosine carries the variance of its whole bin, so the profile's variance
- * is the integral of the PSD over the band for any number of modes.
+ * gives. Why a logarithmic grid: excite/README.md.
  */
 #ifndef RW_EXCITE_FRA_H
 #define RW_EXCITE_FRA_H

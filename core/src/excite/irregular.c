@@ -1,19 +1,9 @@
-/* The irregularities that excite the coupled vehicle: wheel harmonics and a
- * flat (in the distance rolled), and on the rail a harmonic, dipped joints,
- * an FRA random profile and a measured profile (in track position).
- *
- * The wheel flat starts half a turn after t = 0 (at s = pi R): a run that
- * starts in static equilibrium then rolls half a turn on a round wheel
- * before the first impact, rather than starting inside the flat.
- *
- * The random profile is synthesised on a grid in chunks as the vehicle
- * reaches them (see excite/fra.h): a few hundred cosines per wheel per time
- * step would cost more than the rest of the solver. Every grid value is a
- * function of the seed and its index alone, so a position gives the same
- * value whatever was evaluated before and in whatever order; the phases are
- * the same on every platform (splitmix64), the profile to the last bits of
- * libm's cos and sin. Nothing is allocated after create.
- */
+/* The irregularities that excite the coupled vehicle (railwave/irregular.h):
+ * wheel harmonics and a flat in the distance rolled; on the rail a
+ * harmonic, dipped joints, the FRA random profile (synthesised in chunks
+ * as the vehicle reaches them) and a measured profile in track position.
+ * Where the flat starts and why the profile is reproducible:
+ * excite/README.md. */
 #include "railwave/alloc.h"
 #include "railwave/irregular.h"
 #include "railwave/limits.h"
