@@ -188,7 +188,11 @@ rw_status rw_rail_state_step(rw_rail_state *r, int steps)
 			r->f[f1.idx[i]] += f1.val[i];
 		for (int i = 0; i < r->f0.count; i++)
 			r->f[r->f0.idx[i]] += r->f0.val[i];
-		rw_twisted_newmark(&r->win.tw, r->win.krow, r->win.mrow, r->u, r->vel, r->f, r->y,
+		/* the factor's fields copied, so that the compiler knows no store
+		 * of the step's changes them (else it reloads them in the loop:
+		 * 0.6 % more instructions a step, callgrind) */
+		const rw_twisted tw = r->win.tw;
+		rw_twisted_newmark(&tw, r->win.krow, r->win.mrow, r->u, r->vel, r->f, r->y,
 		                   2.0 / dt);
 		if (r->nonlinear) {
 			rw_status st = rw_rail_state_support_finish(r);
@@ -214,7 +218,8 @@ void rw_rail_state_step_free(rw_rail_state *r)
 {
 	for (int i = 0; i < r->f0.count; i++)
 		r->f[r->f0.idx[i]] += r->f0.val[i];
-	rw_twisted_newmark(&r->win.tw, r->win.krow, r->win.mrow, r->u, r->vel, r->f, r->y,
+	const rw_twisted tw = r->win.tw; /* (as in rw_rail_state_step) */
+	rw_twisted_newmark(&tw, r->win.krow, r->win.mrow, r->u, r->vel, r->f, r->y,
 	                   2.0 / r->win.dt);
 	for (int i = 0; i < r->f0.count; i++)
 		r->f[r->f0.idx[i]] = 0.0;
