@@ -2,16 +2,10 @@
  * spectrum are known in closed form: LU's solutions within the forward
  * error bound that the condition number sets and its residuals within the
  * backward one, at any size; a pivot in the first column; a singular
- * matrix refused; Jacobi's eigenvalues and vectors of the second
- * difference matrix.
- *
- * Not here: interchanges after the first column. rw_dense_lu swaps whole
- * rows, multipliers included, while rw_dense_lu_solve interchanges as it
- * eliminates (LINPACK's order), which is right only when the multipliers
- * stay: with a later interchange the solve is wrong. This test found it;
- * the fix changes the coupled vehicle's statics to the last bits and so
- * the stored determinism hash, which is the lead's to decide (see the
- * report of issue 16's core part). */
+ * matrix refused; the Hilbert matrices, whose partial pivoting
+ * interchanges rows after the first column, against their integer
+ * inverses; Jacobi's eigenvalues and vectors of the second difference
+ * matrix. */
 #include "testutil.h"
 
 #include "numeric/dense.h"
@@ -113,6 +107,75 @@ static void a_zero_first_pivot_is_interchanged(void **state)
 	}
 }
 
+static double binomial(int n, int k)
+{
+	double c = 1.0;
+	for (int i = 1; i <= k; i++)
+		c = c * (n - k + i) / i;
+	return c;
+}
+
+/* The Hilbert matrix's inverse, integers: (-1)^(i+j) (i+j+1)
+ * C(n+i, n-j-1) C(n+j, n-i-1) C(i+j, i)^2, from 0. */
+static double hilbert_inverse(int n, int i, int j)
+{
+	const double b = binomial(i + j, i);
+	return ((i + j) % 2 ? -1.0 : 1.0) * (i + j + 1) * binomial(n + i, n - j - 1) *
+	       binomial(n + j, n - i - 1) * b * b;
+}
+
+/* The Hilbert matrices of orders 4 to 8, whose pivoting interchanges rows
+ * after the first column (order 6: rows 1-2, then 2-5, 3-5 and 4-5): the
+ * columns of the inverse within the forward bound 4 n eps kappa, kappa the
+ * max-norm condition number from the exact inverse (2.8e4 to 3.4e10), and
+ * the residuals within the backward bound. */
+static void hilbert_matrices_with_interchanges_solve_within_their_bounds(void **state)
+{
+	(void)state;
+	for (int n = 4; n <= 8; n++) {
+		double a[64], lu[64], inv_norm = 0.0, a_norm = 0.0;
+		int piv[8], swaps = 0;
+		for (int i = 0; i < n; i++) {
+			double ra = 0.0, ri = 0.0;
+			for (int j = 0; j < n; j++) {
+				a[i * n + j] = lu[i * n + j] = 1.0 / (i + j + 1);
+				ra += fabs(a[i * n + j]);
+				ri += fabs(hilbert_inverse(n, i, j));
+			}
+			a_norm = fmax(a_norm, ra);
+			inv_norm = fmax(inv_norm, ri);
+		}
+		assert_true(rw_dense_lu(n, lu, piv));
+		for (int k = 1; k < n; k++)
+			swaps += piv[k] != k;
+		assert_true(swaps > 0);
+		const double kappa = a_norm * inv_norm;
+		double worst = 0.0, worst_res = 0.0;
+		for (int j = 0; j < n; j++) {
+			double x[8] = {0};
+			x[j] = 1.0;
+			rw_dense_lu_solve(n, lu, piv, x);
+			double err = 0.0, norm = 0.0, xnorm = 0.0, res = 0.0;
+			for (int i = 0; i < n; i++) {
+				err = fmax(err, fabs(x[i] - hilbert_inverse(n, i, j)));
+				norm = fmax(norm, fabs(hilbert_inverse(n, i, j)));
+				xnorm = fmax(xnorm, fabs(x[i]));
+				double r = -(i == j);
+				for (int k = 0; k < n; k++)
+					r += a[i * n + k] * x[k];
+				res = fmax(res, fabs(r));
+			}
+			worst = fmax(worst, err / norm);
+			worst_res = fmax(worst_res, res / (a_norm * xnorm));
+		}
+		print_message("Hilbert %d, kappa %.3g, %d interchanges after the first column: "
+		              "forward error %.2g (bound %.2g), residual %.2g\n",
+		              n, kappa, swaps, worst, 4.0 * n * DBL_EPSILON * kappa, worst_res);
+		assert_true(worst <= 4.0 * n * DBL_EPSILON * kappa);
+		assert_true(worst_res <= 4.0 * n * DBL_EPSILON);
+	}
+}
+
 /* A matrix whose rows are dependent has a zero pivot: refused. */
 static void a_singular_matrix_is_refused(void **state)
 {
@@ -166,6 +229,7 @@ int main(void)
 	    cmocka_unit_test(lu_solves_within_the_bounds_the_condition_number_sets),
 	    cmocka_unit_test(a_zero_first_pivot_is_interchanged),
 	    cmocka_unit_test(a_singular_matrix_is_refused),
+	    cmocka_unit_test(hilbert_matrices_with_interchanges_solve_within_their_bounds),
 	    cmocka_unit_test(jacobi_finds_the_second_difference_spectrum),
 	};
 	return cmocka_run_group_tests_name("dense matrices", tests, NULL, NULL);

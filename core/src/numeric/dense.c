@@ -17,8 +17,12 @@ bool rw_dense_lu(int n, double *a, int *piv)
 		piv[k] = p;
 		if (a[p * n + k] == 0.0)
 			return false;
+		/* the rows' remaining columns only: the multipliers already
+		 * stored stay with the elimination step that made them, as the
+		 * solve, which interchanges as it eliminates, reads them
+		 * (LINPACK's dgefa and dgesl) */
 		if (p != k)
-			for (int j = 0; j < n; j++) {
+			for (int j = k; j < n; j++) {
 				double t = a[k * n + j];
 				a[k * n + j] = a[p * n + j];
 				a[p * n + j] = t;
