@@ -6,6 +6,7 @@ core_src = files(
   'src/model/rail.c',
   'src/model/track.c',
   'src/model/loads.c',
+  'src/model/random.c',
   'src/vehicle/def.c',
   'src/vehicle/multibody.c',
   'src/vehicle/statics.c',
@@ -14,13 +15,24 @@ core_src = files(
   'src/numeric/twisted.c',
   'src/numeric/dense.c',
   'src/numeric/newton.c',
+  'src/numeric/anderson.c',
   'src/numeric/element.c',
+  'src/beam/structure.c',
+  'src/beam/euler_bernoulli.c',
+  'src/beam/winkler.c',
   'src/beam/window.c',
-  'src/beam/support.c',
+  'src/beam/support_law.c',
   'src/solve/metrics.c',
   'src/solve/steady.c',
+  'src/solve/rail_state.c',
+  'src/solve/rail_support.c',
+  'src/solve/constant_loads.c',
+  'src/solve/coupled_vehicle.c',
+  'src/solve/coupled_vehicle_step.c',
+  'src/solve/coupled_vehicle_statics.c',
   'src/solve/fe.c',
-  'src/solve/coupled.c',
+  'src/solve/settle.c',
+  'src/solve/fe_access.c',
 )
 
 subdir('include/railwave') # version.h
@@ -40,6 +52,7 @@ core_headers = files(
   'include/railwave/fe.h',
   'include/railwave/units.h',
   'include/railwave/limits.h',
+  'include/railwave/random.h',
 )
 install_headers(core_headers, version_h, subdir : 'railwave')
 

@@ -18,6 +18,11 @@ if cmocka_dep.found()
     'banded solvers' : 'core/test_band.c',
     'nonlinear support' : 'core/test_nonlinear_support.c',
     'out of memory at every allocation' : 'core/test_oom.c',
+    'iteration statistics' : 'core/test_stats.c',
+    'moving window' : 'core/test_window.c',
+    'Hermite beam element' : 'core/test_element.c',
+    'dense matrices' : 'core/test_dense.c',
+    'Newton iteration' : 'core/test_newton.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,

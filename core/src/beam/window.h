@@ -1,31 +1,16 @@
-/* The rail's moving window of finite elements, internal to the core.
- *
- * Hermite cubic elements (w and w' at each node) on a mesh fixed on the
- * track; a window of it follows the vehicle, dropping one element behind
- * and adding one ahead whenever the vehicle has crossed one, so the vehicle
- * can run forever. It reaches as far as the steady response decays to 1e-4
- * on each side, and beyond that carries damping layers that absorb what a
- * transient sends out; its front node is clamped at zero, so the element
- * added ahead joins two nodes at rest and brings no energy with it.
- *
- * The window owns the matrices of one Newmark average-acceleration step:
- * -2K and 4/dt M (to build the right-hand side) and the factor of
- * K + 4/dt^2 M + 2/dt C (C with a support's friction's share, see
- * beam/support.h). Track element matrices live in a ring indexed by
- * the global element number, so a shift computes one new element; on
- * uniform track the window's matrices are the same after a shift (the
- * damping layers move with it) and the factor is kept, on a varying one it
- * is reassembled and refactored. `version` counts the factorisations, so
- * what is derived from the factor (the compliance at the wheels) can tell
- * when it is stale. Solvers (solve/fe.c, solve/coupled.c) own the state
- * vectors; the window owns no state but its position.
+/* The rail's moving window of finite elements, internal to the core: a
+ * window of the track's rail on its foundation (beam/structure.h) that
+ * follows the vehicle by whole elements, with damping layers at its ends,
+ * and owns the matrices and the factor of a Newmark step. How it works:
+ * beam/README.md.
  */
 #ifndef RW_BEAM_WINDOW_H
 #define RW_BEAM_WINDOW_H
 
 #include "railwave/railwave.h"
 
-#include "beam/support.h"
+#include "beam/structure.h"
+#include "beam/support_law.h"
 #include "numeric/band.h"
 
 #include <stdbool.h>
@@ -41,8 +26,10 @@
 #define RW_WINDOW_MAX_ELEMENTS 50000
 
 typedef struct rw_window {
-	const rw_track *track; /* the owner's copy; must outlive the window */
-	bool uniform;          /* k and c the same everywhere: the factor is kept */
+	const rw_track *track;               /* the owner's copy; must outlive the window */
+	const rw_rail_ops *rail;             /* the track's rail and foundation */
+	const rw_foundation_ops *foundation; /* (beam/structure.h) */
+	bool uniform;                        /* k and c the same everywhere: the factor is kept */
 
 	double h;  /* element length, m */
 	double dt; /* s */
@@ -63,7 +50,7 @@ typedef struct rw_window {
 	double *elem_k, *elem_c; /* per element (ring by global index), 16 each */
 	double *elem_s;          /* damping layers, per window element, 16 each */
 
-	/* A nonlinear support (beam/support.h): the Gauss points of the track
+	/* A nonlinear support (beam/support_law.h): the Gauss points of the track
 	 * elements (ring as elem_k; NULL when linear), and the friction's
 	 * damping the step matrix carries, N s/m^2 (0 without friction). */
 	rw_support_quad *quad;
@@ -81,12 +68,24 @@ typedef struct rw_nodal {
  * the response and so the window, the element and the step. */
 rw_beam rw_window_weakest_beam(const rw_track_def *d);
 
+/* How far the response to a load reaches (m, to where it has decayed to
+ * what the window may cut off) ahead and behind, at every speed up to the
+ * design speed, and its shortest wave at the design speed (m): what sizes
+ * the window and its automatic element. The solver that lays the window
+ * out finds them (solve/, from the exact steady state of the weakest
+ * beam). */
+typedef struct rw_window_reach {
+	double ahead, behind;
+	double shortest_wave;
+} rw_window_reach;
+
 /* Sizes the window for a vehicle `length` m long at speeds up to vmax
- * (m/s) on track, with element h and step dt (0: automatic), and places it
- * with the leading load at x. RW_ERR_COARSE when h or dt are beyond
- * rw_fe_limits, RW_ERR_TOO_LARGE when it would have too many elements. */
-rw_status rw_window_lay_out(rw_window *w, const rw_track *track, double length, double vmax,
-                            double h, double dt, double x);
+ * (m/s) on track, for the response's reach, with element h and step dt (0:
+ * automatic), and places it with the leading load at x. RW_ERR_COARSE
+ * when h or dt are beyond rw_fe_limits, RW_ERR_TOO_LARGE when it would
+ * have too many elements. */
+rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window_reach *reach,
+                            double length, double vmax, double h, double dt, double x);
 /* Allocates the matrices and fills the element ring and the damping layers
  * (after lay_out). */
 rw_status rw_window_alloc(rw_window *w);
@@ -128,6 +127,21 @@ static inline bool rw_window_due(const rw_window *w, double x)
 /* The element holding track position x and the local coordinate s in it;
  * false outside the window. */
 bool rw_window_locate(const rw_window *w, double x, int *e, double *s);
+/* The rail's shape functions at s of an element. */
+static inline void rw_window_shape(const rw_window *w, double s, double n[4])
+{
+	w->rail->shape(&w->track->def, s, w->h, n);
+}
+/* Adds to out (w, w', w'', w''') at x (m from an element's left end) what
+ * a point load p at a inside that element adds to the nodes' field. */
+static inline void rw_window_load_inside(const rw_window *w, double a, double p, double x,
+                                         double out[4])
+{
+	w->rail->load_inside(&w->track->def, w->h, a, p, x, out);
+}
+/* w, w', w'', w''' of the nodal field u alone at track position x;
+ * false (out untouched) outside the window. */
+bool rw_window_interpolate(const rw_window *w, const double *u, double x, double out[4]);
 /* Nodal forces of `count` point loads p[i] (N, downward) at track positions
  * x[i]; loads outside the window are left out. */
 void rw_window_point_loads(const rw_window *w, const double *x, const double *p, int count,

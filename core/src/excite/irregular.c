@@ -1,21 +1,13 @@
-/* The irregularities that excite the coupled vehicle: wheel harmonics and a
- * flat (in the distance rolled), and on the rail a harmonic, dipped joints,
- * an FRA random profile and a measured profile (in track position).
- *
- * The wheel flat starts half a turn after t = 0 (at s = pi R): a run that
- * starts in static equilibrium then rolls half a turn on a round wheel
- * before the first impact, rather than starting inside the flat.
- *
- * The random profile is synthesised on a grid in chunks as the vehicle
- * reaches them (see excite/fra.h): a few hundred cosines per wheel per time
- * step would cost more than the rest of the solver. Every grid value is a
- * function of the seed and its index alone, so a position gives the same
- * value whatever was evaluated before and in whatever order; the phases are
- * the same on every platform (splitmix64), the profile to the last bits of
- * libm's cos and sin. Nothing is allocated after create.
- */
+/* The irregularities that excite the coupled vehicle (railwave/irregular.h):
+ * wheel harmonics and a flat in the distance rolled; on the rail a
+ * harmonic, dipped joints, the FRA random profile (synthesised in chunks
+ * as the vehicle reaches them) and a measured profile in track position.
+ * Where the flat starts and why the profile is reproducible:
+ * excite/README.md. */
 #include "railwave/alloc.h"
 #include "railwave/irregular.h"
+#include "railwave/limits.h"
+#include "railwave/random.h"
 #include "railwave/loads.h"
 
 #include "excite/fra.h"
@@ -26,17 +18,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Wheel harmonics above this order have wavelengths under 8 cm on a 1.25 m
- * wheel, shorter than the contact patch filters and the rail's elements
- * resolve; out-of-round wheels are measured up to order 20 or so. The
- * command line (app/config/irregularity.c) uses the same bound. */
-#define MAX_HARMONIC_ORDER 50
+/* The bounds of the wheel harmonics' order and of a measured profile's
+ * gaps are railwave/limits.h's (RW_HARMONIC_ORDER_MAX: above order 50 the
+ * wavelengths are under 8 cm on a 1.25 m wheel, shorter than the contact
+ * patch filters and the rail's elements resolve; RW_PROFILE_GAP_MAX:
+ * linear interpolation over a longer gap would invent a straight rail
+ * where nothing was measured). */
 /* m either side of a joint that its dip spans. */
 #define JOINT_HALF_LENGTH 1.0
-/* m, the longest gap of a measured profile: linear interpolation over a
- * longer one would invent a straight rail where nothing was measured. The
- * command line uses the same bound. */
-#define PROFILE_MAX_GAP 1.0
 
 /* The FRA classes' A_v, cm^2 rad/m (class 1 to 6), and the shared k and
  * Omega_c; see rw_fra_psd for the source. */
@@ -140,22 +129,14 @@ void rw_fra_lines(int track_class, double *omega, double *amplitude)
 	}
 }
 
-/* splitmix64, as in model/track.c: its output is the same on every
- * platform, so a seed names one profile everywhere. */
-static uint64_t splitmix64(uint64_t *s)
-{
-	uint64_t z = (*s += 0x9E3779B97F4A7C15u);
-	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
-	z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
-	return z ^ (z >> 31);
-}
-
 void rw_fra_phases(uint64_t seed, double *phase)
 {
-	/* another stream than the track's random field of the same seed */
+	/* splitmix64 (railwave/random.h), so that a seed names one profile
+	 * everywhere; another stream than the track's random field of the
+	 * same seed */
 	uint64_t s = seed ^ 0x6672612070726f66u;
 	for (int i = 0; i < RW_FRA_MODES; i++)
-		phase[i] = 2.0 * M_PI * ((double)(splitmix64(&s) >> 11) * 0x1p-53);
+		phase[i] = 2.0 * M_PI * ((double)(rw_splitmix64(&s) >> 11) * 0x1p-53);
 }
 
 static rw_status fra_init(fra_state *f, int track_class, uint64_t seed)
@@ -286,10 +267,10 @@ static rw_status check_profile(const rw_irregularity_def *d)
 			                i + 1, d->profile_x[i], d->profile_z[i]);
 		if (i > 0) {
 			double gap = d->profile_x[i] - d->profile_x[i - 1];
-			if (!(gap > 0.0 && gap <= PROFILE_MAX_GAP))
+			if (!(gap > 0.0 && gap <= RW_PROFILE_GAP_MAX))
 				return rw_range("measured profile points %d and %d are %g m apart: "
 				                "increasing, at most %g m apart",
-				                i, i + 1, gap, PROFILE_MAX_GAP);
+				                i, i + 1, gap, RW_PROFILE_GAP_MAX);
 		}
 	}
 	return RW_OK;
@@ -301,9 +282,9 @@ static rw_status check_def(const rw_irregularity_def *d, const rw_joints *j)
 		return rw_range("%d wheel harmonics: 0 to %d", d->harmonic_count, RW_MAX_HARMONICS);
 	for (int i = 0; i < d->harmonic_count; i++) {
 		const rw_harmonic *h = &d->harmonics[i];
-		if (h->order < 1 || h->order > MAX_HARMONIC_ORDER)
+		if (h->order < 1 || h->order > RW_HARMONIC_ORDER_MAX)
 			return rw_range("wheel harmonic %d of order %d: 1 to %d", i + 1, h->order,
-			                MAX_HARMONIC_ORDER);
+			                RW_HARMONIC_ORDER_MAX);
 		if (rw_need_finite(h->amplitude, "wheel harmonic amplitude, m") ||
 		    rw_need_finite(h->phase, "wheel harmonic phase, rad"))
 			return RW_ERR_RANGE;

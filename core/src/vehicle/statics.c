@@ -114,55 +114,12 @@ rw_status rw_vehicle_equilibrium(const rw_vehicle *v, const rw_contact *law, con
 	}
 	problem p = {v, law, s, slack, 1.0 / mean};
 	if (st == RW_OK)
-		st = rw_newton_solve(&nt, residual, &p, x);
+		st = rw_newton_solve(&nt, residual, &p, x, NULL);
 	if (st == RW_OK) {
 		memcpy(z, x, (size_t)n * sizeof *z);
 		memcpy(f, x + n, (size_t)nw * sizeof *f);
 	}
 	rw_free(mem);
 	rw_free(piv);
-	return st;
-}
-
-rw_status rw_steady_vehicle_loads(const rw_steady *steady, const rw_vehicle_def *def,
-                                  rw_contact_law contact, rw_loads *out)
-{
-	rw_vehicle *v;
-	rw_status st = rw_vehicle_create(&v, def);
-	if (st != RW_OK)
-		return st;
-	const int nw = v->wheels;
-	double s[RW_MAX_WHEELS * RW_MAX_WHEELS], free_[RW_MAX_WHEELS], f[RW_MAX_WHEELS];
-	rw_contact law[RW_MAX_WHEELS];
-	double *z = rw_alloc_zero((size_t)v->n, sizeof *z);
-	if (!z) {
-		rw_vehicle_destroy(v);
-		return RW_ERR_NOMEM;
-	}
-	/* the steady rail's compliance: wheel j's deflection under a unit load
-	 * at wheel k, all moving together */
-	for (int k = 0; k < nw; k++) {
-		f[k] = v->static_load[k];
-		rw_loads unit;
-		rw_wheel w = {v->wheel_offset[k], 1.0};
-		rw_loads_from_wheels(&unit, "unit", &w, 1);
-		unit.wheels[0].offset = v->wheel_offset[k]; /* not moved to 0 */
-		for (int j = 0; j < nw; j++) {
-			rw_point p;
-			rw_steady_eval(steady, &unit, v->wheel_offset[j], &p);
-			s[j * nw + k] = p.w;
-		}
-		free_[k] = 0.0;
-		law[k] = rw_contact_make(contact, v->hertz, v->static_load[k]);
-	}
-	st = rw_vehicle_equilibrium(v, law, s, free_, z, f);
-	if (st == RW_OK) {
-		rw_wheel w[RW_MAX_WHEELS];
-		for (int j = 0; j < nw; j++)
-			w[j] = (rw_wheel){v->wheel_offset[j], f[j]};
-		st = rw_loads_from_wheels(out, def->name, w, nw);
-	}
-	rw_free(z);
-	rw_vehicle_destroy(v);
 	return st;
 }
