@@ -44,7 +44,7 @@ if python.found()
     args : [files('app/presets_test.py'), railwave_exe],
     timeout : 300)
   test('command line', python,
-    args : [files('app/cli_test.py'), railwave_exe],
+    args : [files('app/cli_vehicle_test.py'), railwave_exe],
     env : [lsan_env],
     timeout : 300)
   # numpy for the frequency-domain checks (skipped without it)
