@@ -43,10 +43,28 @@ if python.found()
   test('presets against the paper', python,
     args : [files('app/presets_test.py'), railwave_exe],
     timeout : 300)
-  test('command line', python,
-    args : [files('app/cli_vehicle_test.py'), railwave_exe],
-    env : [lsan_env],
-    timeout : 300)
+  # The command line from outside, one file per subject (the helpers they
+  # share: app/cli_common.py); `meson test --suite cli` runs them all. They
+  # need the standard library only and run on the Python meson runs with,
+  # which starts in some 50 ms (a pyenv shim found on PATH takes 500).
+  cli_python = import('python').find_installation()
+  cli_tests = {
+    'help, options and numbers on the command line' : 'app/cli_general_test.py',
+    'profile on the command line' : 'app/cli_profile_test.py',
+    'run on the command line' : 'app/cli_run_test.py',
+    'sweep on the command line' : 'app/cli_sweep_test.py',
+    'presets on the command line' : 'app/cli_presets_test.py',
+    'files the commands write' : 'app/cli_output_files_test.py',
+    'files the commands read' : 'app/cli_input_files_test.py',
+    'vehicle files with masses' : 'app/cli_vehicle_test.py',
+  }
+  foreach name, src : cli_tests
+    test(name, cli_python,
+      args : [files(src), railwave_exe],
+      env : [lsan_env],
+      suite : 'cli',
+      timeout : 300)
+  endforeach
   # numpy for the frequency-domain checks (skipped without it)
   test('coupled model on the command line', have_python ? py : python,
     args : [files('app/coupled_test.py'), railwave_exe],
