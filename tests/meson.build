@@ -5,6 +5,9 @@
 # .ci/install-deps installs them all.
 cmocka_dep = dependency('cmocka', required : false)
 python = find_program('python3', required : false)
+# The Python meson runs with, for the tests that need the standard library
+# only: it starts in some 50 ms (a pyenv shim found on PATH takes 500).
+meson_python = import('python').find_installation()
 # LeakSanitizer: Mesa's OSMesa leaks a little per context (render/lsan-osmesa.supp)
 lsan_env = 'LSAN_OPTIONS=print_suppressions=0:suppressions=' + meson.project_source_root() / 'render' / 'lsan-osmesa.supp'
 # The program finds the renderer module beside it in the build tree.
@@ -44,10 +47,7 @@ if python.found()
     args : [files('app/presets_test.py'), railwave_exe],
     timeout : 300)
   # The command line from outside, one file per subject (the helpers they
-  # share: app/cli_common.py); `meson test --suite cli` runs them all. They
-  # need the standard library only and run on the Python meson runs with,
-  # which starts in some 50 ms (a pyenv shim found on PATH takes 500).
-  cli_python = import('python').find_installation()
+  # share: app/cli_common.py); `meson test --suite cli` runs them all.
   cli_tests = {
     'help, options and numbers on the command line' : 'app/cli_general_test.py',
     'profile on the command line' : 'app/cli_profile_test.py',
@@ -59,7 +59,7 @@ if python.found()
     'vehicle files with masses' : 'app/cli_vehicle_test.py',
   }
   foreach name, src : cli_tests
-    test(name, cli_python,
+    test(name, meson_python,
       args : [files(src), railwave_exe],
       env : [lsan_env],
       suite : 'cli',
@@ -225,6 +225,14 @@ if python.found() and get_option('b_sanitize') == 'none'
     is_parallel : false,
     timeout : 300)
 endif
+
+# The source tree's layout, from the sources alone: the folder-level include
+# graph of core/, app/ and render/ has no cycle (include_graph.py --print
+# shows it). See layout/includes.py.
+test('folder include graph without a cycle', meson_python,
+  args : [files('layout/include_graph.py'), '--root', meson.project_source_root()],
+  suite : 'layout',
+  timeout : 60)
 
 # The fuzz targets' corpora, replayed (and the targets, with -Dfuzz=enabled).
 subdir('fuzz')
