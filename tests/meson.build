@@ -228,9 +228,14 @@ endif
 
 # The source tree's layout, from the sources alone: the folder-level include
 # graph of core/, app/ and render/ has no cycle (include_graph.py --print
-# shows it). See layout/includes.py.
+# shows it), and every #include is one its folder's README allows on its
+# "May depend on:" line (may_depend.py). See layout/includes.py.
 test('folder include graph without a cycle', meson_python,
   args : [files('layout/include_graph.py'), '--root', meson.project_source_root()],
+  suite : 'layout',
+  timeout : 60)
+test('includes that the folder READMEs allow', meson_python,
+  args : [files('layout/may_depend.py'), '--root', meson.project_source_root()],
   suite : 'layout',
   timeout : 60)
 
