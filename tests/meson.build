@@ -5,6 +5,9 @@
 # .ci/install-deps installs them all.
 cmocka_dep = dependency('cmocka', required : false)
 python = find_program('python3', required : false)
+# The Python meson runs with, for the tests that need the standard library
+# only: it starts in some 50 ms (a pyenv shim found on PATH takes 500).
+meson_python = import('python').find_installation()
 # LeakSanitizer: Mesa's OSMesa leaks a little per context (render/lsan-osmesa.supp)
 lsan_env = 'LSAN_OPTIONS=print_suppressions=0:suppressions=' + meson.project_source_root() / 'render' / 'lsan-osmesa.supp'
 # The program finds the renderer module beside it in the build tree.
@@ -48,10 +51,25 @@ if python.found()
   test('presets against the paper', python,
     args : [files('app/presets_test.py'), railwave_exe],
     timeout : 300)
-  test('command line', python,
-    args : [files('app/cli_test.py'), railwave_exe],
-    env : [lsan_env],
-    timeout : 300)
+  # The command line from outside, one file per subject (the helpers they
+  # share: app/cli_common.py); `meson test --suite cli` runs them all.
+  cli_tests = {
+    'help, options and numbers on the command line' : 'app/cli_general_test.py',
+    'profile on the command line' : 'app/cli_profile_test.py',
+    'run on the command line' : 'app/cli_run_test.py',
+    'sweep on the command line' : 'app/cli_sweep_test.py',
+    'presets on the command line' : 'app/cli_presets_test.py',
+    'files the commands write' : 'app/cli_output_files_test.py',
+    'files the commands read' : 'app/cli_input_files_test.py',
+    'vehicle files with masses' : 'app/cli_vehicle_test.py',
+  }
+  foreach name, src : cli_tests
+    test(name, meson_python,
+      args : [files(src), railwave_exe],
+      env : [lsan_env],
+      suite : 'cli',
+      timeout : 300)
+  endforeach
   # numpy for the frequency-domain checks (skipped without it)
   test('coupled model on the command line', have_python ? py : python,
     args : [files('app/coupled_test.py'), railwave_exe],
@@ -212,6 +230,19 @@ if python.found() and get_option('b_sanitize') == 'none'
     is_parallel : false,
     timeout : 300)
 endif
+
+# The source tree's layout, from the sources alone: the folder-level include
+# graph of core/, app/ and render/ has no cycle (include_graph.py --print
+# shows it), and every #include is one its folder's README allows on its
+# "May depend on:" line (may_depend.py). See layout/includes.py.
+test('folder include graph without a cycle', meson_python,
+  args : [files('layout/include_graph.py'), '--root', meson.project_source_root()],
+  suite : 'layout',
+  timeout : 60)
+test('includes that the folder READMEs allow', meson_python,
+  args : [files('layout/may_depend.py'), '--root', meson.project_source_root()],
+  suite : 'layout',
+  timeout : 60)
 
 # The fuzz targets' corpora, replayed (and the targets, with -Dfuzz=enabled).
 subdir('fuzz')
