@@ -71,9 +71,10 @@ if python.found()
     timeout : 120)
 endif
 
-# The man page and the bash completion (app/dist/) against the help texts.
+# The man pages and the bash completion (app/dist/) against the help texts.
 if python.found()
   if have_man
+    # every page of the custom target: railwave.1 and railwave-SUB.1
     test('man page', python,
       args : [files('dist/man_test.py'), railwave_exe, railwave_man],
       depends : railwave_man,

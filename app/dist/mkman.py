@@ -1,17 +1,42 @@
 #!/usr/bin/env python3
-"""Writes the man page railwave.1 from the program's own help texts.
+"""Writes the man pages railwave.1 and railwave-SUB.1 from the program's own
+help texts and the hand-written sources in man/.
 
-    python3 mkman.py --program build/app/railwave --template railwave.1.in \
-        --module-dir /usr/local/lib/railwave --output railwave.1
+    python3 mkman.py --program build/app/railwave --module-dir /usr/local/lib/railwave \
+        --output-dir build/app/dist man/railwave.md man/railwave-profile.md ...
 
 Runs `railwave --help` and `railwave SUB --help` for every subcommand the
-top-level help lists, and fills the template's placeholder lines:
-@SYNOPSIS@ (every usage line), @DESCRIPTION@ (the top-level help's text and
-its list of subcommands), @OPTIONS@ (the top-level options) and
-@SUBCOMMANDS@ (one subsection per subcommand: usage, description, every
-option). Anything the parser does not recognise stops the build with the
-offending line, rather than a man page that silently lost an option.
-Standard library only: meson runs it with its own Python.
+top-level help lists, and writes one page per source, NAME.md to NAME.1:
+railwave.1, the overview, and railwave-SUB.1 for each subcommand, as git
+has git-commit(1). Every subcommand must have its page and every page its
+subcommand, or the build stops. Anything the help parser does not recognise
+stops the build too, with the offending line, rather than a page that
+silently lost an option. Standard library only: meson runs it with its own
+Python.
+
+A source is a small Markdown, the hand-written part of its page:
+
+    # railwave-sweep(1)          the title; railwave(1) gives its summary
+                                 after a colon, the others take theirs from
+                                 the top-level help's list of subcommands
+    ## SECTION                   .SH SECTION
+    ### Subsection               .SS
+    text lines                   a paragraph; `code` is bold, *words*
+                                 italic, railwave-run(1) a reference
+    - item                       a bullet (continuation lines indented)
+    term                         a tagged paragraph (.TP): the term, then
+    : text                       its text (continuation lines indented)
+    ```                          an example, as it is typed (.EX ... .EE)
+    <!-- comment -->             a roff comment
+    @SYNOPSIS@, @DESCRIPTION@, @OPTIONS@, @SUBCOMMANDS@
+                                 on a line alone: filled from the help texts
+    @MODULE_DIR@                 the renderer module's installed directory
+
+@SYNOPSIS@ is the page's usage line (railwave(1): every usage line);
+@DESCRIPTION@ the help's paragraphs before its first option; @OPTIONS@ the
+rest of the help in its order: every option, the headers that group them
+and the paragraphs between (railwave(1): its two options); @SUBCOMMANDS@,
+railwave(1) only, each subcommand with its summary and its page.
 """
 import argparse
 import datetime
@@ -26,6 +51,9 @@ PROSE_WORD = re.compile(r"[a-z]+[,;.]?")
 OPTION_IN_TEXT = re.compile(r"(?<![\w-])(--?[A-Za-z][\w-]*)")
 # A minus sign: alone between spaces (x - x_lead) or before a number.
 MINUS = re.compile(r"(?<![\w-])-(?=[ \d.])")
+# A reference to a page of the set: railwave(1), railwave-run(1).
+PAGE_REF = re.compile(r"\b(railwave(?:-[a-z]+)?)\((\d)\)")
+ITALIC = re.compile(r"(?<![\w*\\])\*(\S(?:[^*]*?\S)?)\*(?![\w*])")
 
 
 class HelpError(Exception):
@@ -230,18 +258,19 @@ def render_blocks(blocks, skip_usage=True):
 
 
 def subcommands_of(top):
-    """The subcommand entries of the top-level help, under its header."""
-    names, under = [], False
+    """The subcommand entries of the top-level help, under its header, as
+    (name, summary)."""
+    subs, under = [], False
     for b in top:
         if b[0] == "header":
             under = b[1] == "Subcommands:"
         elif b[0] == "entry" and under:
-            names.append(b[1])
+            subs.append((b[1], " ".join(b[2])))
         elif b[0] != "entry":
             under = False
-    if not names:
+    if not subs:
         raise HelpError("the top-level help lists no subcommands")
-    return names
+    return subs
 
 
 def man_date():
@@ -254,77 +283,252 @@ def man_date():
     return d.strftime("%Y-%m-%d")
 
 
-def generate(program, template, module_dir):
+# the hand-written part -------------------------------------------------------
+
+def non_ascii(s):
+    """Characters beyond ASCII as groff's \\[uXXXX], whatever the input
+    encoding groff assumes."""
+    return "".join(c if ord(c) < 128 else "\\[u%04X]" % ord(c) for c in s)
+
+
+def code_text(s):
+    """Text as typed: every minus a \\- (copied as the key a user types)."""
+    return non_ascii(s.replace("\\", "\\e").replace("-", "\\-"))
+
+
+def inline_lines(lines):
+    """Lines of running text: `code` in bold (a span may go on to the next
+    line), *words* in italics, page references as man(7) writes them, the
+    rest as esc() escapes it."""
+    out, code = [], False
+    for s in lines:
+        line = ""
+        for i, p in enumerate(s.split("`")):
+            if i:
+                code = not code
+                line += "\\fB\\%" if code else "\\fR"
+            if code:
+                line += code_text(p)
+            else:
+                t = ITALIC.sub(lambda m: "\\fI" + m.group(1) + "\\fR", esc(p))
+                t = PAGE_REF.sub(lambda m: "\\fB\\%%%s\\fR(%s)" % (code_text(m.group(1)),
+                                                              m.group(2)), t)
+                line += non_ascii(t)
+        out.append("\\&" + line if line[:1] in (".", "'") else line)
+    if code:
+        raise HelpError("an unclosed ` in: %r" % " ".join(lines))
+    return out
+
+
+def inline(s):
+    """One line of running text, as inline_lines."""
+    return inline_lines([s])[0]
+
+
+def source_blocks(text):
+    """The blocks of a source: ("title", text), ("sh", heading), ("ss",
+    heading), ("para", [lines]), ("item", [lines]), ("tag", term, [lines]),
+    ("code", [lines]), ("comment", text), ("fill", name)."""
+    lines = text.split("\n")
+    blocks, i = [], 0
+    while i < len(lines):
+        line = lines[i].rstrip()
+        nxt = lines[i + 1].rstrip() if i + 1 < len(lines) else ""
+        i += 1
+        if not line:
+            continue
+        if line.startswith("```"):
+            code = []
+            while i < len(lines) and not lines[i].startswith("```"):
+                code.append(lines[i].rstrip().expandtabs())
+                i += 1
+            if i == len(lines):
+                raise HelpError("an example not closed with ```")
+            i += 1
+            blocks.append(("code", code))
+        elif line.startswith("<!--"):
+            while not line.endswith("-->"):
+                if i == len(lines):
+                    raise HelpError("a comment not closed with -->")
+                line += " " + lines[i].strip()
+                i += 1
+            blocks.append(("comment", line[4:-3].strip()))
+        elif re.fullmatch(r"@[A-Z_]+@", line):
+            blocks.append(("fill", line))
+        elif line.startswith("### "):
+            blocks.append(("ss", line[4:]))
+        elif line.startswith("## "):
+            blocks.append(("sh", line[3:]))
+        elif line.startswith("# "):
+            blocks.append(("title", line[2:]))
+        elif line.startswith("- "):
+            item = [line[2:]]
+            while i < len(lines) and lines[i].startswith("  ") and lines[i].strip():
+                item.append(lines[i].strip())
+                i += 1
+            blocks.append(("item", item))
+        elif nxt.startswith(": "):
+            body = [nxt[2:]]
+            i += 1
+            while i < len(lines) and lines[i].startswith("  ") and lines[i].strip():
+                body.append(lines[i].strip())
+                i += 1
+            blocks.append(("tag", line, body))
+        elif line.startswith(" "):
+            raise HelpError("an indented line outside an item or a tag: %r" % line)
+        else:
+            para = [line]
+            while (i < len(lines) and lines[i].strip() and not lines[i].startswith(("```", "#", "- ", " ", "<!--"))
+                   and not (i + 1 < len(lines) and lines[i + 1].startswith(": "))):
+                para.append(lines[i].rstrip())
+                i += 1
+            blocks.append(("para", para))
+    return blocks
+
+
+def roff_of(blocks, fills):
+    """The roff of a source's blocks after its title, the fills in place."""
+    out, after_item = [], False
+    for b in blocks:
+        kind = b[0]
+        if kind == "sh":
+            out.append(".SH " + b[1].upper())
+        elif kind == "ss":
+            out.append(".SS " + quoted_arg(inline(b[1])))
+        elif kind == "para":
+            out.append(".PP")
+            out += inline_lines(b[1])
+        elif kind == "item":
+            out.append(".IP \\(bu 2")
+            out += inline_lines(b[1])
+        elif kind == "tag":
+            out += [".TP", inline(b[1])]
+            out += inline_lines(b[2])
+        elif kind == "code":
+            out += [".PP", ".RS 4", ".EX"]
+            out += ["\\&" + code_text(x) if x[:1] in (".", "'") else code_text(x) for x in b[1]]
+            out += [".EE", ".RE"]
+        elif kind == "comment":
+            out.append('.\\" ' + b[1])
+        elif kind == "fill":
+            if b[1] not in fills:
+                raise HelpError("unknown placeholder %s" % b[1])
+            out += fills[b[1]]
+        elif kind == "title":
+            raise HelpError("a second title: %r" % b[1])
+    return out
+
+
+def page(source, fills, summary_of, version, date):
+    """One man page from its source's text."""
+    blocks = source_blocks(source)
+    if not blocks or blocks[0][0] != "title":
+        raise HelpError("a source must start with its title, # NAME(1)")
+    m = re.fullmatch(r"([a-z-]+)\((\d)\)(?::\s*(.+))?", blocks[0][1])
+    if not m:
+        raise HelpError("a title is NAME(SECTION) or NAME(SECTION): summary, not %r"
+                        % blocks[0][1])
+    name, section, summary = m.group(1), m.group(2), m.group(3) or summary_of(m.group(1))
+    out = ['.\\" %s(%s), written by app/dist/mkman.py from man/%s.md and the program\'s'
+           % (name, section, name), '.\\" help texts: edit those, not this.',
+           '.TH %s %s %s %s "User Commands"' % (quoted_arg(code_text(name.upper())), section,
+                                               date, quoted_arg(esc(version))),
+           ".SH NAME", "%s \\- %s" % (code_text(name), inline(summary))]
+    out += roff_of(blocks[1:], fills)
+    return name, "\n".join(out) + "\n"
+
+
+# the pages -------------------------------------------------------------------
+
+def synopsis_of(usages):
+    lines = []
+    for usage in usages:
+        lines += [usage_line(usage), ".br"]
+    return lines[:-1]
+
+
+def generate(program, sources, module_dir):
+    """{page name: roff} for every source, checked against the program's
+    subcommands."""
     top = parse_help(run_help(program))
     subs = subcommands_of(top)
+    summaries = {"railwave-" + s: text for s, text in subs}
     helps, missing = {}, {}
-    for s in subs:
+    for s, _ in subs:
         text, missing[s] = sub_help(program, s)
         if text is not None:
             helps[s] = parse_help(text)
     version = subprocess.run([program, "--version"], stdin=subprocess.DEVNULL,
                              capture_output=True, text=True, check=True,
                              timeout=60).stdout.strip()
+    date = man_date()
 
-    synopsis = []
-    for usage in [top[0][1]] + [helps[s][0][1] for s in subs if s in helps]:
-        synopsis += [usage_line(usage), ".br"]
-    synopsis.pop()
+    def summary_of(name):
+        if name not in summaries:
+            raise HelpError("%s: not a subcommand of %s --help" % (name, program))
+        return summaries[name]
 
-    options = [b for b in top if b[0] == "option"]
-    description = render_blocks([b for b in top if b[0] != "option"])
+    def fills_of(name):
+        if name == "railwave":
+            listed = []
+            for s, text in subs:
+                listed += [".TP", ".BR %s (1)" % code_text("railwave-" + s), inline(text)]
+            return {"@SYNOPSIS@": synopsis_of([top[0][1]] + [helps[s][0][1] for s, _ in subs
+                                                            if s in helps]),
+                    "@DESCRIPTION@": render_blocks([b for b in top if b[0] == "para"]),
+                    "@SUBCOMMANDS@": listed,
+                    "@OPTIONS@": render_blocks([b for b in top if b[0] == "option"])}
+        s = name[len("railwave-"):]
+        if s not in helps:
+            lack = [".PP", text_line("Not in this build: " + missing[s] + ".")]
+            return {"@SYNOPSIS@": [usage_line("railwave %s [OPTIONS]" % s)],
+                    "@DESCRIPTION@": lack, "@OPTIONS@": lack}
+        blocks = helps[s]
+        first = next((n for n, b in enumerate(blocks) if b[0] in ("option", "header")),
+                     len(blocks))
+        return {"@SYNOPSIS@": synopsis_of([blocks[0][1]]),
+                "@DESCRIPTION@": render_blocks(blocks[1:first]),
+                "@OPTIONS@": render_blocks(blocks[first:])}
 
-    sections = []
-    for s in subs:
-        sections += [".SS " + quoted_arg("railwave " + s)]
-        if s in helps:
-            sections += render_blocks(helps[s], skip_usage=False)
-        else:
-            sections += [".PP", text_line("Not in this build: " + missing[s] + ".")]
-
-    fills = {
-        "@SYNOPSIS@": synopsis,
-        "@DESCRIPTION@": description,
-        "@OPTIONS@": render_blocks(options),
-        "@SUBCOMMANDS@": sections,
-    }
-    words = {
-        "@VERSION@": esc(version),
-        "@DATE@": man_date(),
-        "@MODULE_DIR@": esc(module_dir),
-    }
-    out = []
-    for line in template.split("\n"):
-        if line.strip() in fills:
-            out += fills.pop(line.strip())
-            continue
-        for k, v in words.items():
-            line = line.replace(k, v)
-        if re.search(r"@[A-Z_]+@", line) and not line.startswith('.\\"'):
-            raise HelpError("unknown placeholder in the template: %r" % line)
-        out.append(line)
-    if fills:
-        raise HelpError("placeholders missing from the template: %s" % ", ".join(fills))
-    return "\n".join(out).rstrip("\n") + "\n"
+    pages = {}
+    for path, text in sources:
+        text = text.replace("@MODULE_DIR@", module_dir)
+        title = re.match(r"# ([a-z-]+)\(", text)
+        fills = fills_of(title.group(1)) if title else {}
+        name, roff = page(text, fills, summary_of, version, date)
+        if os.path.basename(path) != name + ".md":
+            raise HelpError("%s: its title names %s" % (path, name))
+        for placeholder in fills:
+            if not re.search(r"^%s$" % re.escape(placeholder), text, re.M):
+                raise HelpError("%s: %s missing" % (path, placeholder))
+        pages[name] = roff
+    wanted = {"railwave"} | {"railwave-" + s for s, _ in subs}
+    if set(pages) != wanted:
+        raise HelpError("pages %s, subcommands %s: each subcommand needs its page"
+                        % (sorted(pages), sorted(wanted)))
+    return pages
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--program", required=True)
-    ap.add_argument("--template", required=True)
     ap.add_argument("--module-dir", required=True)
-    ap.add_argument("--output", required=True)
+    ap.add_argument("--output-dir", required=True)
+    ap.add_argument("sources", nargs="+", help="man/NAME.md, one per page")
     a = ap.parse_args()
-    with open(a.template, encoding="utf-8") as f:
-        template = f.read()
     try:
-        page = generate(a.program, template, a.module_dir)
+        sources = []
+        for path in a.sources:
+            with open(path, encoding="utf-8") as f:
+                sources.append((path, f.read()))
+        pages = generate(a.program, sources, a.module_dir)
+        for name, roff in pages.items():
+            out = os.path.join(a.output_dir, name + ".1")
+            with open(out + ".tmp", "w", encoding="utf-8") as f:
+                f.write(roff)
+            os.replace(out + ".tmp", out)
     except (HelpError, OSError, subprocess.SubprocessError) as e:
         sys.exit("mkman.py: %s" % e)
-    tmp = a.output + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(page)
-    os.replace(tmp, a.output)
 
 
 if __name__ == "__main__":

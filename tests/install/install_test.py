@@ -9,7 +9,9 @@ headers and shared library runs and prints the same numbers as the
 installed program's `railwave profile`; the static library is there too;
 the installed program finds the installed renderer module (render one
 frame); the installed Python module imports and agrees with the program;
-the man page and the bash completion are in their usual places.
+the man pages, railwave(1) and one per subcommand, are in share/man/man1
+and `man -l` renders each without a warning; the bash completion is in its
+usual place.
 """
 import csv
 import glob
@@ -122,10 +124,33 @@ class Installed(unittest.TestCase):
                               "--speed", "100", "--format", "json"], env=self.env))
         self.assertEqual(float(out), doc["max_deflection_mm"])
 
-    def test_man_page_and_completion(self):
-        man = os.path.join(self.prefix, "share", "man", "man1", "railwave.1")
+    def test_man_pages_installed_and_man_renders_them(self):
+        # railwave(1) and one page per subcommand of the installed program
+        top = run([self.program, "--help"], env=self.env).split("\n")
+        start = top.index("Subcommands:") + 1
+        subs = [line.split()[0] for line in top[start:top.index("", start)]]
+        man1 = os.path.join(self.prefix, "share", "man", "man1")
+        names = ["railwave"] + ["railwave-" + s for s in subs]
+        self.assertEqual(sorted(os.listdir(man1)), sorted(n + ".1" for n in names))
+        man = shutil.which("man")
+        for name in names:
+            with self.subTest(page=name):
+                page = os.path.join(man1, name + ".1")
+                if not man:
+                    continue
+                env = dict(os.environ, MANPAGER="cat", MANWIDTH="80", LC_ALL="C.UTF-8")
+                p = subprocess.run([man, "--warnings", "-l", page], capture_output=True,
+                                   text=True, env=env, timeout=60)
+                self.assertEqual((p.returncode, p.stderr), (0, ""))
+                lines = p.stdout.split("\n")
+                self.assertEqual(lines[0].split()[0], name.upper() + "(1)")
+                self.assertIn("NAME", lines)
+                self.assertRegex(lines[lines.index("NAME") + 1], r"^\s+%s\s+- " % name)
+        if not man:
+            self.skipTest("man (man-db) is not installed: the pages are there, not rendered")
+
+    def test_bash_completion_installed(self):
         comp = os.path.join(self.prefix, "share", "bash-completion", "completions", "railwave")
-        self.assertTrue(os.path.isfile(man), man)
         self.assertTrue(os.path.isfile(comp), comp)
 
 
