@@ -13,8 +13,9 @@ with doctest. tests/TESTING.md states the convention for writers.
 
 Each document's examples run in order in a scratch directory of their own,
 in bash with pipefail, the built program first on PATH; what one exports
-holds for the next. The scratch directory holds `assets`, a link to the
-source tree's, so that an example names the tree's files as from its top.
+holds for the next. The scratch directory holds `assets` and `tests`, links
+to the source tree's, so that an example names the tree's files as from its
+top.
 A command must exit 0 (a refusal is shown as `cmd || echo "exit status
 $?"`) and print, standard output and error together, what the document
 shows: exactly, line by line (trailing spaces aside), but for two
@@ -259,7 +260,8 @@ class Documents(unittest.TestCase):
                             % (os.path.relpath(path, SOURCE), line, text))
         scratch = tempfile.mkdtemp(prefix="railwave-docs-")
         try:
-            os.symlink(os.path.join(SOURCE, "assets"), os.path.join(scratch, "assets"))
+            for tree in ("assets", "tests"):
+                os.symlink(os.path.join(SOURCE, tree), os.path.join(scratch, tree))
             env = environment(scratch)
             state = os.path.join(scratch, ".exports")
             open(state, "w").close()
