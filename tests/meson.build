@@ -87,6 +87,43 @@ if python.found()
   endif
 endif
 
+# Documentation that runs (tests/TESTING.md): every example of the README,
+# of the documents beside the code and of the man pages, run as a reader
+# would, and the output each shows checked. Not in a sanitizer build: the
+# tests of each command run there, and these examples are many commands.
+if python.found() and get_option('b_sanitize') == 'none'
+  docs_args = [files('dist/docs_test.py'), railwave_exe, meson.project_source_root()]
+  docs_depends = [railwave_exe, core_lib.get_shared_lib()]
+  if have_python
+    docs_args += ['--python', py.full_path()]
+    docs_depends += [python_ext, python_init]
+  else
+    docs_args += ['--without', 'python']
+  endif
+  foreach feature : [['render', have_render], ['tui', have_tui], ['gif', have_gif],
+                     ['video', have_video]]
+    if not feature[1]
+      docs_args += ['--without', feature[0]]
+    endif
+  endforeach
+  if have_render
+    docs_depends += render_module
+  endif
+  if have_video
+    docs_depends += render_video_module
+  endif
+  docs_args += files('../README.md', '../core/MODEL.md', '../core/NUMERICS.md',
+    'PERFORMANCE.md', 'TESTING.md', '../app/dist/BUILDING.md', '../app/python/README.md')
+  if have_man
+    docs_args += railwave_man
+    docs_depends += railwave_man
+  endif
+  test('documentation examples', python,
+    args : docs_args,
+    depends : docs_depends,
+    timeout : 600)
+endif
+
 if python.found()
   test('build features', python,
     args : [files('app/features_test.py'), railwave_exe, have_render ? '1' : '0',
