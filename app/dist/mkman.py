@@ -306,12 +306,12 @@ def inline_lines(lines):
         for i, p in enumerate(s.split("`")):
             if i:
                 code = not code
-                line += "\\fB\\%" if code else "\\fR"
+                line += "\\fB" if code else "\\fR"
             if code:
                 line += code_text(p)
             else:
                 t = ITALIC.sub(lambda m: "\\fI" + m.group(1) + "\\fR", esc(p))
-                t = PAGE_REF.sub(lambda m: "\\fB\\%%%s\\fR(%s)" % (code_text(m.group(1)),
+                t = PAGE_REF.sub(lambda m: "\\fB%s\\fR(%s)" % (code_text(m.group(1)),
                                                               m.group(2)), t)
                 line += non_ascii(t)
         out.append("\\&" + line if line[:1] in (".", "'") else line)
@@ -378,7 +378,9 @@ def source_blocks(text):
             raise HelpError("an indented line outside an item or a tag: %r" % line)
         else:
             para = [line]
-            while (i < len(lines) and lines[i].strip() and not lines[i].startswith(("```", "#", "- ", " ", "<!--"))
+            while (i < len(lines) and lines[i].strip()
+                   and not lines[i].startswith(("```", "#", "- ", " ", "<!--"))
+                   and not re.fullmatch(r"@[A-Z_]+@", lines[i].rstrip())
                    and not (i + 1 < len(lines) and lines[i + 1].startswith(": "))):
                 para.append(lines[i].rstrip())
                 i += 1
@@ -433,6 +435,9 @@ def page(source, fills, summary_of, version, date):
            % (name, section, name), '.\\" help texts: edit those, not this.',
            '.TH %s %s %s %s "User Commands"' % (quoted_arg(code_text(name.upper())), section,
                                                date, quoted_arg(esc(version))),
+           # neither hyphenated nor justified: option names, file names and
+           # references are words a reader types, as git's pages have them
+           ".nh", ".ad l",
            ".SH NAME", "%s \\- %s" % (code_text(name), inline(summary))]
     out += roff_of(blocks[1:], fills)
     return name, "\n".join(out) + "\n"
@@ -496,6 +501,10 @@ def generate(program, sources, module_dir):
         title = re.match(r"# ([a-z-]+)\(", text)
         fills = fills_of(title.group(1)) if title else {}
         name, roff = page(text, fills, summary_of, version, date)
+        left = [x for x in roff.split("\n") if re.search(r"@[A-Z_]+@", x)
+                and not x.startswith('.\\"')]
+        if left:
+            raise HelpError("%s: a placeholder not on a line of its own: %r" % (path, left[0]))
         if os.path.basename(path) != name + ".md":
             raise HelpError("%s: its title names %s" % (path, name))
         for placeholder in fills:

@@ -210,6 +210,13 @@ class ManPages(unittest.TestCase):
                 description = text_of(self.sections[name]["SH DESCRIPTION"])
                 self.assertTrue(description.startswith(re.sub(r"\s+", " ", text[1]).strip()),
                                 description[:200])
+        # the overview: the top-level help's paragraphs, the subcommands' list aside
+        top = self.top.split("\n")
+        description = text_of(self.sections["railwave"]["SH DESCRIPTION"])
+        listed = top.index("Subcommands:")
+        for para in (top[1:listed], top[top.index("", listed) + 1:]):
+            text = " ".join(line for line in para if line and not line.startswith("  "))
+            self.assertIn(re.sub(r"\s+", " ", text).strip(), description)
         synopsis = text_of(self.sections["railwave"]["SH SYNOPSIS"])
         for sub, _ in self.subs:
             if self.helps[sub] is not None:
@@ -225,6 +232,10 @@ class ManPages(unittest.TestCase):
             see = text_of(self.sections[name]["SH SEE ALSO"])
             self.assertNotIn(name + "(1)", see)
 
+    def test_no_placeholder_is_left(self):
+        for name, page in self.pages.items():
+            self.assertNotRegex(page, r"@[A-Z_]+@", name)
+
     def test_option_names_are_written_with_escaped_minus(self):
         for name, sections in self.sections.items():
             for heading, lines in sections.items():
@@ -238,7 +249,7 @@ class ManPages(unittest.TestCase):
         # a line of the help or of the sources that starts with . or ' must
         # have been escaped (\&)
         requests = {"TH", "SH", "SS", "TP", "PP", "IP", "B", "I", "BI", "BR", "RB", "RI", "EX",
-                    "EE", "RS", "RE", "br"}
+                    "EE", "RS", "RE", "br", "nh", "ad"}
         for name, page in self.pages.items():
             for line in page.split("\n"):
                 if line[:1] in (".", "'") and not line.startswith('.\\"'):
