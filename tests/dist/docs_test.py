@@ -355,6 +355,26 @@ class Documents(unittest.TestCase):
             self.fail("%d of the examples:\n\n%s" % (len(failures), "\n\n".join(failures)))
 
 
+class Links(unittest.TestCase):
+    """A reader who follows a document's links finds what they name."""
+
+    def test_every_relative_link_and_image_leads_to_a_file_of_the_tree(self):
+        broken = []
+        for path in DOCS:
+            if not path.endswith(".md"):
+                continue
+            with open(path, encoding="utf-8") as f:
+                text = re.sub(r"(?ms)^ *```.*?^ *```", "", f.read())
+            for target in re.findall(r"\]\(([^)\s]+)\)", text):
+                if re.match(r"[a-z]+:", target) or target.startswith("#"):
+                    continue
+                where = os.path.normpath(os.path.join(os.path.dirname(path),
+                                                      target.split("#")[0]))
+                if not os.path.exists(where):
+                    broken.append("%s: %s" % (os.path.relpath(path, SOURCE), target))
+        self.assertEqual(broken, [])
+
+
 class Convention(unittest.TestCase):
     """The parser itself, on examples of the convention."""
 
