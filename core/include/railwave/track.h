@@ -18,7 +18,18 @@ typedef struct rw_rail {
 	double mass;   /* mass per metre of rail, kg/m */
 	double w_foot; /* section modulus to the foot edge, m^3 */
 	double w_head; /* section modulus to the head edge, m^3 */
+	double area;   /* cross-section, m^2 (a Timoshenko rail's shear area and rotary inertia) */
 } rw_rail;
+
+/* The rail's Young's modulus, Pa: the second moment of area of a rail of
+ * bending stiffness EI is EI / RW_RAIL_YOUNG (a Timoshenko rail's rotary
+ * inertia m I / A). */
+#define RW_RAIL_YOUNG 2.1e11
+
+/* The rail as a beam: Euler-Bernoulli (bending only), or Timoshenko (shear
+ * deformation and rotary inertia too; the section's rotation psi is a
+ * degree of freedom of its own). */
+typedef enum rw_rail_model { RW_RAIL_EULER_BERNOULLI, RW_RAIL_TIMOSHENKO } rw_rail_model;
 
 RW_API int rw_rail_preset_count(void);
 /* Preset i (0 <= i < count): R65, UIC60. */
@@ -133,8 +144,46 @@ typedef struct rw_support {
 	double friction; /* N/m of rail: a load-independent dry friction; 0: none */
 } rw_support;
 
+/* One spring-damper layer of a rail seat (one rail, half a sleeper). */
+typedef struct rw_layer {
+	double stiffness;   /* N/m */
+	double damping;     /* N s/m, viscous */
+	double loss_factor; /* eta: a hysteretic stiffness k (1 + i eta sign(omega)), for the
+	                       frequency domain only (the time domain refuses it); 0: none */
+} rw_layer;
+
+/* Where the rail seats are: spread over the sleeper spacing (a continuous,
+ * frequency-dependent support) or at each sleeper, x = sleeper_offset + n
+ * sleeper_spacing. */
+typedef enum rw_sleepers { RW_SLEEPERS_SMEARED, RW_SLEEPERS_DISCRETE } rw_sleepers;
+
+/* The support as the track is built (PHYSICS.md section 5), per rail seat:
+ *   rail -- pad -- sleeper -- ballast [-- ballast mass -- subgrade] -- ground.
+ * When `enabled` it replaces the Winkler layer of rw_track_def's modulus
+ * and damping: the damping is the layers' own, and the modulus (of the
+ * track, a segment, a joint's factor, the random field) is the static
+ * modulus the layers give, pads and ballast (and subgrade) in series per
+ * metre over the spacing, the ballast's (and subgrade's) stiffness scaled
+ * to it place by place (rw_layers_scaled). */
+typedef struct rw_layers {
+	bool enabled;        /* false: the Winkler layer */
+	rw_layer pad;        /* rail to sleeper */
+	double sleeper_mass; /* kg per rail seat (> 0) */
+	rw_layer ballast;    /* sleeper to the ballast mass, or to the ground without one */
+	double ballast_mass; /* kg per rail seat; 0: none (then no subgrade) */
+	rw_layer subgrade;   /* ballast mass to the ground (with a ballast mass) */
+	rw_sleepers sleepers;
+	double sleeper_offset; /* m, where a sleeper lies (discrete) */
+} rw_layers;
+
 typedef struct rw_track_def {
 	rw_rail rail;
+	rw_rail_model rail_model;
+	double shear_modulus;     /* G, Pa, of a Timoshenko rail; default 81e9 */
+	double shear_coefficient; /* kappa of a Timoshenko rail; default 0.4 (a rail section) */
+	rw_layers layers;         /* the support's structure; not enabled: the Winkler layer */
+	double pasternak;         /* G_p, N: a shear layer, -G_p w'' in the rail's equation (a
+	                             continuous support: Winkler or smeared); 0: none */
 	double modulus;         /* N/m^2, where no segment or random field says otherwise */
 	double damping;         /* N s/m^2 */
 	double added_mass;      /* kg/m, participating track mass added to the rail's */

@@ -9,10 +9,11 @@
 
 /* R65: GOST 8161-75. UIC60: UIC 861-3 (I as in PHYSICS.md); the 60E1 profile
  * of EN 13674-1 differs slightly (3038.3 cm^4, W 375.5 foot, 333.6 head).
- * E = 2.1e11 Pa for both. */
+ * E = 2.1e11 Pa for both. Areas: R65 82.65 cm^2 (GOST 8161-75), UIC60
+ * 76.9 cm^2 (PHYSICS.md section 3). */
 static const rw_rail rails[] = {
-    {"R65", 2.1e11 * 3540e-8, 64.72, 435e-6, 358e-6},
-    {"UIC60", 2.1e11 * 3055e-8, 60.21, 377.4e-6, 335.5e-6},
+    {"R65", 2.1e11 * 3540e-8, 64.72, 435e-6, 358e-6, 82.65e-4},
+    {"UIC60", 2.1e11 * 3055e-8, 60.21, 377.4e-6, 335.5e-6, 76.9e-4},
 };
 
 /* Paper Table 1. The default is the lower end of each range: the softest

@@ -14,6 +14,11 @@ rw_track_def rw_track_default_def(void)
 	rw_track_def d;
 	memset(&d, 0, sizeof d);
 	d.rail = *rw_rail_find("R65");
+	d.rail_model = RW_RAIL_EULER_BERNOULLI;
+	d.shear_modulus = 81e9;    /* rail steel (PHYSICS.md section 5) */
+	d.shear_coefficient = 0.4; /* a rail section: 0.34-0.5 are quoted */
+	d.layers.enabled = false;  /* the Winkler layer; layers unused: 0 */
+	d.pasternak = 0.0;
 	d.modulus = rw_season_find("summer")->modulus;
 	d.damping = 30e3; /* lower end of 0.3-1.0e5 N s/m^2 per rail (PHYSICS.md section 3) */
 	d.added_mass = 0.0;
