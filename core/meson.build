@@ -7,6 +7,7 @@ core_src = files(
   'src/model/track.c',
   'src/model/loads.c',
   'src/model/random.c',
+  'src/model/layers.c',
   'src/vehicle/def.c',
   'src/vehicle/multibody.c',
   'src/vehicle/statics.c',

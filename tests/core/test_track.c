@@ -183,6 +183,125 @@ static void splitmix64_gives_the_reference_sequence(void **state)
 	}
 }
 
+/* A concrete-sleeper rail seat (PHYSICS.md section 5's example): pad 150
+ * MN/m, ballast 60 MN/m, 0.55 m. */
+static rw_layers example_layers(void)
+{
+	rw_layers l;
+	memset(&l, 0, sizeof l);
+	l.enabled = true;
+	l.pad = (rw_layer){150e6, 30e3, 0.0};
+	l.sleeper_mass = 135.0;
+	l.ballast = (rw_layer){60e6, 50e3, 0.0};
+	return l;
+}
+
+static void layers_static_modulus_is_pads_and_ballast_in_series(void **state)
+{
+	(void)state;
+	rw_layers l = example_layers();
+	/* PHYSICS.md: 150 and 60 MN/m in series over 0.55 m give 78 MPa */
+	assert_close(rw_layers_modulus(&l, 0.55), 150e6 * 60e6 / 210e6 / 0.55, 1e-6);
+	assert_close(rw_layers_modulus(&l, 0.55), 78e6, 0.1e6);
+	/* with a ballast mass on a subgrade, the subgrade joins the series */
+	l.ballast_mass = 500.0;
+	l.subgrade = (rw_layer){80e6, 30e3, 0.0};
+	double below = 60e6 * 80e6 / 140e6;
+	assert_close(rw_layers_modulus(&l, 0.6), 150e6 * below / (150e6 + below) / 0.6, 1e-6);
+	/* the dynamic stiffness at omega 0 is the static one, and the masses
+	 * make it fall with frequency below the pad resonance */
+	double re, im;
+	rw_layers_stiffness(&l, 0.0, &re, &im);
+	assert_close(re, rw_layers_modulus(&l, 0.6) * 0.6, 1e-6);
+	assert_true(im == 0.0);
+}
+
+static void layers_scaled_to_a_modulus_scale_the_ballast_alone(void **state)
+{
+	(void)state;
+	rw_layers l = example_layers(), s;
+	/* the paper's summer 24 MPa with a 150 MN/m pad needs about 15 MN/m of
+	 * ballast (PHYSICS.md): 1 / k_b = 1 / (U d) - 1 / k_p */
+	assert_int_equal(rw_layers_scaled(&l, 0.55, 24e6, &s), RW_OK);
+	assert_close(s.ballast.stiffness, 1.0 / (1.0 / (24e6 * 0.55) - 1.0 / 150e6), 1e-6);
+	assert_close(rw_layers_modulus(&s, 0.55), 24e6, 1e-6);
+	assert_true(s.pad.stiffness == l.pad.stiffness && s.sleeper_mass == l.sleeper_mass &&
+	            s.ballast.damping == l.ballast.damping);
+	/* its own modulus gives an exact copy */
+	assert_int_equal(rw_layers_scaled(&l, 0.55, rw_layers_modulus(&l, 0.55), &s), RW_OK);
+	assert_true(memcmp(&s, &l, sizeof s) == 0);
+	/* pads of 150 MN/m cannot give 300 MPa at 0.55 m (165 MN/m a seat) */
+	assert_int_equal(rw_layers_scaled(&l, 0.55, 300e6, &s), RW_ERR_RANGE);
+	assert_non_null(strstr(rw_status_why(RW_ERR_RANGE), "pads alone"));
+}
+
+static void layered_track_follows_its_modulus_place_by_place(void **state)
+{
+	(void)state;
+	rw_track_def d = rw_track_default_def();
+	d.layers = example_layers();
+	d.modulus = 40e6;
+	d.segment_count = 1;
+	d.segments[0] = (rw_segment){10.0, 90e6, -1.0};
+	rw_track t;
+	assert_int_equal(rw_track_init(&t, &d), RW_OK);
+	rw_layers a = rw_track_layers_at(&t, 0.0), b = rw_track_layers_at(&t, 20.0);
+	assert_close(rw_layers_modulus(&a, 0.55), 40e6, 1e-6);
+	assert_close(rw_layers_modulus(&b, 0.55), 90e6, 1e-6);
+	/* a track whose modulus the pads cannot reach is refused at once */
+	d.segments[0].modulus = 400e6;
+	assert_int_equal(rw_track_init(&t, &d), RW_ERR_RANGE);
+	assert_non_null(strstr(rw_status_why(RW_ERR_RANGE), "pad stiffness"));
+}
+
+/* Each field of the structure out of range alone is refused, naming it. */
+static void bad_structures_are_refused(void **state)
+{
+	(void)state;
+	static const char *const names[] = {
+	    "pad stiffness",  "ballast stiffness", "sleeper mass",    "pad damping",
+	    "subgrade",       "ballast mass",      "pad loss factor", "rail area",
+	    "shear modulus",  "shear coefficient", "Pasternak",       "Pasternak shear",
+	};
+	for (int c = 0; c < (int)(sizeof names / sizeof names[0]); c++) {
+		rw_track_def d = rw_track_default_def();
+		d.layers = example_layers();
+		d.modulus = 40e6;
+		switch (c) {
+		case 0: d.layers.pad.stiffness = 0.0; break;
+		case 1: d.layers.ballast.stiffness = -1.0; break;
+		case 2: d.layers.sleeper_mass = 0.0; break;
+		case 3: d.layers.pad.damping = NAN; break;
+		case 4: d.layers.subgrade.stiffness = 50e6; break; /* without a ballast mass */
+		case 5: d.layers.ballast_mass = -3.0; break;
+		case 6: d.layers.pad.loss_factor = 3.0; break;
+		case 7: d.rail_model = RW_RAIL_TIMOSHENKO; d.rail.area = 0.0; break;
+		case 8: d.rail_model = RW_RAIL_TIMOSHENKO; d.shear_modulus = 0.0; break;
+		case 9: d.rail_model = RW_RAIL_TIMOSHENKO; d.shear_coefficient = 1.5; break;
+		case 10: d.pasternak = -1.0; break;
+		default: /* a shear layer needs a continuous support */
+			d.pasternak = 1e6;
+			d.layers.sleepers = RW_SLEEPERS_DISCRETE;
+			break;
+		}
+		rw_track t;
+		assert_int_equal(rw_track_init(&t, &d), RW_ERR_RANGE);
+		if (!strstr(rw_status_why(RW_ERR_RANGE), names[c]))
+			fail_msg("case %d: '%s' does not name %s", c, rw_status_why(RW_ERR_RANGE),
+			         names[c]);
+	}
+	/* and a Timoshenko R65 with the defaults, on the example seats, passes */
+	rw_track_def d = rw_track_default_def();
+	d.layers = example_layers();
+	d.rail_model = RW_RAIL_TIMOSHENKO;
+	rw_track t;
+	assert_int_equal(rw_track_init(&t, &d), RW_OK);
+	double kga, rhoi;
+	rw_track_timoshenko(&d, &kga, &rhoi);
+	assert_close(kga, 0.4 * 81e9 * 82.65e-4, 1e-9);
+	assert_close(rhoi, 64.72 * 3540e-8 / 82.65e-4, 1e-9);
+}
+
 static void every_status_has_its_own_message(void **state)
 {
 	(void)state;
@@ -214,6 +333,10 @@ int main(void)
 	    cmocka_unit_test(joint_profile_follows_the_zone),
 	    cmocka_unit_test(bad_track_inputs_are_refused),
 	    cmocka_unit_test(splitmix64_gives_the_reference_sequence),
+	    cmocka_unit_test(layers_static_modulus_is_pads_and_ballast_in_series),
+	    cmocka_unit_test(layers_scaled_to_a_modulus_scale_the_ballast_alone),
+	    cmocka_unit_test(layered_track_follows_its_modulus_place_by_place),
+	    cmocka_unit_test(bad_structures_are_refused),
 	    cmocka_unit_test(every_status_has_its_own_message),
 	};
 	return cmocka_run_group_tests_name("track and vehicle inputs", tests, NULL, NULL);

@@ -195,6 +195,26 @@ typedef struct rw_track_def {
 	rw_support support;
 } rw_track_def;
 
+/* The static modulus of a rail seat's layers spread over the spacing (m),
+ * N/m^2: pads and ballast (and subgrade) in series per metre. */
+RW_API double rw_layers_modulus(const rw_layers *l, double spacing);
+/* The layers with the ballast's and the subgrade's stiffness scaled by one
+ * factor so that their static modulus over spacing is modulus (N/m^2); an
+ * exact copy when it already is, or when not enabled. RW_ERR_RANGE when the
+ * pads alone give less (modulus * spacing at least the pad's stiffness). */
+RW_API rw_status rw_layers_scaled(const rw_layers *l, double spacing, double modulus,
+                                  rw_layers *out);
+/* The rail seat's point dynamic stiffness at angular frequency omega
+ * (rad/s; its sign matters to a loss factor), N/m, as real and imaginary
+ * parts: the pad in series with the sleeper on the ballast (on the ballast
+ * mass on the subgrade); k + i omega c a layer, or k (1 + i eta sign omega). */
+RW_API void rw_layers_stiffness(const rw_layers *l, double omega, double *re, double *im);
+
+/* A Timoshenko rail's shear stiffness kappa G A (N) and rotary inertia per
+ * metre rho I = m I / A (kg m, with I = EI / RW_RAIL_YOUNG and the rail's
+ * own mass m, not the added mass). */
+RW_API void rw_track_timoshenko(const rw_track_def *d, double *kga, double *rhoi);
+
 /* R65 rail, summer default modulus, 30 kN s/m^2 damping, no added mass,
  * 0.55 m sleepers, welded rail, no random field. */
 RW_API rw_track_def rw_track_default_def(void);
@@ -214,6 +234,10 @@ RW_API bool rw_track_is_uniform(const rw_track *track);
 RW_API bool rw_track_is_linear(const rw_track *track);
 RW_API double rw_track_modulus_at(const rw_track *track, double x);
 RW_API double rw_track_damping_at(const rw_track *track, double x);
+/* The layers at x, scaled to the static modulus there (rw_layers_scaled
+ * with rw_track_modulus_at; rw_track_init has checked that the pads allow
+ * every modulus the track reaches). */
+RW_API rw_layers rw_track_layers_at(const rw_track *track, double x);
 /* The local uniform beam at x. */
 RW_API rw_beam rw_track_beam_at(const rw_track *track, double x);
 /* Positions in (a, b) where k(x) or c(x) has a kink or a jump, sorted;

@@ -3,6 +3,7 @@
 #include "railwave/railwave.h"
 
 #include "model/check.h"
+#include "model/layers.h"
 
 #include <assert.h>
 #include <math.h>
@@ -51,6 +52,17 @@ static double smallest_modulus(const rw_track_def *d)
 		k = fmin(k, d->segments[i].modulus);
 	if (d->joints.spacing > 0.0)
 		k *= fmin(1.0, fmin(d->joints.dip, d->joints.bar));
+	return k;
+}
+
+/* The largest modulus the track reaches, as smallest_modulus. */
+static double largest_modulus(const rw_track_def *d)
+{
+	double k = d->random.enabled ? d->random.hi : d->modulus;
+	for (int i = 0; i < d->segment_count && !d->random.enabled; i++)
+		k = fmax(k, d->segments[i].modulus);
+	if (d->joints.spacing > 0.0)
+		k *= fmax(1.0, fmax(d->joints.dip, d->joints.bar));
 	return k;
 }
 
@@ -105,6 +117,11 @@ static rw_status check_def(const rw_track_def *d)
 			return rw_range("random modulus high %g N/m^2: at least the low %g N/m^2",
 			                r->hi, r->lo);
 	}
+	rw_status st = rw_rail_model_check(d);
+	if (!st)
+		st = rw_layers_check(&d->layers, d->sleeper_spacing, largest_modulus(d));
+	if (st)
+		return st;
 	const rw_support *s = &d->support;
 	if (s->law != RW_SUPPORT_LINEAR && s->law != RW_SUPPORT_TENSIONLESS &&
 	    s->law != RW_SUPPORT_HARDENING)
@@ -198,6 +215,22 @@ double rw_track_modulus_at(const rw_track *t, double x)
 		k = i >= 0 ? d->segments[i].modulus : d->modulus;
 	}
 	return k * joint_factor(&d->joints, x);
+}
+
+rw_layers rw_track_layers_at(const rw_track *t, double x)
+{
+	rw_layers l;
+	rw_status st =
+	    rw_layers_scaled(&t->def.layers, t->def.sleeper_spacing, rw_track_modulus_at(t, x), &l);
+	assert(st == RW_OK && "rw_track_init checks that the pads allow every modulus");
+	(void)st;
+	return l;
+}
+
+void rw_track_timoshenko(const rw_track_def *d, double *kga, double *rhoi)
+{
+	*kga = d->shear_coefficient * d->shear_modulus * d->rail.area;
+	*rhoi = d->rail.area > 0.0 ? d->rail.mass * (d->rail.ei / RW_RAIL_YOUNG) / d->rail.area : 0.0;
 }
 
 double rw_track_damping_at(const rw_track *t, double x)
