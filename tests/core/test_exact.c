@@ -249,8 +249,9 @@ static void counted_field(const void *ctx, double xi, rw_point *out)
 	(void)ctx;
 	field_calls++;
 	const double g = exp(-xi * xi);
-	*out = (rw_point){1e-3 * g, -2e-3 * xi * g, 1e-3 * (4.0 * xi * xi - 2.0) * g,
-	                  1e-3 * (12.0 * xi - 8.0 * xi * xi * xi) * g, 24e6};
+	const double dw = -2e-3 * xi * g, d2w = 1e-3 * (4.0 * xi * xi - 2.0) * g;
+	const double d3w = 1e-3 * (12.0 * xi - 8.0 * xi * xi * xi) * g;
+	*out = (rw_point){1e-3 * g, dw, d2w, d3w, 24e6, dw, d2w, d3w, 0.0};
 }
 
 /* A grid too fine to count in a long (1e300 points) is refused before it is

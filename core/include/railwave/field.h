@@ -16,7 +16,17 @@ typedef struct rw_point {
 	double dw;      /* w', 1 */
 	double d2w;     /* w'', 1/m */
 	double d3w;     /* w''', 1/m^2 */
-	double modulus; /* k at that place, N/m^2 */
+	double modulus; /* k at that place, N/m^2 (the static modulus of a layered support) */
+	/* The bending: psi, the section's rotation, and its derivatives. The
+	 * moment is -EI psi'. On an Euler-Bernoulli rail psi is w' (so these
+	 * are dw, d2w, d3w); a Timoshenko rail's shear makes them differ. */
+	double rotation;   /* psi, 1 */
+	double curvature;  /* psi', 1/m */
+	double dcurvature; /* psi'', 1/m^2 */
+	/* A layered support's force on the rail per metre of rail (the pads',
+	 * positive against a downward w), N/m; 0 on the Winkler layer, whose
+	 * reaction its law gives from w (rw_quantities_at). */
+	double reaction;
 } rw_point;
 
 /* What an engineer reads off a point. */

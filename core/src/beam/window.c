@@ -332,4 +332,8 @@ void rw_window_eval(const rw_window *w, const double *u, const double *x, const 
 	out->dw = acc[1];
 	out->d2w = acc[2];
 	out->d3w = acc[3];
+	out->rotation = acc[1]; /* Euler-Bernoulli: psi = w' */
+	out->curvature = acc[2];
+	out->dcurvature = acc[3];
+	out->reaction = 0.0;
 }

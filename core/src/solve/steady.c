@@ -135,6 +135,10 @@ void rw_steady_eval(const rw_steady *st, const rw_loads *v, double xi, rw_point 
 	out->dw = acc[1];
 	out->d2w = acc[2];
 	out->d3w = acc[3];
+	out->rotation = acc[1]; /* Euler-Bernoulli: psi = w' */
+	out->curvature = acc[2];
+	out->dcurvature = acc[3];
+	out->reaction = 0.0;
 	out->modulus = st->beam.modulus;
 }
 
