@@ -1,6 +1,8 @@
 /* railwave app: strict number parsing and the allowed ranges. */
 #include "cli/numbers.h"
 
+#include "railwave/limits.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -15,10 +17,10 @@ const num_spec NUM_ADDED_MASS = {"kg/m", 0.0, 1e6, false};
 const num_spec NUM_MODULUS = {"MPa", 0.0, 1e4, true};
 const num_spec NUM_DAMPING = {"kN s/m^2", 0.0, 1e5, false};
 const num_spec NUM_SLEEPER = {"m", 0.0, 5.0, true};
-const num_spec NUM_AXLE_LOAD = {"kN", 0.0, 1e4, true};
-const num_spec NUM_WHEEL_LOAD = {"kN", 0.0, 1e4, true};
+const num_spec NUM_AXLE_LOAD = {"kN", 0.0, (RW_AXLE_LOAD_MAX * NUM_KN_PER_N), true};
+const num_spec NUM_WHEEL_LOAD = {"kN", 0.0, (RW_AXLE_LOAD_MAX * NUM_KN_PER_N), true};
 const num_spec NUM_OFFSET = {"m", -1e3, 1e3, false};
-const num_spec NUM_SPEED = {"km/h", 0.0, 1e4, false};
+const num_spec NUM_SPEED = {"km/h", 0.0, (RW_SPEED_MAX * NUM_KMH_PER_MS), false};
 const num_spec NUM_ELEMENT = {"m", 0.0, 10.0, true};
 const num_spec NUM_DT = {"s", 0.0, 1.0, true};
 const num_spec NUM_POSITION = {"m", -1e7, 1e7, false};

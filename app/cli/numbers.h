@@ -20,6 +20,14 @@ typedef struct num_spec {
 	bool lo_open; /* lo itself is not allowed ("greater than 0") */
 } num_spec;
 
+/* The user's units per SI unit, for ranges written as constants from the
+ * limits of railwave/limits.h (railwave/units.h converts values; these
+ * are its factors, which a static initialiser cannot call). */
+#define NUM_KMH_PER_MS   3.6
+#define NUM_KN_PER_N     1e-3
+#define NUM_MM_PER_M     1e3
+#define NUM_MRAD_PER_RAD 1e3
+
 /* Ranges shared by options and files, so both accept the same values. */
 extern const num_spec NUM_EI, NUM_RAIL_MASS, NUM_SECTION_MODULUS, NUM_ADDED_MASS, NUM_MODULUS,
     NUM_DAMPING, NUM_SLEEPER, NUM_AXLE_LOAD, NUM_WHEEL_LOAD, NUM_OFFSET, NUM_SPEED, NUM_ELEMENT,

@@ -2,6 +2,7 @@
 #include "cli/options.h"
 
 #include "cli/diag.h"
+#include "railwave/limits.h"
 
 #include <assert.h>
 #include <stdarg.h>
@@ -135,9 +136,11 @@ void phys_help(FILE *f)
 	      "  --vehicle A|C|D|single|FILE  vehicle preset or INI file; default A\n"
 	      "  --axle-load KN         sets every axle of the vehicle to this load\n"
 	      "  --loads \"OFFSET:KN,...\" explicit wheel loads on this rail instead of a vehicle\n"
-	      "                         (offset in m from the leading wheel, negative behind)\n"
-	      "  --speed KM/H           vehicle speed, 0 to 10000; default 100\n"
-	      "Finite elements:\n"
+	      "                         (offset in m from the leading wheel, negative behind)\n",
+	      f);
+	fprintf(f, "  --speed KM/H           vehicle speed, 0 to %g; default 100\n",
+	        RW_SPEED_MAX * NUM_KMH_PER_MS);
+	fputs("Finite elements:\n"
 	      "  --element M            element length; default: automatic (core)\n"
 	      "  --dt S                 time step; default: automatic (core)\n",
 	      f);

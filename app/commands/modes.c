@@ -80,9 +80,11 @@ void modes_help(FILE *f)
 	      "frequency (identical sections or bogies) are one row. The rigid track's\n"
 	      "wheelset modes are not among them: on the rail they become P2.\n"
 	      "\n"
-	      "  --speeds MIN:MAX       km/h, the range searched; default 60:160\n"
-	      "  --harmonics N          wheel harmonics 1 to N, N from 1 to 50; default 10\n"
-	      "  --joints SPACING       joints every SPACING m; default: the track's [joints]\n"
+	      "  --speeds MIN:MAX       km/h, the range searched; default 60:160\n",
+	      f);
+	fprintf(f, "  --harmonics N          wheel harmonics 1 to N, N from 1 to %d; default %d\n",
+	        MODES_MAX_HARMONICS, MODES_DEFAULT_HARMONICS);
+	fputs("  --joints SPACING       joints every SPACING m; default: the track's [joints]\n"
 	      "                         (none on welded rail: no joint passing)\n"
 	      "  --format text|csv|json text (default): readable tables; csv: one table with\n"
 	      "                         the columns table,mode,frequency_Hz,damping_ratio,\n"

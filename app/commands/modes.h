@@ -10,6 +10,7 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "config/scenario.h"
+#include "railwave/limits.h"
 #include "railwave/railwave.h"
 
 #include <stdbool.h>
@@ -19,7 +20,7 @@
 #define MODES_DEFAULT_VMIN_KMH  60.0
 #define MODES_DEFAULT_VMAX_KMH  160.0
 #define MODES_DEFAULT_HARMONICS 10
-#define MODES_MAX_HARMONICS     50
+#define MODES_MAX_HARMONICS     RW_HARMONIC_ORDER_MAX
 /* the harmonics, and joint, sleeper, bogie base, axle spacing and bogie
  * centres passing */
 #define MODES_MAX_EXCITATIONS (MODES_MAX_HARMONICS + 5)

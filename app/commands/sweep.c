@@ -9,6 +9,7 @@
 #include "cli/signals.h"
 #include "cli/report.h"
 #include "config/scenario.h"
+#include "railwave/limits.h"
 #include "railwave/units.h"
 
 #include "cli/renderer.h"
@@ -455,7 +456,7 @@ static int sweep_speeds(const sweep_opts *o, const scenario *base, sweep_grid *g
 		if (n != 1 && n != 3)
 			return diag_usage(
 			    d, "--speeds '%s': expected FROM:TO:STEP in km/h, or one speed", text);
-		static const num_spec step = {"km/h", 0.0, 1e4, true};
+		static const num_spec step = {"km/h", 0.0, (RW_SPEED_MAX * NUM_KMH_PER_MS), true};
 		const char *names[3] = {"FROM", "TO", "STEP"};
 		for (int i = 0; i < n; i++) {
 			int rc = opt_item_number(d, f[i], i == 2 ? &step : &NUM_SPEED, &v[i],

@@ -5,6 +5,7 @@
 #include "cli/numbers.h"
 #include "config/ini_read.h"
 #include "railwave/alloc.h"
+#include "railwave/limits.h"
 #include "railwave/units.h"
 
 #include <errno.h>
@@ -30,10 +31,10 @@ static const struct option irregularity_options[] = {
  * bounds only keep out what no wheel or rail in service has. */
 static const num_spec irr_harmonic_amplitude = {"mm", 0.0, 10.0, false};
 static const num_spec irr_phase = {"degrees", -360.0, 360.0, false};
-static const num_spec irr_flat_length = {"mm", 0.0, 500.0, true};
+static const num_spec irr_flat_length = {"mm", 0.0, (RW_FLAT_LENGTH_MAX * NUM_MM_PER_M), true};
 static const num_spec irr_rail_wavelength = {"m", 0.0, 1000.0, true};
 static const num_spec irr_rail_amplitude = {"mm", 0.0, 50.0, false};
-static const num_spec irr_joint_dip = {"mrad", 0.0, 50.0, true};
+static const num_spec irr_joint_dip = {"mrad", 0.0, (RW_JOINT_DIP_MAX * NUM_MRAD_PER_RAD), true};
 static const num_spec irr_profile_z = {"mm", -1000.0, 1000.0, false};
 
 #define HARMONICS_FORM "K:AMP_MM[:PHASE_DEG]"
@@ -86,10 +87,10 @@ static int harmonic_item(irregularity_opts *o, const char *text, int index, char
 		                  index + 1, item, HARMONICS_FORM);
 	unsigned long long k;
 	char *ks = trim(f[0]);
-	if (!whole_number(ks, IRR_MAX_ORDER, &k) || k < 1)
+	if (!whole_number(ks, RW_HARMONIC_ORDER_MAX, &k) || k < 1)
 		return diag_usage(
 		    d, "--wheel-harmonics '%s': K '%s': expected a whole number, 1 to %d", text, ks,
-		    IRR_MAX_ORDER);
+		    RW_HARMONIC_ORDER_MAX);
 	for (int i = 0; i < index; i++)
 		if (o->order[i] == (int)k)
 			return diag_usage(d, "--wheel-harmonics '%s': K %llu given twice", text, k);
@@ -218,15 +219,17 @@ int irregularity_option(irregularity_opts *o, int code, const char *arg, diag *d
 
 void irregularity_help(FILE *f)
 {
-	fputs("Irregularities (the coupled vehicle model). Each is positive where it presses\n"
-	      "wheel and rail together (a higher rail top, more wheel material); rail ones\n"
-	      "are at track positions x (as --start and x_m), wheel ones at the distance the\n"
-	      "wheel has rolled since t = 0:\n"
-	      "  --wheel-harmonics \"K:AMP_MM[:PHASE_DEG],...\"\n"
-	      "                         out-of-round wheels, on every wheel: harmonic K (1 to\n"
-	      "                         50) of the circumference, amplitude in mm, phase in\n"
-	      "                         degrees (default 0)\n"
-	      "  --wheel-flat WHEEL:LENGTH_MM\n"
+	fprintf(f,
+	        "Irregularities (the coupled vehicle model). Each is positive where it presses\n"
+	        "wheel and rail together (a higher rail top, more wheel material); rail ones\n"
+	        "are at track positions x (as --start and x_m), wheel ones at the distance the\n"
+	        "wheel has rolled since t = 0:\n"
+	        "  --wheel-harmonics \"K:AMP_MM[:PHASE_DEG],...\"\n"
+	        "                         out-of-round wheels, on every wheel: harmonic K (1 to\n"
+	        "                         %d) of the circumference, amplitude in mm, phase in\n"
+	        "                         degrees (default 0)\n",
+	        RW_HARMONIC_ORDER_MAX);
+	fputs("  --wheel-flat WHEEL:LENGTH_MM\n"
 	      "                         a flat on wheel WHEEL (1: leading), LENGTH^2/(16 R)\n"
 	      "                         deep; it first meets the rail half a turn after t = 0\n"
 	      "  --rail-harmonic WAVELENGTH_M:AMP_MM\n"
@@ -237,10 +240,12 @@ void irregularity_help(FILE *f)
 	      "                         a random vertical profile of that FRA track class\n"
 	      "                         (6: the best), wavelengths 1 to 80 m\n"
 	      "  --seed N               draws the random profile (0 or more); default 1\n"
-	      "  --irregularity FILE    a measured rail profile: CSV with the header x_m,z_mm,\n"
-	      "                         rows sorted by x at most 1 m apart; the run must stay\n"
-	      "                         within it\n",
+	      "  --irregularity FILE    a measured rail profile: CSV with the header x_m,z_mm,\n",
 	      f);
+	fprintf(f,
+	        "                         rows sorted by x at most %g m apart; the run must stay\n"
+	        "                         within it\n",
+	        RW_PROFILE_GAP_MAX);
 }
 
 /* The profile read so far. */
@@ -303,12 +308,12 @@ static bool profile_row(profile_rows *r, char *text, int line, char *err, size_t
 			    line, v[0], prev, r->last_line);
 			return false;
 		}
-		if (v[0] - prev > IRR_PROFILE_GAP) {
+		if (v[0] - prev > RW_PROFILE_GAP_MAX) {
 			snprintf(
 			    err, cap,
 			    "line %d: x_m %g is %g m after %g on line %d (expected at most %g m "
 			    "between rows)",
-			    line, v[0], v[0] - prev, prev, r->last_line, IRR_PROFILE_GAP);
+			    line, v[0], v[0] - prev, prev, r->last_line, RW_PROFILE_GAP_MAX);
 			return false;
 		}
 	}

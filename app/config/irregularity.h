@@ -35,10 +35,6 @@ enum {
 	OPT_IRR_END,
 };
 
-/* The highest wheel harmonic (as the core's bound) and the profile's
- * largest gap, m (as the core's). */
-#define IRR_MAX_ORDER   50
-#define IRR_PROFILE_GAP 1.0
 /* The largest profile file read, bytes: 300 km at 0.1 m is some 48 MB. */
 #define IRR_PROFILE_MAX_BYTES (64L * 1024L * 1024L)
 

@@ -15,6 +15,7 @@
 #define RAILWAVE_APP_TUI_MODEL_H
 
 #include "cli/diag.h"
+#include "railwave/limits.h"
 #include "railwave/railwave.h"
 #include "config/scenario.h"
 #include "config/vehicle_ini.h"
@@ -22,11 +23,11 @@
 #include <stdbool.h>
 
 /* The documented steps and ranges of the inputs (user units). */
-#define TUI_AXLE_LOAD_MIN_KN 20.0  /* lighter than any locomotive axle */
-#define TUI_AXLE_LOAD_MAX_KN 350.0 /* heaviest freight axles, about 35 t */
-#define TUI_AXLE_LOAD_STEP   5.0   /* kN per a/A */
-#define TUI_SPEED_MAX_RATIO  1.5   /* top speed / critical speed */
-#define TUI_CUSTOM_MIN_MPA   2.0   /* custom season: modulus range */
+#define TUI_AXLE_LOAD_MIN_KN (RW_AXLE_LOAD_TYPICAL_MIN / 1e3) /* railwave/limits.h, kN */
+#define TUI_AXLE_LOAD_MAX_KN (RW_AXLE_LOAD_TYPICAL_MAX / 1e3)
+#define TUI_AXLE_LOAD_STEP   5.0 /* kN per a/A */
+#define TUI_SPEED_MAX_RATIO  1.5 /* top speed / critical speed */
+#define TUI_CUSTOM_MIN_MPA   2.0 /* custom season: modulus range */
 #define TUI_CUSTOM_MAX_MPA   300.0
 #define TUI_JOINT_SPACING    25.0 /* m: a standard R65 rail length */
 #define TUI_RANDOM_SPREAD    0.4  /* random k within (1 -/+ 0.4) x modulus */
@@ -45,13 +46,13 @@
 #define TUI_SETTLE_S     1.0  /* s after a change before the speed curve records */
 
 /* The coupled vehicle's inputs (tui/coupled.c): steps and ranges, user
- * units, as the command line's (config/irregularity.c) where it has them. */
-#define TUI_HARMONIC_MAX_ORDER 50    /* the core's and the option's bound */
-#define TUI_FLAT_MIN_MM        10.0  /* a flat's length: 10 mm steps up to */
-#define TUI_FLAT_MAX_MM        500.0 /* the option's bound */
+ * units; the bounds are the command line's, railwave/limits.h. */
+#define TUI_HARMONIC_MAX_ORDER RW_HARMONIC_ORDER_MAX
+#define TUI_FLAT_MIN_MM        10.0 /* a flat's length: 10 mm steps up to */
+#define TUI_FLAT_MAX_MM        (RW_FLAT_LENGTH_MAX * 1e3)
 #define TUI_FLAT_STEP_MM       10.0
-#define TUI_FLAT_DEFAULT_MM    60.0        /* a flat that lifts the wheel at 100 km/h */
-#define TUI_DIP_MAX_MRAD       50.0        /* the option's bound */
+#define TUI_FLAT_DEFAULT_MM    60.0 /* a flat that lifts the wheel at 100 km/h */
+#define TUI_DIP_MAX_MRAD       (RW_JOINT_DIP_MAX * 1e3)
 #define TUI_HARDEN_K0_SHARE    (1.0 / 3.0) /* hardening: k0 of the track's lowest k */
 #define TUI_HARDEN_W0_MM       1.0         /* ... reaching the modulus from 1 mm */
 #define TUI_FRA_SEED           1           /* the random profile's seed (the option's default) */
