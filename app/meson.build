@@ -66,6 +66,7 @@ app_cmd_src = app_presets_src + files(
   'config/scenario.c',
   'config/scenario_file.c',
   'config/irregularity.c',
+  'config/rail_profile.c',
   'config/model.c',
   'commands/common.c',
   'commands/extremes.c',

@@ -97,3 +97,13 @@ int text_split(const char *text, char sep, char *buf, size_t buf_cap, char **fie
 	}
 	return n;
 }
+
+char *text_trim(char *s)
+{
+	while (*s == ' ' || *s == '\t')
+		s++;
+	size_t len = strlen(s);
+	while (len && (s[len - 1] == ' ' || s[len - 1] == '\t'))
+		s[--len] = '\0';
+	return s;
+}

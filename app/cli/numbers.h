@@ -53,5 +53,8 @@ void num_explain(num_result r, const num_spec *spec, char *buf, size_t cap);
  * text is longer than the buffer. Empty fields are kept (and rejected by
  * whoever parses them). */
 int text_split(const char *text, char sep, char *buf, size_t buf_cap, char **fields, int cap);
+/* s without the blanks (spaces, tabs) around it, in place: users put them
+ * after commas and around colons ("1:0.1, 3:0.05"). */
+char *text_trim(char *s);
 
 #endif

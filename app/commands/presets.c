@@ -65,13 +65,12 @@ static int presets_tracks(textbuf *tb, diag *d)
 			continue;
 		track_desc t;
 		char err[320];
-		if (!track_load(a->name, &t, err, sizeof err))
+		if (track_load(a->name, &t, err, sizeof err) != CONFIG_OK)
 			return diag_fail(d, "built-in track '%s': %s", a->name, err);
 		rw_track track;
 		rw_status st = rw_track_init(&track, &t.def);
 		if (st != RW_OK)
-			return diag_fail(d, "built-in track '%s': %s", a->name,
-			                 rw_status_why(st));
+			return diag_fail(d, "built-in track '%s': %s", a->name, rw_status_why(st));
 		rw_beam beam = rw_track_beam_at(&track, 0.0);
 		textbuf_printf(tb, "  %-11s %-6s %8g %10g %10g %9.1f %8s  %s\n", a->name,
 		               t.def.rail.name, rw_pa_to_mpa(t.def.modulus),
@@ -147,7 +146,7 @@ static int presets_vehicles(textbuf *tb, diag *d)
 			continue;
 		vehicle_desc v;
 		char err[320];
-		if (!vehicle_load(a->name, &v, err, sizeof err))
+		if (vehicle_load(a->name, &v, err, sizeof err) != CONFIG_OK)
 			return diag_fail(d, "built-in vehicle '%s': %s", a->name, err);
 		presets_vehicle(tb, a->name, &v);
 	}

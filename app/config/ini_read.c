@@ -1,6 +1,7 @@
 /* railwave app: inih with line numbers for every error. */
 #include "config/ini_read.h"
 
+#include "cli/diag.h"
 #include "cli/numbers.h"
 
 #include <errno.h>
@@ -211,25 +212,24 @@ static int ini_trampoline(void *user, const char *section, const char *name, con
 }
 
 /* Turns inih's result and the handler's first error into one message. */
-static bool ini_finish(int rc, const ini_source *src, const ini_doc *doc, char *err, size_t cap)
+static config_status ini_finish(int rc, const ini_source *src, const ini_doc *doc, char *err,
+                                size_t cap)
 {
 	if (src->too_long) {
 		snprintf(err, cap, "line %d: line too long (at most %d characters)",
 		         src->too_long_line, INI_LINE_MAX_CHARS);
-		return false;
+		return CONFIG_BAD;
 	}
 	if (rc == 0 && doc->error_line == 0)
-		return true;
-	if (rc == -2) {
-		snprintf(err, cap, "%s", CONFIG_NOMEM);
-		return false;
-	}
+		return CONFIG_OK;
+	if (rc == -2)
+		return config_nomem(err, cap);
 	if (doc->error_line && (rc <= 0 || doc->error_line <= rc)) {
 		snprintf(err, cap, "line %d: %s", doc->error_line, doc->error);
-		return false;
+		return CONFIG_BAD;
 	}
 	snprintf(err, cap, "line %d: not a '[section]' or 'name = value' line", rc);
-	return false;
+	return CONFIG_BAD;
 }
 
 static void ini_doc_start(ini_doc *doc, ini_doc_handler handler, void *user)
@@ -239,24 +239,33 @@ static void ini_doc_start(ini_doc *doc, ini_doc_handler handler, void *user)
 	doc->user = user;
 }
 
-FILE *config_open_regular(const char *path, long max_bytes, const char *too_large, char *err,
-                          size_t cap)
+int config_exit(config_status st) { return st == CONFIG_NOMEM ? EXIT_RUNTIME : EXIT_USAGE; }
+
+config_status config_nomem(char *err, size_t cap)
 {
+	snprintf(err, cap, "out of memory");
+	return CONFIG_NOMEM;
+}
+
+FILE *config_open_regular(const char *path, long max_bytes, const char *too_large,
+                          config_status *st, char *err, size_t cap)
+{
+	*st = CONFIG_BAD;
 	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
 	if (fd < 0) {
 		if (errno == ENOMEM)
-			snprintf(err, cap, "%s", CONFIG_NOMEM);
+			*st = config_nomem(err, cap);
 		else
 			snprintf(err, cap, "cannot open: %s", strerror(errno));
 		return NULL;
 	}
-	struct stat st;
+	struct stat sb;
 	const char *why = NULL;
-	if (fstat(fd, &st) != 0)
+	if (fstat(fd, &sb) != 0)
 		why = strerror(errno);
-	else if (!S_ISREG(st.st_mode))
-		why = S_ISDIR(st.st_mode) ? "a directory, not a file" : "not a regular file";
-	else if (st.st_size > max_bytes)
+	else if (!S_ISREG(sb.st_mode))
+		why = S_ISDIR(sb.st_mode) ? "a directory, not a file" : "not a regular file";
+	else if (sb.st_size > max_bytes)
 		why = too_large;
 	FILE *f = NULL;
 	bool nomem = false;
@@ -270,21 +279,25 @@ FILE *config_open_regular(const char *path, long max_bytes, const char *too_larg
 	}
 	if (why) {
 		if (nomem)
-			snprintf(err, cap, "%s", CONFIG_NOMEM);
+			*st = config_nomem(err, cap);
 		else
 			snprintf(err, cap, "cannot read: %s", why);
 		close(fd);
 		return NULL;
 	}
+	*st = CONFIG_OK;
 	return f;
 }
 
-bool ini_read_file(const char *path, ini_doc_handler handler, void *user, char *err, size_t cap)
+config_status ini_read_file(const char *path, ini_doc_handler handler, void *user, char *err,
+                            size_t cap)
 {
-	FILE *f = config_open_regular(path, INI_MAX_FILE_BYTES,
-	                              "larger than 1 MiB, too large for an INI file", err, cap);
+	config_status st;
+	FILE *f =
+	    config_open_regular(path, INI_MAX_FILE_BYTES,
+	                        "larger than 1 MiB, too large for an INI file", &st, err, cap);
 	if (!f)
-		return false;
+		return st;
 	ini_doc doc;
 	ini_doc_start(&doc, handler, user);
 	ini_source src = {.file = f, .doc = &doc};
@@ -293,16 +306,17 @@ bool ini_read_file(const char *path, ini_doc_handler handler, void *user, char *
 	fclose(f);
 	if (read_errno) {
 		snprintf(err, cap, "cannot read: %s", strerror(read_errno));
-		return false;
+		return CONFIG_BAD;
 	}
 	if (src.too_big) {
 		snprintf(err, cap, "cannot read: larger than 1 MiB, too large for an INI file");
-		return false;
+		return CONFIG_BAD;
 	}
 	return ini_finish(rc, &src, &doc, err, cap);
 }
 
-bool ini_read_text(const char *text, ini_doc_handler handler, void *user, char *err, size_t cap)
+config_status ini_read_text(const char *text, ini_doc_handler handler, void *user, char *err,
+                            size_t cap)
 {
 	ini_doc doc;
 	ini_doc_start(&doc, handler, user);
@@ -311,25 +325,23 @@ bool ini_read_text(const char *text, ini_doc_handler handler, void *user, char *
 	return ini_finish(rc, &src, &doc, err, cap);
 }
 
-bool config_is_nomem(const char *err) { return strcmp(err, CONFIG_NOMEM) == 0; }
-
-bool ini_resolve_spec(const char *kind, const char *noun, const char *spec, const asset **preset,
-                      char *err, size_t cap)
+config_status ini_resolve_spec(const char *kind, const char *noun, const char *spec,
+                               const asset **preset, char *err, size_t cap)
 {
 	*preset = NULL;
 	if (assets_is_file_spec(spec))
-		return true;
+		return CONFIG_OK;
 	*preset = assets_find(kind, spec);
 	if (*preset)
-		return true;
+		return CONFIG_OK;
 	char names[128];
 	assets_names(kind, names, sizeof names);
 	snprintf(err, cap, "unknown %s preset (expected %s, or a .ini file)", noun, names);
-	return false;
+	return CONFIG_BAD;
 }
 
-bool ini_read_spec(const asset *preset, const char *spec, ini_doc_handler handler, void *user,
-                   char *err, size_t cap)
+config_status ini_read_spec(const asset *preset, const char *spec, ini_doc_handler handler,
+                            void *user, char *err, size_t cap)
 {
 	return preset ? ini_read_text(preset->text, handler, user, err, cap)
 	              : ini_read_file(spec, handler, user, err, cap);

@@ -70,37 +70,49 @@ bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const str
  * kilobytes; anything near this is not one. */
 #define INI_MAX_FILE_BYTES (1024L * 1024L)
 
+/* How a reader ended. Every reader of config/ returns one, with err
+ * holding one line for anything but CONFIG_OK: why the input is refused
+ * ("line 7: ...", "cannot open: ..."), or "out of memory", which the
+ * program reports with exit status 1, not 2 (config_exit). */
+typedef enum config_status {
+	CONFIG_OK,
+	CONFIG_BAD,   /* the input is refused */
+	CONFIG_NOMEM, /* the reader ran out of memory: the input may be fine */
+} config_status;
+
+/* The exit status for a reader's failure: EXIT_RUNTIME for CONFIG_NOMEM,
+ * EXIT_USAGE for CONFIG_BAD. */
+int config_exit(config_status st);
+/* Sets err to "out of memory"; returns CONFIG_NOMEM. */
+config_status config_nomem(char *err, size_t cap);
+
 /* Opens path for reading if it is a regular file of at most max_bytes (a
  * device or a pipe would never end; O_NONBLOCK keeps the open of a FIFO
- * from waiting for a writer); NULL with err set otherwise ("cannot open:
- * ...", "cannot read: a directory, not a file", "cannot read: " and
- * too_large for a file over the size; CONFIG_NOMEM when out of memory). For
- * every file the program reads. */
-FILE *config_open_regular(const char *path, long max_bytes, const char *too_large, char *err,
-                          size_t cap);
+ * from waiting for a writer); NULL with *st and err set otherwise
+ * ("cannot open: ...", "cannot read: a directory, not a file", "cannot
+ * read: " and too_large for a file over the size; CONFIG_NOMEM when out
+ * of memory). For every file the program reads. */
+FILE *config_open_regular(const char *path, long max_bytes, const char *too_large,
+                          config_status *st, char *err, size_t cap);
 
-/* Both return true on success. On failure err holds one line without the
- * file's name ("line 7: ..." or "cannot open: No such file or directory");
- * the caller names the file. Both refuse a line longer than
- * INI_LINE_MAX_CHARS and a section, or a key within a section, given twice
- * (naming the line of the first); ini_read_file also refuses a NUL byte,
- * anything but a regular file (a device or a pipe would never end) and
- * files over INI_MAX_FILE_BYTES, and stops reading at the first error. */
-bool ini_read_file(const char *path, ini_doc_handler handler, void *user, char *err, size_t cap);
+/* On failure err holds one line without the file's name ("line 7: ..." or
+ * "cannot open: No such file or directory"); the caller names the file.
+ * Both refuse a line longer than INI_LINE_MAX_CHARS and a section, or a
+ * key within a section, given twice (naming the line of the first);
+ * ini_read_file also refuses a NUL byte, anything but a regular file (a
+ * device or a pipe would never end) and files over INI_MAX_FILE_BYTES,
+ * and stops reading at the first error. */
+config_status ini_read_file(const char *path, ini_doc_handler handler, void *user, char *err,
+                            size_t cap);
+config_status ini_read_text(const char *text, ini_doc_handler handler, void *user, char *err,
+                            size_t cap);
 /* A --vehicle or --track value: the built-in preset of `kind` it names
- * (*preset), or NULL when it names a file. An unknown preset name is an
- * error naming the presets there are (noun: "vehicle", "track"). */
-bool ini_resolve_spec(const char *kind, const char *noun, const char *spec, const asset **preset,
-                      char *err, size_t cap);
+ * (*preset), or NULL when it names a file. An unknown preset name is
+ * refused naming the presets there are (noun: "vehicle", "track"). */
+config_status ini_resolve_spec(const char *kind, const char *noun, const char *spec,
+                               const asset **preset, char *err, size_t cap);
 /* Reads the preset, or the file spec when preset is NULL. */
-bool ini_read_spec(const asset *preset, const char *spec, ini_doc_handler handler, void *user,
-                   char *err, size_t cap);
-bool ini_read_text(const char *text, ini_doc_handler handler, void *user, char *err, size_t cap);
-
-/* The err of a reader that ran out of memory (vehicle_load, track_load, the
- * profile's reader): what the program reports with exit 1, not 2. Every
- * other err starts "line N: " or "cannot ...", so no input can produce it. */
-#define CONFIG_NOMEM "out of memory"
-bool config_is_nomem(const char *err);
+config_status ini_read_spec(const asset *preset, const char *spec, ini_doc_handler handler,
+                            void *user, char *err, size_t cap);
 
 #endif

@@ -3,7 +3,7 @@
 #include "config/irregularity.h"
 
 #include "cli/numbers.h"
-#include "config/ini_read.h"
+#include "config/rail_profile.h"
 #include "railwave/alloc.h"
 #include "railwave/limits.h"
 #include "railwave/units.h"
@@ -35,7 +35,6 @@ static const num_spec irr_flat_length = {"mm", 0.0, (RW_FLAT_LENGTH_MAX * NUM_MM
 static const num_spec irr_rail_wavelength = {"m", 0.0, 1000.0, true};
 static const num_spec irr_rail_amplitude = {"mm", 0.0, 50.0, false};
 static const num_spec irr_joint_dip = {"mrad", 0.0, (RW_JOINT_DIP_MAX * NUM_MRAD_PER_RAD), true};
-static const num_spec irr_profile_z = {"mm", -1000.0, 1000.0, false};
 
 #define HARMONICS_FORM "K:AMP_MM[:PHASE_DEG]"
 
@@ -51,17 +50,6 @@ void irregularity_opts_init(irregularity_opts *o)
 }
 
 const struct option *irregularity_option_table(void) { return irregularity_options; }
-
-/* Blanks around a list's items and fields are allowed ("1:0.1, 3:0.05"). */
-static char *trim(char *s)
-{
-	while (*s == ' ' || *s == '\t')
-		s++;
-	size_t n = strlen(s);
-	while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t'))
-		s[--n] = '\0';
-	return s;
-}
 
 /* A whole number written with digits only, at most hi. */
 static bool whole_number(const char *text, unsigned long long hi, unsigned long long *out)
@@ -86,7 +74,7 @@ static int harmonic_item(irregularity_opts *o, const char *text, int index, char
 		return diag_usage(d, "--wheel-harmonics '%s': item %d '%s': expected %s", text,
 		                  index + 1, item, HARMONICS_FORM);
 	unsigned long long k;
-	char *ks = trim(f[0]);
+	char *ks = text_trim(f[0]);
 	if (!whole_number(ks, RW_HARMONIC_ORDER_MAX, &k) || k < 1)
 		return diag_usage(
 		    d, "--wheel-harmonics '%s': K '%s': expected a whole number, 1 to %d", text, ks,
@@ -95,11 +83,11 @@ static int harmonic_item(irregularity_opts *o, const char *text, int index, char
 		if (o->order[i] == (int)k)
 			return diag_usage(d, "--wheel-harmonics '%s': K %llu given twice", text, k);
 	o->order[index] = (int)k;
-	int rc = opt_item_number(d, trim(f[1]), &irr_harmonic_amplitude, &o->amplitude_mm[index],
-	                         "--wheel-harmonics '%s': AMP_MM", text);
+	int rc = opt_item_number(d, text_trim(f[1]), &irr_harmonic_amplitude,
+	                         &o->amplitude_mm[index], "--wheel-harmonics '%s': AMP_MM", text);
 	o->phase_deg[index] = 0.0;
 	if (!rc && n == 3)
-		rc = opt_item_number(d, trim(f[2]), &irr_phase, &o->phase_deg[index],
+		rc = opt_item_number(d, text_trim(f[2]), &irr_phase, &o->phase_deg[index],
 		                     "--wheel-harmonics '%s': PHASE_DEG", text);
 	return rc;
 }
@@ -118,7 +106,7 @@ static int wheel_harmonics(irregularity_opts *o, const char *text, diag *d)
 	o->wheel_harmonics = text;
 	o->harmonic_count = 0;
 	for (int i = 0; i < n; i++) {
-		int rc = harmonic_item(o, text, i, trim(items[i]), d);
+		int rc = harmonic_item(o, text, i, text_trim(items[i]), d);
 		if (rc)
 			return rc;
 	}
@@ -138,12 +126,12 @@ static int wheel_flat(irregularity_opts *o, const char *text, diag *d)
 	if (n != 2)
 		return diag_usage(d, "--wheel-flat '%s': expected WHEEL:LENGTH_MM", text);
 	unsigned long long wheel;
-	char *ws = trim(f[0]);
+	char *ws = text_trim(f[0]);
 	if (!whole_number(ws, RW_MAX_WHEELS, &wheel) || wheel < 1)
 		return diag_usage(d,
 		                  "--wheel-flat '%s': WHEEL '%s': expected a whole number, 1 to %d",
 		                  text, ws, RW_MAX_WHEELS);
-	int rc = opt_item_number(d, trim(f[1]), &irr_flat_length, &o->flat_length_mm,
+	int rc = opt_item_number(d, text_trim(f[1]), &irr_flat_length, &o->flat_length_mm,
 	                         "--wheel-flat '%s': LENGTH_MM", text);
 	if (rc)
 		return rc;
@@ -159,10 +147,10 @@ static int rail_harmonic(irregularity_opts *o, const char *text, diag *d)
 	int n = text_split(text, ':', buf, sizeof buf, f, 3);
 	if (n != 2)
 		return diag_usage(d, "--rail-harmonic '%s': expected WAVELENGTH_M:AMP_MM", text);
-	int rc = opt_item_number(d, trim(f[0]), &irr_rail_wavelength, &o->rail_wavelength_m,
+	int rc = opt_item_number(d, text_trim(f[0]), &irr_rail_wavelength, &o->rail_wavelength_m,
 	                         "--rail-harmonic '%s': WAVELENGTH_M", text);
 	if (!rc)
-		rc = opt_item_number(d, trim(f[1]), &irr_rail_amplitude, &o->rail_amplitude_mm,
+		rc = opt_item_number(d, text_trim(f[1]), &irr_rail_amplitude, &o->rail_amplitude_mm,
 		                     "--rail-harmonic '%s': AMP_MM", text);
 	if (!rc)
 		o->rail_harmonic = text;
@@ -248,183 +236,6 @@ void irregularity_help(FILE *f)
 	        RW_PROFILE_GAP_MAX);
 }
 
-/* The profile read so far. */
-typedef struct profile_rows {
-	double *x, *z; /* m */
-	size_t count, cap;
-	int last_line; /* of the last row */
-	bool nomem;
-} profile_rows;
-
-static bool rows_push(profile_rows *r, double x, double z)
-{
-	if (r->count == r->cap) {
-		size_t cap = r->cap ? 2 * r->cap : 1024;
-		double *nx = rw_realloc_array(r->x, cap, sizeof *nx);
-		if (nx)
-			r->x = nx;
-		double *nz = nx ? rw_realloc_array(r->z, cap, sizeof *nz) : NULL;
-		if (!nz)
-			return false;
-		r->z = nz;
-		r->cap = cap;
-	}
-	r->x[r->count] = x;
-	r->z[r->count] = z;
-	r->count++;
-	return true;
-}
-
-/* One data row "X_M,Z_MM" of line `line`; false with err set. */
-static bool profile_row(profile_rows *r, char *text, int line, char *err, size_t cap)
-{
-	char *comma = strchr(text, ',');
-	if (!comma || strchr(comma + 1, ',')) {
-		snprintf(err, cap, "line %d: '%.60s': expected X_M,Z_MM", line, text);
-		return false;
-	}
-	*comma = '\0';
-	const char *names[2] = {"x_m", "z_mm"};
-	const num_spec *specs[2] = {&NUM_POSITION, &irr_profile_z};
-	char *fields[2] = {trim(text), trim(comma + 1)};
-	double v[2];
-	for (int i = 0; i < 2; i++) {
-		num_result res = num_parse(fields[i], specs[i], &v[i]);
-		if (res != NUM_OK) {
-			char why[160];
-			num_explain(res, specs[i], why, sizeof why);
-			snprintf(err, cap, "line %d: %s '%.60s': %s", line, names[i], fields[i],
-			         why);
-			return false;
-		}
-	}
-	if (r->count > 0) {
-		double prev = r->x[r->count - 1];
-		if (!(v[0] > prev)) {
-			snprintf(
-			    err, cap,
-			    "line %d: x_m %g is not after %g on line %d (expected rows sorted by "
-			    "x, each further along)",
-			    line, v[0], prev, r->last_line);
-			return false;
-		}
-		if (v[0] - prev > RW_PROFILE_GAP_MAX) {
-			snprintf(
-			    err, cap,
-			    "line %d: x_m %g is %g m after %g on line %d (expected at most %g m "
-			    "between rows)",
-			    line, v[0], v[0] - prev, prev, r->last_line, RW_PROFILE_GAP_MAX);
-			return false;
-		}
-	}
-	if (!rows_push(r, v[0], rw_mm_to_m(v[1]))) {
-		snprintf(err, cap, "%s", CONFIG_NOMEM);
-		r->nomem = true;
-		return false;
-	}
-	r->last_line = line;
-	return true;
-}
-
-/* The header: "x_m,z_mm" (blanks around the names, a UTF-8 byte order
- * mark before them allowed). */
-static bool profile_header(char *text, char *err, size_t cap)
-{
-	char *s = strncmp(text, "\xEF\xBB\xBF", 3) == 0 ? text + 3 : text;
-	char copy[128], *f[3];
-	int n = text_split(s, ',', copy, sizeof copy, f, 3);
-	if (n == 2 && strcmp(trim(f[0]), "x_m") == 0 && strcmp(trim(f[1]), "z_mm") == 0)
-		return true;
-	snprintf(err, cap, "line 1: expected the header 'x_m,z_mm', got '%.60s'", text);
-	return false;
-}
-
-/* getline through the allocation hook (so that running out of memory is
- * told from the end of the file, which getline's -1 does not say): the
- * line with its '\n' in *buf, its length counting any NUL bytes; -1 at the
- * end of the file or on a read error, -2 when out of memory. */
-static ssize_t profile_getline(char **buf, size_t *cap, FILE *f)
-{
-	size_t len = 0;
-	int c;
-	while ((c = getc_unlocked(f)) != EOF) {
-		if (len + 2 > *cap) {
-			size_t grown = *cap ? 2 * *cap : 256;
-			char *p = rw_realloc_array(*buf, grown, 1);
-			if (!p)
-				return -2;
-			*buf = p;
-			*cap = grown;
-		}
-		(*buf)[len++] = (char)c;
-		if (c == '\n')
-			break;
-	}
-	if (len == 0)
-		return -1;
-	(*buf)[len] = '\0';
-	return (ssize_t)len;
-}
-
-/* Reads the CSV at path into r; false with err ("line 7: ...") set. */
-static bool profile_read(const char *path, profile_rows *r, char *err, size_t cap)
-{
-	FILE *f = config_open_regular(path, IRR_PROFILE_MAX_BYTES,
-	                              "larger than 64 MiB, too large for a profile", err, cap);
-	if (!f) {
-		r->nomem = config_is_nomem(err);
-		return false;
-	}
-	char *text = NULL;
-	size_t text_cap = 0;
-	long bytes = 0;
-	bool ok = true;
-	int line = 0;
-	ssize_t len = 0;
-	while (ok && (len = profile_getline(&text, &text_cap, f)) >= 0) {
-		line++;
-		bytes += (long)len;
-		if (bytes > IRR_PROFILE_MAX_BYTES) {
-			snprintf(err, cap,
-			         "cannot read: larger than 64 MiB, too large for a profile");
-			ok = false;
-			break;
-		}
-		while (len > 0 && (text[len - 1] == '\n' || text[len - 1] == '\r'))
-			text[--len] = '\0';
-		if ((size_t)len != strlen(text)) {
-			snprintf(err, cap, "line %d: a NUL byte (expected text)", line);
-			ok = false;
-		} else if (line == 1) {
-			ok = profile_header(text, err, cap);
-		} else if (trim(text)[0] != '\0') { /* blank lines are skipped */
-			ok = profile_row(r, text, line, err, cap);
-		}
-	}
-	if (ok && len == -2) {
-		snprintf(err, cap, "%s", CONFIG_NOMEM);
-		r->nomem = true;
-		ok = false;
-	}
-	int read_errno = ferror(f) ? errno : 0;
-	rw_free(text);
-	fclose(f);
-	if (ok && read_errno) {
-		snprintf(err, cap, "cannot read: %s", strerror(read_errno));
-		ok = false;
-	}
-	if (ok && line == 0) {
-		snprintf(err, cap, "empty (expected the header 'x_m,z_mm' and rows)");
-		ok = false;
-	}
-	if (ok && r->count < 2) {
-		snprintf(err, cap, "%zu row%s (a profile needs two or more)", r->count,
-		         r->count == 1 ? "" : "s");
-		ok = false;
-	}
-	return ok;
-}
-
 void irregularity_def_free(irregularity_def *def)
 {
 	rw_free(def->profile_x);
@@ -460,17 +271,15 @@ int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *
 	def->track_class = o->track_class;
 	def->seed = o->seed;
 	if (o->profile) {
-		profile_rows rows = {0};
+		rail_profile rows;
 		char err[512];
-		if (!profile_read(o->profile, &rows, err, sizeof err)) {
-			rw_free(rows.x);
-			rw_free(rows.z);
-			return diag_set(d, rows.nomem ? EXIT_RUNTIME : EXIT_USAGE,
-			                "--irregularity '%s': %s", o->profile, err);
-		}
+		config_status st = rail_profile_read(o->profile, &rows, err, sizeof err);
+		if (st != CONFIG_OK)
+			return diag_set(d, config_exit(st), "--irregularity '%s': %s", o->profile,
+			                err);
 		out->profile_x = rows.x;
 		out->profile_z = rows.z;
-		def->profile_count = (int)rows.count;
+		def->profile_count = rows.count;
 		def->profile_x = rows.x;
 		def->profile_z = rows.z;
 	}

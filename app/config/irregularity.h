@@ -35,9 +35,6 @@ enum {
 	OPT_IRR_END,
 };
 
-/* The largest profile file read, bytes: 300 km at 0.1 m is some 48 MB. */
-#define IRR_PROFILE_MAX_BYTES (64L * 1024L * 1024L)
-
 /* The options as given, in the user's units; NULL / 0 / false: not given. */
 typedef struct irregularity_opts {
 	const char *wheel_harmonics; /* the text, for messages */

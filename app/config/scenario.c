@@ -29,13 +29,12 @@ static int scenario_track(const phys_opts *o, scenario *s, diag *d)
 	if (!t)
 		return diag_fail(d, "out of memory");
 	char err[320];
-	bool ok = o->track ? track_load(o->track, t, err, sizeof err)
-	                   : track_load_default(t, err, sizeof err);
-	if (!ok) {
+	config_status st = o->track ? track_load(o->track, t, err, sizeof err)
+	                            : track_load_default(t, err, sizeof err);
+	if (st != CONFIG_OK) {
 		rw_free(t);
 		if (o->track)
-			return diag_set(d, config_is_nomem(err) ? EXIT_RUNTIME : EXIT_USAGE,
-			                "--track '%s': %s", o->track, err);
+			return diag_set(d, config_exit(st), "--track '%s': %s", o->track, err);
 		return diag_fail(d, "built-in default track: %s", err);
 	}
 	s->track = t->def;
@@ -109,17 +108,6 @@ static int scenario_foundation(const phys_opts *o, scenario *s, diag *d)
 	return EXIT_OK;
 }
 
-/* Trims blanks, which users put after commas. */
-static char *scenario_trim(char *p)
-{
-	while (*p == ' ' || *p == '\t')
-		p++;
-	size_t len = strlen(p);
-	while (len && (p[len - 1] == ' ' || p[len - 1] == '\t'))
-		p[--len] = '\0';
-	return p;
-}
-
 /* One "A:B" pair of numbers from a list option; item is 1-based. */
 static int scenario_pair(const char *what, const char *text, int item, char *field,
                          const char *names[2], const num_spec *specs[2], double out[2], diag *d)
@@ -128,9 +116,9 @@ static int scenario_pair(const char *what, const char *text, int item, char *fie
 	int n = text_split(field, ':', buf, sizeof buf, f, 3);
 	if (n != 2)
 		return diag_usage(d, "%s '%s': item %d '%s': expected %s:%s", what, text, item,
-		                  scenario_trim(field), names[0], names[1]);
+		                  text_trim(field), names[0], names[1]);
 	for (int i = 0; i < 2; i++) {
-		int rc = opt_item_number(d, scenario_trim(f[i]), specs[i], &out[i],
+		int rc = opt_item_number(d, text_trim(f[i]), specs[i], &out[i],
 		                         "%s '%s': item %d: %s", what, text, item, names[i]);
 		if (rc)
 			return rc;
@@ -168,9 +156,9 @@ int scenario_load_vehicle(const char *what, const char *spec, bool has_axle_load
                           double axle_load_kn, vehicle_desc *out, diag *d)
 {
 	char err[320];
-	if (!vehicle_load(spec, out, err, sizeof err))
-		return diag_set(d, config_is_nomem(err) ? EXIT_RUNTIME : EXIT_USAGE, "%s '%s': %s",
-		                what, spec, err);
+	config_status st = vehicle_load(spec, out, err, sizeof err);
+	if (st != CONFIG_OK)
+		return diag_set(d, config_exit(st), "%s '%s': %s", what, spec, err);
 	if (has_axle_load) {
 		rw_loads_set_axle_load(&out->loads, rw_kn_to_n(axle_load_kn));
 		if (out->has_formula)

@@ -54,9 +54,9 @@ int scenario_file_read(const char *path, const char *command, const struct optio
 	char err[320];
 	w->count = 0;
 	scenario_read r = {extra, w};
-	if (!ini_read_file(path, scenario_entry, &r, err, sizeof err))
-		return diag_set(d, config_is_nomem(err) ? EXIT_RUNTIME : EXIT_USAGE,
-		                "--scenario '%s': %s", path, err);
+	config_status st = ini_read_file(path, scenario_entry, &r, err, sizeof err);
+	if (st != CONFIG_OK)
+		return diag_set(d, config_exit(st), "--scenario '%s': %s", path, err);
 	/* each value on its own, so a refusal can name its line: read as an
 	 * option, then resolved (a preset's name, a file, a list of loads);
 	 * what only a combination of options refuses is refused later,

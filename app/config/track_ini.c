@@ -73,9 +73,11 @@ static bool track_key_track(ini_doc *doc, track_parse *p, const char *name, cons
 		return p->has_rail_mass =
 		           ini_doc_number(doc, name, value, &NUM_RAIL_MASS, &p->rail_mass);
 	if (strcmp(name, "w_foot_cm3") == 0)
-		return p->has_w_foot = ini_doc_number(doc, name, value, &NUM_SECTION_MODULUS, &p->w_foot);
+		return p->has_w_foot =
+		           ini_doc_number(doc, name, value, &NUM_SECTION_MODULUS, &p->w_foot);
 	if (strcmp(name, "w_head_cm3") == 0)
-		return p->has_w_head = ini_doc_number(doc, name, value, &NUM_SECTION_MODULUS, &p->w_head);
+		return p->has_w_head =
+		           ini_doc_number(doc, name, value, &NUM_SECTION_MODULUS, &p->w_head);
 	if (strcmp(name, "modulus_MPa") == 0) {
 		p->modulus_line = doc->line;
 		return p->has_modulus = ini_doc_number(doc, name, value, &NUM_MODULUS, &p->modulus);
@@ -89,20 +91,10 @@ static bool track_key_track(ini_doc *doc, track_parse *p, const char *name, cons
 	return ini_doc_error(
 	    doc,
 	    "unknown key '%s' in [track] (expected name, description, source, rail, "
-	    "ei_MNm2, rail_mass_kg_per_m, w_foot_cm3, w_head_cm3, season, modulus_MPa, damping_kNs_per_m2, "
+	    "ei_MNm2, rail_mass_kg_per_m, w_foot_cm3, w_head_cm3, season, modulus_MPa, "
+	    "damping_kNs_per_m2, "
 	    "added_mass_kg_per_m, sleeper_spacing_m)",
 	    name);
-}
-
-/* Removes the blanks around a field split out of a value. */
-static char *track_trim(char *s)
-{
-	while (*s == ' ' || *s == '\t')
-		s++;
-	size_t len = strlen(s);
-	while (len && (s[len - 1] == ' ' || s[len - 1] == '\t'))
-		s[--len] = '\0';
-	return s;
 }
 
 /* "X = MODULUS [: DAMPING]" */
@@ -119,10 +111,10 @@ static bool track_key_segment(ini_doc *doc, track_parse *p, const char *name, co
 		return ini_doc_error(
 		    doc, "segment '%s = %s': expected X = MODULUS_MPa [: DAMPING_kNs_per_m2]", name,
 		    value);
-	if (!ini_doc_number(doc, "segment modulus", track_trim(f[0]), &NUM_MODULUS, &modulus))
+	if (!ini_doc_number(doc, "segment modulus", text_trim(f[0]), &NUM_MODULUS, &modulus))
 		return false;
 	if (n == 2) {
-		if (!ini_doc_number(doc, "segment damping", track_trim(f[1]), &NUM_DAMPING,
+		if (!ini_doc_number(doc, "segment damping", text_trim(f[1]), &NUM_DAMPING,
 		                    &damping))
 			return false;
 		damping = rw_kns_to_ns(damping);
@@ -211,8 +203,7 @@ bool track_modulus_in_season(const rw_season *season, double modulus, char *err,
 	if (modulus >= season->modulus_lo && modulus <= season->modulus_hi)
 		return true;
 	snprintf(err, cap, "outside the %s range (expected %g to %g MPa, or leave out the season)",
-	         season->name, rw_pa_to_mpa(season->modulus_lo),
-	         rw_pa_to_mpa(season->modulus_hi));
+	         season->name, rw_pa_to_mpa(season->modulus_lo), rw_pa_to_mpa(season->modulus_hi));
 	return false;
 }
 
@@ -330,26 +321,25 @@ static bool track_build(track_parse *p, track_desc *out, char *err, size_t cap)
 	return track_apply_track(p, out, err, cap) && track_apply_variation(p, out, err, cap);
 }
 
-bool track_load(const char *spec, track_desc *out, char *err, size_t cap)
+config_status track_load(const char *spec, track_desc *out, char *err, size_t cap)
 {
 	memset(out, 0, sizeof *out);
 	track_parse *p = rw_alloc_zero(1, sizeof *p);
-	if (!p) {
-		snprintf(err, cap, "%s", CONFIG_NOMEM);
-		return false;
-	}
+	if (!p)
+		return config_nomem(err, cap);
 	const asset *a;
-	bool ok = ini_resolve_spec("tracks", "track", spec, &a, err, cap);
-	if (ok) {
+	config_status st = ini_resolve_spec("tracks", "track", spec, &a, err, cap);
+	if (st == CONFIG_OK) {
 		snprintf(p->name, sizeof p->name, "%s", a ? a->name : spec);
-		ok = ini_read_spec(a, spec, track_handler, p, err, cap) &&
-		     track_build(p, out, err, cap);
+		st = ini_read_spec(a, spec, track_handler, p, err, cap);
+		if (st == CONFIG_OK && !track_build(p, out, err, cap))
+			st = CONFIG_BAD;
 	}
 	rw_free(p);
-	return ok;
+	return st;
 }
 
-bool track_load_default(track_desc *out, char *err, size_t cap)
+config_status track_load_default(track_desc *out, char *err, size_t cap)
 {
 	return track_load("default", out, err, cap);
 }

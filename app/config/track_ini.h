@@ -14,6 +14,7 @@
 #ifndef RAILWAVE_APP_TRACK_INI_H
 #define RAILWAVE_APP_TRACK_INI_H
 
+#include "config/ini_read.h"
 #include "railwave/railwave.h"
 
 #include <stdbool.h>
@@ -29,10 +30,10 @@ typedef struct track_desc {
 
 /* Loads a preset (name, case-insensitive) or a file (see
  * assets_is_file_spec). On failure err holds the reason, without the spec. */
-bool track_load(const char *spec, track_desc *out, char *err, size_t cap);
+config_status track_load(const char *spec, track_desc *out, char *err, size_t cap);
 
 /* The built-in default track (assets/tracks/default.ini). */
-bool track_load_default(track_desc *out, char *err, size_t cap);
+config_status track_load_default(track_desc *out, char *err, size_t cap);
 
 /* Checks a modulus (Pa) against a season's range; on failure err says
  * which range. */

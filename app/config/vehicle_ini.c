@@ -182,17 +182,9 @@ static bool vehicle_key_wheel(ini_doc *doc, vehicle_parse *p, const char *name, 
 	int n = text_split(value, ':', buf, sizeof buf, f, 3);
 	if (n != 2)
 		return ini_doc_error(doc, "wheel_m_kN '%s': expected OFFSET : LOAD (m, kN)", value);
-	/* trim the blanks around the colon */
-	for (int i = 0; i < 2; i++) {
-		while (*f[i] == ' ' || *f[i] == '\t')
-			f[i]++;
-		size_t len = strlen(f[i]);
-		while (len && (f[i][len - 1] == ' ' || f[i][len - 1] == '\t'))
-			f[i][--len] = '\0';
-	}
 	double offset, load;
-	if (!ini_doc_number(doc, "wheel offset", f[0], &NUM_OFFSET, &offset) ||
-	    !ini_doc_number(doc, "wheel load", f[1], &NUM_WHEEL_LOAD, &load))
+	if (!ini_doc_number(doc, "wheel offset", text_trim(f[0]), &NUM_OFFSET, &offset) ||
+	    !ini_doc_number(doc, "wheel load", text_trim(f[1]), &NUM_WHEEL_LOAD, &load))
 		return false;
 	p->wheels[p->wheel_count].offset = offset;
 	p->wheels[p->wheel_count].load = rw_kn_to_n(load);
@@ -465,24 +457,23 @@ bool vehicle_masses_missing(const vehicle_desc *v, char *what, size_t cap)
 	return true;
 }
 
-bool vehicle_load(const char *spec, vehicle_desc *out, char *err, size_t cap)
+config_status vehicle_load(const char *spec, vehicle_desc *out, char *err, size_t cap)
 {
 	memset(out, 0, sizeof *out);
 	vehicle_parse *p = rw_alloc_zero(1, sizeof *p);
-	if (!p) {
-		snprintf(err, cap, "%s", CONFIG_NOMEM);
-		return false;
-	}
+	if (!p)
+		return config_nomem(err, cap);
 	const asset *a;
-	bool ok = ini_resolve_spec("vehicles", "vehicle", spec, &a, err, cap);
-	if (ok) {
+	config_status st = ini_resolve_spec("vehicles", "vehicle", spec, &a, err, cap);
+	if (st == CONFIG_OK) {
 		if (a)
 			snprintf(p->name, sizeof p->name, "%s", a->name);
 		else
 			vehicle_default_name(spec, p->name, sizeof p->name);
-		ok = ini_read_spec(a, spec, vehicle_handler, p, err, cap) &&
-		     vehicle_build(p, out, err, cap);
+		st = ini_read_spec(a, spec, vehicle_handler, p, err, cap);
+		if (st == CONFIG_OK && !vehicle_build(p, out, err, cap))
+			st = CONFIG_BAD;
 	}
 	rw_free(p);
-	return ok;
+	return st;
 }

@@ -34,6 +34,7 @@
 #ifndef RAILWAVE_APP_VEHICLE_INI_H
 #define RAILWAVE_APP_VEHICLE_INI_H
 
+#include "config/ini_read.h"
 #include "railwave/railwave.h"
 
 #include <stdbool.h>
@@ -53,7 +54,7 @@ typedef struct vehicle_desc {
 
 /* Loads a preset (name, case-insensitive) or a file (see
  * assets_is_file_spec). On failure err holds the reason, without the spec. */
-bool vehicle_load(const char *spec, vehicle_desc *out, char *err, size_t cap);
+config_status vehicle_load(const char *spec, vehicle_desc *out, char *err, size_t cap);
 
 /* True when the vehicle lacks what the coupled model needs; what then says
  * which ("[body] mass_t is missing"), for `--model vehicle` to refuse it. */

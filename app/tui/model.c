@@ -241,7 +241,7 @@ int tui_model_init(tui_model *m, const scenario *scn, double accel, diag *d)
 	m->start.accel = accel;
 	for (int i = 0; i < N_OF(preset_vehicles); i++) {
 		char err[320];
-		if (!vehicle_load(preset_vehicles[i], &m->vehicles[i], err, sizeof err))
+		if (vehicle_load(preset_vehicles[i], &m->vehicles[i], err, sizeof err) != CONFIG_OK)
 			return diag_fail(d, "built-in vehicle %s: %s", preset_vehicles[i], err);
 		snprintf(m->vehicle_names[i], sizeof m->vehicle_names[i], "%s", preset_vehicles[i]);
 	}

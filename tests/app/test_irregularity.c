@@ -9,6 +9,7 @@
 #include <cmocka.h>
 
 #include "config/irregularity.h"
+#include "config/rail_profile.h"
 
 #include <fcntl.h>
 #include <math.h>
@@ -341,7 +342,7 @@ static void profile_files_are_refused_with_the_line_and_the_reason(void **state)
 	snprintf(path, sizeof path, "%s/large.csv", dir);
 	int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
 	assert_true(fd >= 0);
-	assert_int_equal(ftruncate(fd, IRR_PROFILE_MAX_BYTES + 1), 0); /* sparse */
+	assert_int_equal(ftruncate(fd, RAIL_PROFILE_MAX_BYTES + 1), 0); /* sparse */
 	assert_int_equal(close(fd), 0);
 	file_refused(path, "cannot read: larger than 64 MiB, too large for a profile");
 }

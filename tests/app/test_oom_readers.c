@@ -56,12 +56,14 @@ static const char *exit_text(int code)
 	return t;
 }
 
-/* A reader's bool and err as an exit status: 1 for exactly the out of
- * memory message, 2 for any other. */
-static int reader_outcome(bool ok, const char *err)
+/* A reader's status and err as an exit status: 1 for out of memory, whose
+ * err must say exactly that, 2 for any other refusal. */
+static int reader_outcome(config_status st, const char *err)
 {
-	snprintf(said, sizeof said, "%s", ok ? "" : err);
-	return ok ? EXIT_OK : config_is_nomem(err) ? EXIT_RUNTIME : EXIT_USAGE;
+	snprintf(said, sizeof said, "%s", st == CONFIG_OK ? "" : err);
+	if (st == CONFIG_NOMEM && strcmp(err, "out of memory") != 0)
+		fail_msg("out of memory, but its message says: %s", err);
+	return st == CONFIG_OK ? EXIT_OK : config_exit(st);
 }
 
 /* A diag's failure, which must say what ran out when it is a runtime one. */
@@ -84,9 +86,9 @@ static int vehicle_file(void)
 	vehicle_desc v;
 	char err[320];
 	oom_arm();
-	bool ok = vehicle_load(path, &v, err, sizeof err);
+	config_status st = vehicle_load(path, &v, err, sizeof err);
 	oom_disarm();
-	return reader_outcome(ok, err);
+	return reader_outcome(st, err);
 }
 
 static int track_file(void)
@@ -95,9 +97,9 @@ static int track_file(void)
 	track_desc t;
 	char err[320];
 	oom_arm();
-	bool ok = track_load(path, &t, err, sizeof err);
+	config_status st = track_load(path, &t, err, sizeof err);
 	oom_disarm();
-	return reader_outcome(ok, err);
+	return reader_outcome(st, err);
 }
 
 /* --track FILE --vehicle FILE --speed 80, then --modulus-profile. */

@@ -28,7 +28,7 @@ static rw_loads preset(const char *name)
 {
 	vehicle_desc d;
 	char err[256];
-	if (!vehicle_load(name, &d, err, sizeof err)) {
+	if (vehicle_load(name, &d, err, sizeof err) != CONFIG_OK) {
 		fprintf(stderr, "bench: vehicle %s: %s\n", name, err);
 		exit(1);
 	}
@@ -43,7 +43,7 @@ static void coupled_case(void)
 	rw_track_init(&t, &d);
 	vehicle_desc v;
 	char err[256];
-	if (!vehicle_load("D", &v, err, sizeof err) || !v.has_masses) {
+	if (vehicle_load("D", &v, err, sizeof err) != CONFIG_OK || !v.has_masses) {
 		fprintf(stderr, "bench: vehicle D: %s\n", v.has_masses ? err : "no masses");
 		exit(1);
 	}

@@ -13,7 +13,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	const char *path = fuzz_file("track.ini", data, size);
 	static track_desc t;
 	char err[512];
-	if (!track_load(path, &t, err, sizeof err))
+	if (track_load(path, &t, err, sizeof err) != CONFIG_OK)
 		return 0;
 	static scenario s;
 	memset(&s, 0, sizeof s);

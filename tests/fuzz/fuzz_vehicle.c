@@ -9,7 +9,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	const char *path = fuzz_file("vehicle.ini", data, size);
 	vehicle_desc v;
 	char err[512], what[160];
-	if (vehicle_load(path, &v, err, sizeof err))
+	if (vehicle_load(path, &v, err, sizeof err) == CONFIG_OK)
 		vehicle_masses_missing(&v, what, sizeof what);
 	return 0;
 }
