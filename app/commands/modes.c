@@ -6,7 +6,7 @@
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "cli/output.h"
-#include "cli/report.h"
+#include "commands/report.h"
 #include "commands/commands.h"
 #include "config/scenario.h"
 #include "railwave/units.h"

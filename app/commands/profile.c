@@ -5,7 +5,7 @@
 #include "commands/profile.h"
 #include "cli/options.h"
 #include "cli/output.h"
-#include "cli/report.h"
+#include "commands/report.h"
 #include "config/scenario.h"
 #include "railwave/units.h"
 

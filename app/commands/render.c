@@ -9,7 +9,7 @@
 #include "cli/signals.h"
 #include "cli/renderer.h"
 #include "render.h"
-#include "cli/report.h"
+#include "commands/report.h"
 #include "config/scenario.h"
 #include "railwave/units.h"
 
@@ -813,8 +813,8 @@ static int render_setup(int argc, char **argv, render_opts *o, bool *help, int *
 	if (rc || *help)
 		return rc;
 	if (o->has_duration && o->has_frames)
-		return diag_usage(d, "--duration %g with --frames %g: give one of them", o->duration,
-		                  o->frames);
+		return diag_usage(d, "--duration %g with --frames %g: give one of them",
+		                  o->duration, o->frames);
 	if (!o->out && !o->apng && !o->gif && !o->mp4)
 		return diag_usage(d, "render: give --out DIR, --apng FILE, --gif FILE and/or --mp4 "
 		                     "FILE (see railwave render --help)");

@@ -6,7 +6,7 @@
 #include "commands/run.h"
 #include "cli/output.h"
 #include "cli/renderer.h"
-#include "cli/report.h"
+#include "commands/report.h"
 #include "config/scenario.h"
 #include "railwave/units.h"
 #include "render.h"

@@ -7,7 +7,7 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "cli/signals.h"
-#include "cli/report.h"
+#include "commands/report.h"
 #include "config/scenario.h"
 #include "railwave/limits.h"
 #include "railwave/units.h"

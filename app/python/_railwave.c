@@ -18,7 +18,7 @@
 
 #include "cli/diag.h"
 #include "cli/output.h"
-#include "cli/report.h"
+#include "commands/report.h"
 #include "commands/profile.h"
 #include "commands/run.h"
 #include "commands/sweep.h"

@@ -1,4 +1,4 @@
-/* railwave app: the names, units and formats of what railwave reports.
+/* railwave commands: the names, units and formats of what railwave reports.
  *
  * The metric keys are one table, used by profile's JSON and by sweep's CSV
  * columns, so the two can never disagree on a name or a unit.

@@ -1,5 +1,5 @@
-/* railwave app: metric names and units, JSON of metrics and inputs. */
-#include "cli/report.h"
+/* railwave commands: metric names and units, JSON of metrics and inputs. */
+#include "commands/report.h"
 
 #include "railwave/units.h"
 
