@@ -11,6 +11,7 @@
 #include "render.h"
 #include "commands/report.h"
 #include "config/scenario.h"
+#include "monotonic.h"
 #include "railwave/units.h"
 
 #include <ctype.h>
@@ -23,7 +24,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #define RENDER_DEFAULT_DURATION_S 2.0
@@ -397,19 +397,12 @@ static int render_prepare_dir(const char *dir, bool force, diag *d)
 typedef struct progress {
 	bool tty;
 	int total, last_pct;
-	struct timespec t0;
+	double t0; /* s, monotonic */
 } progress;
-
-static double progress_elapsed(const progress *p)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)(t.tv_sec - p->t0.tv_sec) + 1e-9 * (double)(t.tv_nsec - p->t0.tv_nsec);
-}
 
 static void progress_show(progress *p, int done)
 {
-	double s = progress_elapsed(p);
+	double s = monotonic_seconds() - p->t0;
 	double fps = s > 0.0 ? done / s : 0.0;
 	if (p->tty) {
 		char bar[41];
@@ -566,8 +559,7 @@ typedef struct render_job {
  * into a free buffer, hand it to the encoder. No allocation. */
 static int render_loop(render_job *j, const rw_beam *beam, progress *shown, diag *d)
 {
-	progress p = {isatty(STDERR_FILENO) != 0, j->frames, -1, {0, 0}};
-	clock_gettime(CLOCK_MONOTONIC, &p.t0);
+	progress p = {isatty(STDERR_FILENO) != 0, j->frames, -1, monotonic_seconds()};
 	double dt = rw_fe_dt(j->fe);
 	long done = 0;
 	for (int i = 0; i < j->frames; i++) {

@@ -16,6 +16,7 @@
 #include "render.h"
 
 #include "commands/journal.h"
+#include "monotonic.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -25,7 +26,6 @@
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
-#include <time.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
@@ -739,16 +739,9 @@ typedef struct sweep_progress {
 	pthread_mutex_t lock;
 } sweep_progress;
 
-static double sweep_clock(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static void sweep_progress_show(sweep_progress *p, bool last)
 {
-	double now = sweep_clock();
+	double now = monotonic_seconds();
 	if (!last && now - p->shown < (p->tty ? 0.25 : 10.0))
 		return;
 	p->shown = now;
@@ -1573,8 +1566,8 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 		return rc;
 	}
 	sweep_grid *g = res.grid;
-	sweep_progress prog = {isatty(STDERR_FILENO) != 0, 0, 0, sweep_clock(), 0.0,
-	                       PTHREAD_MUTEX_INITIALIZER};
+	sweep_progress prog = {isatty(STDERR_FILENO) != 0, 0,   0,
+	                       monotonic_seconds(),        0.0, PTHREAD_MUTEX_INITIALIZER};
 	for (long u = g->shard; u < g->unit_count; u += g->shards)
 		prog.total += g->row[u] == NULL;
 	/* a sweep of a few seconds says nothing, unless asked */

@@ -2,6 +2,8 @@
 #define _GNU_SOURCE
 #include "afile.h"
 
+#include "monotonic.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -11,7 +13,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/random.h>
-#include <time.h>
 #include <unistd.h>
 
 #define AFILE_MAX_LINKS 40 /* as the kernel's limit on nested links */
@@ -38,9 +39,9 @@ static int own_descriptor(const char *path)
 		return STDOUT_FILENO;
 	if (strcmp(path, "/dev/stderr") == 0)
 		return STDERR_FILENO;
-	const char *num = strncmp(path, "/dev/fd/", 8) == 0         ? path + 8
+	const char *num = strncmp(path, "/dev/fd/", 8) == 0          ? path + 8
 	                  : strncmp(path, "/proc/self/fd/", 14) == 0 ? path + 14
-	                                                              : NULL;
+	                                                             : NULL;
 	if (!num || *num < '0' || *num > '9')
 		return -1;
 	char *end;
@@ -91,9 +92,7 @@ static uint64_t random_bits(void)
 	uint64_t r;
 	if (getrandom(&r, sizeof r, GRND_NONBLOCK) == (ssize_t)sizeof r)
 		return r;
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (uint64_t)t.tv_nsec * 0x9E3779B97F4A7C15u ^ (uint64_t)getpid() << 32;
+	return monotonic_ns() * 0x9E3779B97F4A7C15u ^ (uint64_t)getpid() << 32;
 }
 
 /* A new temporary file beside the target, ".NAME.part-XXXXXX" (the name
