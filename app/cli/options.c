@@ -1,8 +1,7 @@
-/* railwave app: the shared option table and the one option loop. */
+/* railwave app: option tables and the one option loop. */
 #include "cli/options.h"
 
 #include "cli/diag.h"
-#include "railwave/limits.h"
 
 #include <assert.h>
 #include <stdarg.h>
@@ -10,140 +9,184 @@
 #include <string.h>
 #include <sys/stat.h>
 
-/* The shared physical options; the help text below lists them in the same
- * order. */
-static const struct option phys_options[] = {
-    {"track", required_argument, NULL, OPT_TRACK},
-    {"rail", required_argument, NULL, OPT_RAIL},
-    {"ei", required_argument, NULL, OPT_EI},
-    {"rail-mass", required_argument, NULL, OPT_RAIL_MASS},
-    {"w-foot", required_argument, NULL, OPT_W_FOOT},
-    {"w-head", required_argument, NULL, OPT_W_HEAD},
-    {"added-mass", required_argument, NULL, OPT_ADDED_MASS},
-    {"season", required_argument, NULL, OPT_SEASON},
-    {"modulus", required_argument, NULL, OPT_MODULUS},
-    {"damping", required_argument, NULL, OPT_DAMPING},
-    {"sleeper-spacing", required_argument, NULL, OPT_SLEEPER},
-    {"vehicle", required_argument, NULL, OPT_VEHICLE},
-    {"axle-load", required_argument, NULL, OPT_AXLE_LOAD},
-    {"loads", required_argument, NULL, OPT_LOADS},
-    {"speed", required_argument, NULL, OPT_SPEED},
-    {"element", required_argument, NULL, OPT_ELEMENT},
-    {"dt", required_argument, NULL, OPT_DT},
-    {NULL, 0, NULL, 0},
-};
+/* The most options a command takes (render's 49, and --help). */
+#define OPT_MAX 80
+/* getopt_long's val of entry i: above any short option's character, so
+ * that an error's optopt is never taken for one. */
+#define OPT_VAL_BASE 256
 
-void phys_opts_init(phys_opts *o) { memset(o, 0, sizeof *o); }
-
-const struct option *phys_option_table(void) { return phys_options; }
-
-bool phys_is_option(int code) { return code >= OPT_RAIL && code < OPT_PHYS_END; }
-
-/* The long name of a shared option, for messages. */
-static const char *phys_name(int code)
+const char *opt_dashed(const opt_spec *s, char *buf, size_t cap)
 {
-	for (const struct option *p = phys_options; p->name; p++)
-		if (p->val == code)
-			return p->name;
-	return "?";
+	snprintf(buf, cap, "--%s", s->name);
+	return buf;
+}
+
+static void opt_mark_given(void *target, const opt_spec *s)
+{
+	if (s->given != OPT_NONE)
+		*(bool *)opt_field(target, s->given) = true;
+}
+
+int opt_store_number(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)w;
+	char what[64];
+	int rc = opt_number(opt_dashed(s, what, sizeof what), arg, s->range,
+	                    (double *)opt_field(target, s->at), d);
+	if (rc == EXIT_OK)
+		opt_mark_given(target, s);
+	return rc;
 }
 
 /* A string option must not be empty: an empty preset or file name is
  * always a mistake (often an unset shell variable). */
-static int phys_string(const char *name, const char *arg, const char *expected, const char **out,
-                       diag *d)
+int opt_store_text(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
 {
-	if (arg[0] == '\0')
-		return diag_usage(d, "--%s '': empty value (expected %s)", name, expected);
-	*out = arg;
+	(void)w;
+	if (arg[0] == '\0') {
+		if (s->expected)
+			return diag_usage(d, "--%s '': empty value (expected %s)", s->name,
+			                  s->expected);
+		return diag_usage(d, "--%s '': empty value", s->name);
+	}
+	*(const char **)opt_field(target, s->at) = arg;
+	opt_mark_given(target, s);
 	return EXIT_OK;
 }
 
-/* Stores a number option with its range. */
-static int phys_number(const char *name, const char *arg, const num_spec *spec, bool *has,
-                       double *out, diag *d)
+int opt_store_file(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
 {
+	(void)w;
 	char what[64];
-	snprintf(what, sizeof what, "--%s", name);
-	int rc = opt_number(what, arg, spec, out, d);
-	if (rc == EXIT_OK)
-		*has = true;
+	return opt_file(opt_dashed(s, what, sizeof what), arg,
+	                (const char **)opt_field(target, s->at), d);
+}
+
+int opt_store_out_file(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                       diag *d)
+{
+	(void)w;
+	char what[64];
+	return opt_out_file(opt_dashed(s, what, sizeof what), arg,
+	                    (const char **)opt_field(target, s->at), d);
+}
+
+int opt_store_flag(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)arg;
+	(void)w;
+	(void)d;
+	*(bool *)opt_field(target, s->at) = true;
+	return EXIT_OK;
+}
+
+bool opt_table_has_value(const opt_spec *specs, const char *name)
+{
+	for (const opt_spec *p = specs; p && p->name; p++)
+		if (strcmp(p->name, name) == 0)
+			return !p->flag;
+	return false;
+}
+
+/* What getopt_long's val of an option stands for: a row and its target,
+ * or an option of a legacy table. */
+typedef struct opt_entry {
+	const opt_spec *spec;
+	void *target;
+	const struct option *legacy;
+} opt_entry;
+
+typedef struct opt_table {
+	struct option longopts[OPT_MAX + 2];
+	opt_entry entry[OPT_MAX];
+	int count;
+} opt_table;
+
+static bool opt_taken(const opt_group *g, const char *name)
+{
+	if (!g->only)
+		return true;
+	for (const char *const *p = g->only; *p; p++)
+		if (strcmp(*p, name) == 0)
+			return true;
+	return false;
+}
+
+static void opt_table_add(opt_table *t, const char *name, bool flag, opt_entry e)
+{
+	assert(t->count < OPT_MAX && "more options than OPT_MAX");
+	t->longopts[t->count] = (struct option){name, flag ? no_argument : required_argument, NULL,
+	                                        OPT_VAL_BASE + t->count};
+	t->entry[t->count++] = e;
+}
+
+/* The getopt_long table of the groups, the legacy table and --help. */
+static void opt_table_build(opt_table *t, const opt_group *groups, int count,
+                            const opt_legacy *legacy)
+{
+	t->count = 0;
+	for (int i = 0; i < count; i++)
+		for (const opt_spec *s = groups[i].specs; s->name; s++)
+			if (opt_taken(&groups[i], s->name))
+				opt_table_add(t, s->name, s->flag,
+				              (opt_entry){s, groups[i].target, NULL});
+	for (const struct option *p = legacy ? legacy->table : NULL; p && p->name; p++)
+		opt_table_add(t, p->name, p->has_arg == no_argument, (opt_entry){NULL, NULL, p});
+	t->longopts[t->count] = (struct option){"help", no_argument, NULL, 'h'};
+	t->longopts[t->count + 1] = (struct option){NULL, 0, NULL, 0};
+}
+
+/* getopt_long's '?' or ':' as one line. */
+static int options_getopt_error(const char *command, int c, char **argv, diag *d)
+{
+	/* With opterr = 0 getopt_long leaves the offending word at
+	 * argv[optind - 1]; optopt is set for short options only. */
+	const char *word = optind > 0 ? argv[optind - 1] : "?";
+	if (c == ':')
+		return diag_usage(d, "%s: option '%s' needs a value (see railwave %s --help)",
+		                  command, word, command);
+	if (optopt && optopt < OPT_VAL_BASE && word[0] == '-' && word[1] != '-')
+		return diag_usage(d, "%s: unknown option '-%c' (see railwave %s --help)", command,
+		                  optopt, command);
+	return diag_usage(d, "%s: unknown or ambiguous option '%s' (see railwave %s --help)",
+	                  command, word, command);
+}
+
+int opt_parse_legacy(const char *command, int argc, char **argv, const opt_group *groups, int count,
+                     const opt_legacy *legacy, bool *help, diag *d)
+{
+	opt_table table, *t = &table;
+	opt_table_build(t, groups, count, legacy);
+	*help = false;
+	opterr = 0; /* errors are reported here, as one line */
+	optind = 0; /* 0, not 1: glibc then starts afresh on a new argv (the Python module parses
+	               many) */
+	const opt_words words = {argc, argv};
+	int c, idx = 0, rc = EXIT_OK;
+	while (!rc && (c = getopt_long(argc, argv, ":h", t->longopts, &idx)) != -1) {
+		if (c == '?' || c == ':') {
+			rc = options_getopt_error(command, c, argv, d);
+		} else if (c == 'h') {
+			*help = true;
+			break;
+		} else {
+			const opt_entry *e = &t->entry[c - OPT_VAL_BASE];
+			rc = e->spec
+			         ? e->spec->store(e->target, e->spec, optarg, &words, d)
+			         : legacy->fn(legacy->ctx, e->legacy->val, optarg, argc, argv, d);
+		}
+	}
+	if (!rc && !*help && optind < argc)
+		rc = diag_usage(
+		    d, "%s: unexpected argument '%s' (options only; see railwave %s --help)",
+		    command, argv[optind], command);
 	return rc;
 }
 
-int phys_handle(phys_opts *o, int code, const char *arg, diag *d)
+int opt_parse(const char *command, int argc, char **argv, const opt_group *groups, int count,
+              bool *help, diag *d)
 {
-	const char *name = phys_name(code);
-	switch (code) {
-	case OPT_TRACK:
-		return phys_string(name, arg, "a track preset or an INI file", &o->track, d);
-	case OPT_RAIL:
-		return phys_string(name, arg, "R65 or UIC60", &o->rail, d);
-	case OPT_SEASON:
-		return phys_string(name, arg, "summer or winter", &o->season, d);
-	case OPT_VEHICLE:
-		return phys_string(name, arg, "a vehicle preset or an INI file", &o->vehicle, d);
-	case OPT_LOADS:
-		return phys_string(name, arg, "OFFSET_M:LOAD_KN,...", &o->loads, d);
-	case OPT_EI:
-		return phys_number(name, arg, &NUM_EI, &o->has_ei, &o->ei, d);
-	case OPT_RAIL_MASS:
-		return phys_number(name, arg, &NUM_RAIL_MASS, &o->has_rail_mass, &o->rail_mass, d);
-	case OPT_W_FOOT:
-		return phys_number(name, arg, &NUM_SECTION_MODULUS, &o->has_w_foot, &o->w_foot, d);
-	case OPT_W_HEAD:
-		return phys_number(name, arg, &NUM_SECTION_MODULUS, &o->has_w_head, &o->w_head, d);
-	case OPT_ADDED_MASS:
-		return phys_number(name, arg, &NUM_ADDED_MASS, &o->has_added_mass, &o->added_mass,
-		                   d);
-	case OPT_MODULUS:
-		return phys_number(name, arg, &NUM_MODULUS, &o->has_modulus, &o->modulus, d);
-	case OPT_DAMPING:
-		return phys_number(name, arg, &NUM_DAMPING, &o->has_damping, &o->damping, d);
-	case OPT_SLEEPER:
-		return phys_number(name, arg, &NUM_SLEEPER, &o->has_sleeper, &o->sleeper, d);
-	case OPT_AXLE_LOAD:
-		return phys_number(name, arg, &NUM_AXLE_LOAD, &o->has_axle_load, &o->axle_load, d);
-	case OPT_SPEED:
-		return phys_number(name, arg, &NUM_SPEED, &o->has_speed, &o->speed, d);
-	case OPT_ELEMENT:
-		return phys_number(name, arg, &NUM_ELEMENT, &o->has_element, &o->element, d);
-	case OPT_DT:
-		return phys_number(name, arg, &NUM_DT, &o->has_dt, &o->dt, d);
-	default:
-		return diag_usage(d, "internal error: unknown option code %d", code);
-	}
-}
-
-void phys_help(FILE *f)
-{
-	fputs("Track and rail:\n"
-	      "  --track NAME|FILE      track preset (default, soft, transition, jointed) or\n"
-	      "                         an INI file; default: default\n"
-	      "  --rail R65|UIC60       rail preset; default: the track's (R65)\n"
-	      "  --ei MN*m^2            rail bending stiffness (overrides the rail's)\n"
-	      "  --rail-mass KG/M       rail mass per metre (overrides the rail's)\n"
-	      "  --w-foot CM^3          section modulus to the foot edge (overrides the rail's)\n"
-	      "  --w-head CM^3          section modulus to the head edge (overrides the rail's)\n"
-	      "  --added-mass KG/M      participating track mass added to the rail's; default 0\n"
-	      "  --season summer|winter foundation modulus of paper Table 1; alone it gives\n"
-	      "                         the season's default (the lower end of its range)\n"
-	      "  --modulus MPA          foundation modulus per rail; with --season it must lie\n"
-	      "                         in the season's range, alone it is a custom value\n"
-	      "  --damping KN*S/M^2     viscous damping per metre of rail; default 30\n"
-	      "  --sleeper-spacing M    for the load on one rail seat; default 0.55\n"
-	      "Vehicle and speed:\n"
-	      "  --vehicle A|C|D|single|FILE  vehicle preset or INI file; default A\n"
-	      "  --axle-load KN         sets every axle of the vehicle to this load\n"
-	      "  --loads \"OFFSET:KN,...\" explicit wheel loads on this rail instead of a vehicle\n"
-	      "                         (offset in m from the leading wheel, negative behind)\n",
-	      f);
-	fprintf(f, "  --speed KM/H           vehicle speed, 0 to %g; default 100\n",
-	        RW_SPEED_MAX * NUM_KMH_PER_MS);
-	fputs("Finite elements:\n"
-	      "  --element M            element length; default: automatic (core)\n"
-	      "  --dt S                 time step; default: automatic (core)\n",
-	      f);
+	return opt_parse_legacy(command, argc, argv, groups, count, NULL, help, d);
 }
 
 int opt_number(const char *what, const char *text, const num_spec *spec, double *out, diag *d)
@@ -209,88 +252,4 @@ int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out
 	                    shown < (int)strlen(text) ? "..." : "", why);
 	free(where);
 	return rc;
-}
-
-void options_join(struct option *out, size_t cap, const struct option *a, const struct option *b)
-{
-	size_t n = 0;
-	for (const struct option *p = a; p->name; p++) {
-		assert(n + 1 < cap && "option table too small");
-		out[n++] = *p;
-	}
-	for (const struct option *p = b; p->name; p++) {
-		assert(n + 1 < cap && "option table too small");
-		out[n++] = *p;
-	}
-	out[n] = (struct option){NULL, 0, NULL, 0};
-}
-
-/* The getopt_long table: the shared options (with_phys), extra, --help. */
-static size_t options_merge(struct option *out, size_t cap, bool with_phys,
-                            const struct option *extra)
-{
-	size_t n = 0;
-	for (const struct option *p = phys_options; with_phys && p->name; p++) {
-		assert(n + 2 < cap && "option table too small");
-		out[n++] = *p;
-	}
-	for (const struct option *p = extra; p && p->name; p++) {
-		assert(n + 2 < cap && "option table too small");
-		out[n++] = *p;
-	}
-	out[n++] = (struct option){"help", no_argument, NULL, 'h'};
-	out[n] = (struct option){NULL, 0, NULL, 0};
-	return n;
-}
-
-/* getopt_long's '?' or ':' as one line. */
-static int options_getopt_error(const char *command, int c, char **argv, diag *d)
-{
-	/* With opterr = 0 getopt_long leaves the offending word at
-	 * argv[optind - 1]; optopt is set for short options only. */
-	const char *word = optind > 0 ? argv[optind - 1] : "?";
-	if (c == ':')
-		return diag_usage(d, "%s: option '%s' needs a value (see railwave %s --help)",
-		                  command, word, command);
-	if (optopt && optopt < 256 && word[0] == '-' && word[1] != '-')
-		return diag_usage(d, "%s: unknown option '-%c' (see railwave %s --help)", command,
-		                  optopt, command);
-	return diag_usage(d, "%s: unknown or ambiguous option '%s' (see railwave %s --help)",
-	                  command, word, command);
-}
-
-int options_parse(const char *command, int argc, char **argv, phys_opts *phys,
-                  const struct option *extra, option_fn fn, void *ctx, bool *help, diag *d)
-{
-	struct option longopts[64];
-	options_merge(longopts, sizeof longopts / sizeof longopts[0], phys != NULL, extra);
-	if (phys)
-		phys_opts_init(phys);
-	*help = false;
-	opterr = 0; /* errors are reported here, as one line */
-	optind = 0; /* 0, not 1: glibc then starts afresh on a new argv (the Python module parses
-	               many) */
-	int c, idx = 0;
-	while ((c = getopt_long(argc, argv, ":h", longopts, &idx)) != -1) {
-		int rc;
-		if (c == '?' || c == ':')
-			return options_getopt_error(command, c, argv, d);
-		if (c == 'h') {
-			*help = true;
-			return EXIT_OK;
-		}
-		if (phys && phys_is_option(c))
-			rc = phys_handle(phys, c, optarg, d);
-		else if (fn)
-			rc = fn(ctx, c, optarg, argc, argv, d);
-		else
-			rc = diag_usage(d, "internal error: option %d without a handler", c);
-		if (rc)
-			return rc;
-	}
-	if (optind < argc)
-		return diag_usage(
-		    d, "%s: unexpected argument '%s' (options only; see railwave %s --help)",
-		    command, argv[optind], command);
-	return EXIT_OK;
 }

@@ -1,11 +1,13 @@
-/* railwave app: the shared command-line options and the one option loop.
+/* railwave app: options as tables, and the one option loop.
  *
- * The physical options (track, rail, foundation, vehicle, speed and FE
- * discretisation) are the same for profile, run and sweep, and will be for
- * the terminal explorer and the renderer: they are declared once here, in
- * one table with one handler, and each subcommand appends its own options.
- * Values are validated the moment they are read, so a bad number is
- * reported with the option that carried it.
+ * An option is a row of a table (opt_spec): its long name, whether it
+ * takes a value, and the function that stores the value into the struct
+ * the table is given with (opt_group), with what the function needs (an
+ * offset, a range). A command parses with the groups it takes: the
+ * scenario's tables (config/scenario_options.h), all or some of their
+ * rows, and its own; opt_parse builds getopt_long's table from them and
+ * dispatches each option to its row. Values are checked the moment they are
+ * read, so a bad number is refused with the option that carried it.
  */
 #ifndef RAILWAVE_APP_OPTIONS_H
 #define RAILWAVE_APP_OPTIONS_H
@@ -18,65 +20,108 @@
 #include <stddef.h>
 #include <stdio.h>
 
-/* Codes of the shared options (long only). Subcommands number theirs from
- * OPT_COMMAND_FIRST on. */
-enum {
-	OPT_RAIL = 256,
-	OPT_EI,
-	OPT_RAIL_MASS,
-	OPT_W_FOOT,
-	OPT_W_HEAD,
-	OPT_ADDED_MASS,
-	OPT_MODULUS,
-	OPT_SEASON,
-	OPT_DAMPING,
-	OPT_SLEEPER,
-	OPT_TRACK,
-	OPT_VEHICLE,
-	OPT_AXLE_LOAD,
-	OPT_LOADS,
-	OPT_SPEED,
-	OPT_ELEMENT,
-	OPT_DT,
-	OPT_PHYS_END,
-	OPT_COMMAND_FIRST = 320,
+/* The command line, for a row whose option takes a second word (--snapshot
+ * T FILE, by advancing getopt's optind) or that records where its words
+ * are (sweep's fingerprint). */
+typedef struct opt_words {
+	int argc;
+	char **argv;
+} opt_words;
+
+typedef struct opt_spec opt_spec;
+
+/* Stores the option of row s (arg its value; NULL for a flag) into target,
+ * the struct of its group. Returns 0 or EXIT_USAGE with d filled. */
+typedef int (*opt_store_fn)(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                            diag *d);
+
+/* OPT_NONE as a row's `given`: no bool records that the option was given. */
+#define OPT_NONE ((size_t)-1)
+
+struct opt_spec {
+	const char *name; /* without "--"; NULL ends a table */
+	bool flag;        /* takes no value */
+	opt_store_fn store;
+	size_t at;             /* offset of the value in the target (the stores below) */
+	size_t given;          /* offset of a bool set when given; OPT_NONE: none */
+	const num_spec *range; /* opt_store_number */
+	const char *expected;  /* opt_store_text: what an empty value should be; NULL: none */
 };
 
-/* The physical options as the user gave them, in user units; resolved into
- * a scenario by scenario_resolve. NULL / false: not given. */
-typedef struct phys_opts {
-	const char *track;   /* preset name or file */
-	const char *rail;    /* R65 | UIC60 */
-	const char *season;  /* summer | winter */
-	const char *vehicle; /* A | C | D | single | file */
-	const char *loads;   /* "OFFSET:KN,..." */
-	bool has_ei, has_rail_mass, has_w_foot, has_w_head, has_added_mass, has_modulus,
-	    has_damping;
-	bool has_sleeper, has_axle_load, has_speed, has_element, has_dt;
-	double ei;         /* MN m^2 */
-	double rail_mass;  /* kg/m */
-	double w_foot;     /* cm^3 */
-	double w_head;     /* cm^3 */
-	double added_mass; /* kg/m */
-	double modulus;    /* MPa */
-	double damping;    /* kN s/m^2 */
-	double sleeper;    /* m */
-	double axle_load;  /* kN */
-	double speed;      /* km/h */
-	double element;    /* m */
-	double dt;         /* s */
-} phys_opts;
+/* Rows of a table, one line each: a number in a range, a string that may
+ * not be empty (expected: what it should be), a file to read, a file to
+ * write, a flag. T is the target's type, F the field, G its bool. */
+#define OPT_NUMBER(N, T, F, G, R)                                                                  \
+	{                                                                                          \
+		(N), false, opt_store_number, offsetof(T, F), offsetof(T, G), (R), NULL            \
+	}
+#define OPT_NUMBER_ONLY(N, T, F, R)                                                                \
+	{                                                                                          \
+		(N), false, opt_store_number, offsetof(T, F), OPT_NONE, (R), NULL                  \
+	}
+#define OPT_TEXT(N, T, F, E)                                                                       \
+	{                                                                                          \
+		(N), false, opt_store_text, offsetof(T, F), OPT_NONE, NULL, (E)                    \
+	}
+#define OPT_FILE(N, T, F)                                                                          \
+	{                                                                                          \
+		(N), false, opt_store_file, offsetof(T, F), OPT_NONE, NULL, NULL                   \
+	}
+#define OPT_OUT_FILE(N, T, F)                                                                      \
+	{                                                                                          \
+		(N), false, opt_store_out_file, offsetof(T, F), OPT_NONE, NULL, NULL               \
+	}
+#define OPT_FLAG(N, T, F)                                                                          \
+	{                                                                                          \
+		(N), true, opt_store_flag, offsetof(T, F), OPT_NONE, NULL, NULL                    \
+	}
+/* A row with a store of its own (the offsets unused unless it reads them). */
+#define OPT_CUSTOM(N, FN)                                                                          \
+	{                                                                                          \
+		(N), false, (FN), 0, OPT_NONE, NULL, NULL                                          \
+	}
+#define OPT_CUSTOM_FLAG(N, FN)                                                                     \
+	{                                                                                          \
+		(N), true, (FN), 0, OPT_NONE, NULL, NULL                                           \
+	}
+#define OPT_END                                                                                    \
+	{                                                                                          \
+		NULL, false, NULL, 0, OPT_NONE, NULL, NULL                                         \
+	}
 
-void phys_opts_init(phys_opts *o);
-/* The shared options' getopt table (ending in a zero entry), for readers
- * that check a name against it (the scenario file). */
-const struct option *phys_option_table(void);
-/* True when code is one of the shared option codes. */
-bool phys_is_option(int code);
-/* Stores one shared option; returns 0 or EXIT_USAGE with d filled. */
-int phys_handle(phys_opts *o, int code, const char *arg, diag *d);
-/* The help lines of the shared options. */
-void phys_help(FILE *f);
+/* The stores of those rows. A number: "--NAME 'TEXT': REASON" when it is
+ * refused (opt_number); a text: "--NAME '': empty value (expected
+ * EXPECTED)"; a file: opt_file and opt_out_file. */
+int opt_store_number(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d);
+int opt_store_text(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d);
+int opt_store_file(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d);
+int opt_store_out_file(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                       diag *d);
+int opt_store_flag(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d);
+
+/* "--NAME" of a row, for a store's messages. */
+const char *opt_dashed(const opt_spec *s, char *buf, size_t cap);
+/* The field at offset `at` of a target. */
+static inline void *opt_field(void *target, size_t at) { return (char *)target + at; }
+
+/* A table and the struct its rows store into; only: NULL for every row, or
+ * the names of the rows taken, ending in NULL (sweep takes two of the
+ * variation options, modes ten of the physical ones). */
+typedef struct opt_group {
+	const opt_spec *specs;
+	void *target;
+	const char *const *only;
+} opt_group;
+
+/* True when the table has a row of this name that takes a value. */
+bool opt_table_has_value(const opt_spec *specs, const char *name);
+
+/* The one option loop of every subcommand: getopt_long over the rows of
+ * the groups (and -h/--help), unknown options and stray operands reported
+ * in d as one line naming the command. Sets *help and stops at -h.
+ * Returns 0 or EXIT_USAGE. */
+int opt_parse(const char *command, int argc, char **argv, const opt_group *groups, int count,
+              bool *help, diag *d);
 
 /* Parses an option's number; on failure records
  * "--what 'text': REASON" and returns EXIT_USAGE. */
@@ -94,21 +139,19 @@ int opt_out_file(const char *what, const char *arg, const char **out, diag *d);
 int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out, const char *fmt,
                     ...) __attribute__((format(printf, 5, 6)));
 
-/* A subcommand's own options: code is the option's val, arg its value
- * (optarg). argc/argv let an option take a second word (--snapshot T FILE)
- * by advancing optind. Returns 0 or an exit status with d filled. */
+/* Options as getopt tables with a code each (struct option's val) and one
+ * handler for them all: the form before the tables above, kept for the
+ * explorer's tui/main.c and the scenario file's reader until they move to
+ * opt_spec rows. Their codes start at OPT_COMMAND_FIRST. */
+enum { OPT_COMMAND_FIRST = 320 };
 typedef int (*option_fn)(void *ctx, int code, const char *arg, int argc, char **argv, diag *d);
-
-/* Copies table a then table b (each ending in a zero entry) into out, with
- * a zero entry at the end; at most cap entries in all. */
-void options_join(struct option *out, size_t cap, const struct option *a, const struct option *b);
-
-/* The one option loop of every subcommand: getopt_long over the shared
- * physical options (when phys is not NULL) followed by extra (terminated by
- * a zero entry; -h/--help is always there), unknown options and stray
- * operands reported in d as one line. Sets *help and stops at -h. Returns 0 or
- * EXIT_USAGE. */
-int options_parse(const char *command, int argc, char **argv, phys_opts *phys,
-                  const struct option *extra, option_fn fn, void *ctx, bool *help, diag *d);
+typedef struct opt_legacy {
+	const struct option *table; /* ending in a zero entry */
+	option_fn fn;
+	void *ctx;
+} opt_legacy;
+/* opt_parse with the legacy table's options beside the groups'. */
+int opt_parse_legacy(const char *command, int argc, char **argv, const opt_group *groups, int count,
+                     const opt_legacy *legacy, bool *help, diag *d);
 
 #endif

@@ -9,42 +9,13 @@
 #include "commands/report.h"
 #include "commands/commands.h"
 #include "config/scenario.h"
+#include "config/scenario_run.h"
 #include "railwave/units.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-
-enum {
-	OPT_SPEEDS = OPT_COMMAND_FIRST,
-	OPT_HARMONICS,
-	OPT_JOINTS,
-	OPT_FORMAT,
-	OPT_OUT,
-};
-
-/* The shared options that bear on the modes and P2 (the section moduli,
- * the damping, a speed, explicit loads and the FE options do not), with
- * the codes phys_handle knows, then the command's own. */
-static const struct option modes_options[] = {
-    {"track", required_argument, NULL, OPT_TRACK},
-    {"rail", required_argument, NULL, OPT_RAIL},
-    {"ei", required_argument, NULL, OPT_EI},
-    {"rail-mass", required_argument, NULL, OPT_RAIL_MASS},
-    {"added-mass", required_argument, NULL, OPT_ADDED_MASS},
-    {"season", required_argument, NULL, OPT_SEASON},
-    {"modulus", required_argument, NULL, OPT_MODULUS},
-    {"sleeper-spacing", required_argument, NULL, OPT_SLEEPER},
-    {"vehicle", required_argument, NULL, OPT_VEHICLE},
-    {"axle-load", required_argument, NULL, OPT_AXLE_LOAD},
-    {"speeds", required_argument, NULL, OPT_SPEEDS},
-    {"harmonics", required_argument, NULL, OPT_HARMONICS},
-    {"joints", required_argument, NULL, OPT_JOINTS},
-    {"format", required_argument, NULL, OPT_FORMAT},
-    {"out", required_argument, NULL, OPT_OUT},
-    {NULL, 0, NULL, 0},
-};
 
 void modes_help(FILE *f)
 {
@@ -142,94 +113,91 @@ static int modes_speeds(modes_opts *o, const char *text, diag *d)
 	return EXIT_OK;
 }
 
-static int modes_option(void *ctx, int c, const char *arg, int argc, char **argv, diag *d)
+static int modes_speeds_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                              diag *d)
 {
-	modes_opts *o = ctx;
-	(void)argc;
-	(void)argv;
-	if (phys_is_option(c))
-		return phys_handle(&o->phys, c, arg, d);
-	switch (c) {
-	case OPT_SPEEDS:
-		return modes_speeds(o, arg, d);
-	case OPT_HARMONICS: {
-		static const num_spec spec = {"a whole number", 1.0, MODES_MAX_HARMONICS, false};
-		double n;
-		int rc = opt_number("--harmonics", arg, &spec, &n, d);
-		if (rc)
-			return rc;
-		if (n != floor(n))
-			return diag_usage(d,
-			                  "--harmonics '%s': not a whole number (expected 1 to %d)",
-			                  arg, MODES_MAX_HARMONICS);
-		o->harmonics = (int)n;
-		return EXIT_OK;
-	}
-	case OPT_JOINTS:
-		o->has_joints = true;
-		return opt_number("--joints", arg, &NUM_JOINT_SPACING, &o->joints, d);
-	case OPT_FORMAT:
-		if (strcasecmp(arg, "text") == 0)
-			o->format = MODES_TEXT;
-		else if (strcasecmp(arg, "csv") == 0)
-			o->format = MODES_CSV;
-		else if (strcasecmp(arg, "json") == 0)
-			o->format = MODES_JSON;
-		else
-			return diag_usage(
-			    d, "--format '%s': unknown format (expected text, csv or json)", arg);
-		return EXIT_OK;
-	case OPT_OUT:
-		return opt_out_file("--out", arg, &o->out, d);
-	default:
-		return diag_usage(d, "internal error: option %d", c);
-	}
+	(void)s;
+	(void)w;
+	return modes_speeds(t, arg, d);
 }
+
+static int modes_harmonics_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                                 diag *d)
+{
+	(void)s;
+	(void)w;
+	modes_opts *o = t;
+	static const num_spec spec = {"a whole number", 1.0, MODES_MAX_HARMONICS, false};
+	double n;
+	int rc = opt_number("--harmonics", arg, &spec, &n, d);
+	if (rc)
+		return rc;
+	if (n != floor(n))
+		return diag_usage(d, "--harmonics '%s': not a whole number (expected 1 to %d)", arg,
+		                  MODES_MAX_HARMONICS);
+	o->harmonics = (int)n;
+	return EXIT_OK;
+}
+
+static int modes_format_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                              diag *d)
+{
+	(void)s;
+	(void)w;
+	modes_opts *o = t;
+	if (strcasecmp(arg, "text") == 0)
+		o->format = MODES_TEXT;
+	else if (strcasecmp(arg, "csv") == 0)
+		o->format = MODES_CSV;
+	else if (strcasecmp(arg, "json") == 0)
+		o->format = MODES_JSON;
+	else
+		return diag_usage(d, "--format '%s': unknown format (expected text, csv or json)",
+		                  arg);
+	return EXIT_OK;
+}
+
+static const opt_spec MODES_OPTIONS[] = {
+    OPT_CUSTOM("speeds", modes_speeds_store),
+    OPT_CUSTOM("harmonics", modes_harmonics_store),
+    OPT_NUMBER("joints", modes_opts, joints, has_joints, &NUM_JOINT_SPACING),
+    OPT_CUSTOM("format", modes_format_store),
+    OPT_OUT_FILE("out", modes_opts, out),
+    OPT_END,
+};
+
+/* The shared options that bear on the modes and P2 (the section moduli,
+ * the damping, a speed, explicit loads and the FE options do not): those
+ * that do not apply are unknown here, not silently ignored. */
+static const char *const MODES_PHYS[] = {
+    "track",           "rail",    "ei",        "rail-mass", "added-mass", "season", "modulus",
+    "sleeper-spacing", "vehicle", "axle-load", NULL,
+};
 
 int modes_parse(int argc, char **argv, modes_opts *o, bool *help, diag *d)
 {
 	memset(o, 0, sizeof *o);
-	phys_opts_init(&o->phys);
+	scenario_opts_init(&o->scn);
 	o->vmin = MODES_DEFAULT_VMIN_KMH;
 	o->vmax = MODES_DEFAULT_VMAX_KMH;
 	o->harmonics = MODES_DEFAULT_HARMONICS;
 	o->format = MODES_TEXT;
-	/* the shared options through this command's own table: those that do
-	 * not apply are unknown here, not silently ignored */
-	return options_parse("modes", argc, argv, NULL, modes_options, modes_option, o, help, d);
+	const opt_group groups[] = {
+	    {PHYS_OPTIONS, &o->scn.phys, MODES_PHYS},
+	    {MODES_OPTIONS, o, NULL},
+	};
+	return opt_parse("modes", argc, argv, groups, 2, help, d);
 }
 
 /* The vehicle's coupled-model definition, with --axle-load applied. */
 static int modes_vehicle_def(const modes_opts *o, const scenario *s, rw_vehicle_def *def, diag *d)
 {
-	const vehicle_desc *v = &s->vehicle;
-	const char *spec = s->vehicle_spec;
-	if (!v->has_formula)
-		return diag_usage(d,
-		                  "--vehicle '%s': a [wheels] list of loads has no masses (modes "
-		                  "needs a [formula] vehicle with [body], [bogie], [wheelset], "
-		                  "[primary] and [secondary])",
-		                  spec);
-	char why[200];
-	if (vehicle_masses_missing(v, why, sizeof why))
-		return diag_usage(
-		    d,
-		    "--vehicle '%s': %s; modes needs the masses and springs (railwave "
-		    "presets lists the vehicles that have them)",
-		    spec, why);
-	*def = v->body_def;
-	if (o->phys.has_axle_load &&
-	    rw_vehicle_def_set_axle_load(def, rw_kn_to_n(o->phys.axle_load)) != RW_OK) {
-		rw_vehicle_def bare = *def;
-		bare.body_mass = 0.0;
-		return diag_usage(
-		    d,
-		    "--axle-load '%g': below what the bogies and wheelsets of '%s' alone "
-		    "put on an axle, %.1f kN (the body's mass is scaled to reach the axle "
-		    "load)",
-		    o->phys.axle_load, spec, rw_n_to_kn(rw_vehicle_def_axle_load(&bare)));
-	}
-	return EXIT_OK;
+	const phys_opts *p = &o->scn.phys;
+	double bare = 0.0;
+	scenario_masses m = scenario_vehicle_masses(
+	    &s->vehicle, p->has_axle_load ? rw_kn_to_n(p->axle_load) : 0.0, def, &bare);
+	return scenario_masses_error(m, MASSES_FOR_MODES, s->vehicle_spec, &s->vehicle,
+	                             p->axle_load, bare, d);
 }
 
 /* "1-4, 7" for the wheelsets of a mask, numbered from 1. */
@@ -519,7 +487,7 @@ int modes_compute(const modes_opts *o, modes_result *res, diag *d)
 	if (!res->scn)
 		return diag_fail(d, "out of memory");
 	scenario *s = res->scn;
-	int rc = scenario_resolve(&o->phys, s, d);
+	int rc = scenario_build(&o->scn, s, d);
 	rw_vehicle_def def;
 	if (!rc)
 		rc = modes_vehicle_def(o, s, &def, d);
@@ -537,11 +505,9 @@ int modes_compute(const modes_opts *o, modes_result *res, diag *d)
 	res->harmonics = o->harmonics;
 	res->vehicle = def;
 	rw_vehicle *veh = NULL;
-	rw_status st = rw_vehicle_create(&veh, &def);
-	if (st == RW_ERR_NOMEM)
-		return diag_fail(d, "%s", rw_status_why(st));
-	if (st != RW_OK)
-		return diag_usage(d, "--vehicle '%s': %s", s->vehicle_spec, rw_status_why(st));
+	rc = scenario_build_vehicle(s->vehicle_spec, &def, &veh, d);
+	if (rc)
+		return rc;
 	res->mode_count = rw_vehicle_modes(veh, res->modes, RW_MAX_VEHICLE_DOFS);
 	if (res->mode_count > 0)
 		modes_p2_all(res, veh, &def);
@@ -556,6 +522,8 @@ int modes_compute(const modes_opts *o, modes_result *res, diag *d)
 
 void modes_result_free(modes_result *res)
 {
+	if (res->scn)
+		scenario_free(res->scn);
 	free(res->scn);
 	free(res->hits);
 	memset(res, 0, sizeof *res);

@@ -1,7 +1,7 @@
 /* railwave modes: the vehicle's natural modes on rigid track, the
  * wheelset's P2 frequency on the track, and the speeds at which the
  * periodic excitations of a run meet them, as steps a caller can take one
- * by one (the program now, the Python module later): parse the options,
+ * by one: parse the options,
  * compute, then format as text, CSV or JSON. */
 #ifndef RAILWAVE_APP_COMMANDS_MODES_H
 #define RAILWAVE_APP_COMMANDS_MODES_H
@@ -10,6 +10,7 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "config/scenario.h"
+#include "config/scenario_options.h"
 #include "railwave/limits.h"
 #include "railwave/railwave.h"
 
@@ -28,7 +29,8 @@
 typedef enum modes_format { MODES_TEXT, MODES_CSV, MODES_JSON } modes_format;
 
 typedef struct modes_opts {
-	phys_opts phys; /* --speed, --loads, --damping and the FE options are not taken */
+	scenario_opts scn; /* ten of the physical options; --speed, --loads, --damping and
+	                      the FE options are not taken */
 	bool has_joints;
 	double joints;     /* m */
 	double vmin, vmax; /* km/h */

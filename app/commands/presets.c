@@ -11,10 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const struct option presets_options[] = {
-    {NULL, 0, NULL, 0},
-};
-
 static void presets_help(FILE *f)
 {
 	fputs("Usage: railwave presets\n"
@@ -156,7 +152,7 @@ static int presets_vehicles(textbuf *tb, diag *d)
 int cmd_presets(int argc, char **argv, diag *d)
 {
 	bool help = false;
-	int rc = options_parse("presets", argc, argv, NULL, presets_options, NULL, NULL, &help, d);
+	int rc = opt_parse("presets", argc, argv, NULL, 0, &help, d);
 	if (rc || help) {
 		if (help)
 			presets_help(stdout);

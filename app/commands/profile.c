@@ -1,7 +1,7 @@
 /* railwave profile: the steady-state profile under the vehicle. */
 #include "cli/diag.h"
 #include "commands/commands.h"
-#include "commands/common.h"
+#include "config/scenario_run.h"
 #include "commands/profile.h"
 #include "cli/options.h"
 #include "cli/output.h"
@@ -22,20 +22,6 @@
 #define PROFILE_DECAY       1e-3
 #define PROFILE_STEP_M      0.05
 #define PROFILE_MAX_POINTS  2000000
-
-enum {
-	OPT_METHOD = OPT_COMMAND_FIRST,
-	OPT_FROM,
-	OPT_TO,
-	OPT_STEP,
-	OPT_FORMAT,
-};
-
-static const struct option profile_options[] = {
-    {"method", required_argument, NULL, OPT_METHOD}, {"from", required_argument, NULL, OPT_FROM},
-    {"to", required_argument, NULL, OPT_TO},         {"step", required_argument, NULL, OPT_STEP},
-    {"format", required_argument, NULL, OPT_FORMAT}, {NULL, 0, NULL, 0},
-};
 
 void profile_help(FILE *f)
 {
@@ -64,34 +50,38 @@ void profile_help(FILE *f)
 	phys_help(f);
 }
 
-static int profile_option(void *ctx, int c, const char *arg, int argc, char **argv, diag *d)
+static int profile_method_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                                diag *d)
 {
-	profile_opts *o = ctx;
-	static const num_spec step = {"m", 0.0, 1e3, true};
-	if (model_is_option(c))
-		return model_option(&o->model, c, arg, d);
-	switch (c) {
-	case OPT_METHOD:
-		return scenario_parse_method("--method", arg, &o->method, d);
-	case OPT_FROM:
-		o->has_from = true;
-		return opt_number("--from", arg, &NUM_POSITION, &o->from, d);
-	case OPT_TO:
-		o->has_to = true;
-		return opt_number("--to", arg, &NUM_POSITION, &o->to, d);
-	case OPT_STEP:
-		o->has_step = true;
-		return opt_number("--step", arg, &step, &o->step, d);
-	case OPT_FORMAT:
-		if (strcasecmp(arg, "json") == 0 || strcasecmp(arg, "csv") == 0) {
-			o->json = strcasecmp(arg, "json") == 0;
-			return EXIT_OK;
-		}
-		return diag_usage(d, "--format '%s': unknown format (expected csv or json)", arg);
-	default:
-		return diag_usage(d, "internal error: option %d", c);
-	}
+	(void)s;
+	(void)w;
+	profile_opts *o = t;
+	return scenario_parse_method("--method", arg, &o->method, d);
 }
+
+static int profile_format_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                                diag *d)
+{
+	(void)s;
+	(void)w;
+	profile_opts *o = t;
+	if (strcasecmp(arg, "json") == 0 || strcasecmp(arg, "csv") == 0) {
+		o->json = strcasecmp(arg, "json") == 0;
+		return EXIT_OK;
+	}
+	return diag_usage(d, "--format '%s': unknown format (expected csv or json)", arg);
+}
+
+static const num_spec NUM_PROFILE_STEP = {"m", 0.0, 1e3, true};
+
+static const opt_spec PROFILE_OPTIONS[] = {
+    OPT_CUSTOM("method", profile_method_store),
+    OPT_NUMBER("from", profile_opts, from, has_from, &NUM_POSITION),
+    OPT_NUMBER("to", profile_opts, to, has_to, &NUM_POSITION),
+    OPT_NUMBER("step", profile_opts, step, has_step, &NUM_PROFILE_STEP),
+    OPT_CUSTOM("format", profile_format_store),
+    OPT_END,
+};
 
 /* The xi grid: the user's bounds, or the defaults around the vehicle. */
 typedef struct profile_range {
@@ -176,7 +166,7 @@ static int profile_fe(const profile_opts *o, scenario *s, const rw_track *track,
                       const rw_steady *steady, const rw_beam *beam, profile_result *res, diag *d)
 {
 	rw_fe *fe = NULL;
-	rw_status st = scenario_fe_create(s, track, 0.0, &fe);
+	rw_status st = scenario_fe_create(s, track, NULL, 0.0, &fe);
 	if (st != RW_OK)
 		return scenario_solver_error(s, beam, st, d);
 	int rc = EXIT_OK;
@@ -239,7 +229,7 @@ static int profile_solve(const profile_opts *o, scenario *s, profile_result *res
 		    d,
 		    "profile --method exact with --support %s%s: the exact steady state "
 		    "needs a linear support without friction (give --method fe)",
-		    model_support_name(s->track.support.law),
+		    model_law_name(s->track.support.law),
 		    s->track.support.friction > 0.0 ? " and --support-friction" : "");
 	rw_beam beam = rw_track_beam_at(&track, 0.0);
 	rw_steady steady;
@@ -304,25 +294,25 @@ void profile_json(textbuf *tb, const profile_result *res)
 int profile_parse(int argc, char **argv, profile_opts *o, bool *help, diag *d)
 {
 	memset(o, 0, sizeof *o);
-	model_opts_init(&o->model);
-	struct option table[32];
-	options_join(table, sizeof table / sizeof table[0], profile_options, model_option_table());
-	return options_parse("profile", argc, argv, &o->phys, table, profile_option, o, help, d);
+	scenario_opts_init(&o->scn);
+	const opt_group groups[] = {
+	    {PHYS_OPTIONS, &o->scn.phys, NULL},
+	    {PROFILE_OPTIONS, o, NULL},
+	    {MODEL_OPTIONS, &o->scn.model, NULL},
+	    {IRREGULARITY_OPTIONS, &o->scn.irr, NULL},
+	};
+	return opt_parse("profile", argc, argv, groups, 4, help, d);
 }
 
 int profile_compute(const profile_opts *o, profile_result *res, diag *d)
 {
 	memset(res, 0, sizeof *res);
 	res->method = o->method;
-	res->scn = malloc(sizeof *res->scn);
+	res->scn = calloc(1, sizeof *res->scn);
 	if (!res->scn)
 		return diag_fail(d, "out of memory");
-	int rc = scenario_resolve(&o->phys, res->scn, d);
-	irregularity_def irr = {0};
-	if (!rc)
-		rc = scenario_apply_model(res->scn, &o->phys, &o->model, &irr, d);
-	irregularity_def_free(&irr); /* none: refused below */
-	const char *irregular = model_coupled_option(&o->model);
+	int rc = scenario_build(&o->scn, res->scn, d);
+	const char *irregular = model_coupled_option(&o->scn.model, &o->scn.irr);
 	if (!rc && irregular && strcmp(irregular, "--contact") != 0)
 		rc = diag_usage(d,
 		                "profile with %s: an irregular track or wheel has no steady state "
@@ -338,6 +328,8 @@ int profile_compute(const profile_opts *o, profile_result *res, diag *d)
 void profile_result_free(profile_result *res)
 {
 	free(res->rows);
+	if (res->scn)
+		scenario_free(res->scn);
 	free(res->scn);
 	memset(res, 0, sizeof *res);
 }

@@ -8,13 +8,13 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "config/scenario.h"
+#include "config/scenario_options.h"
 
 #include <stdbool.h>
 #include <stdio.h>
 
 typedef struct profile_opts {
-	phys_opts phys;
-	model_opts model;
+	scenario_opts scn; /* all but the variation options: a steady profile needs uniform track */
 	scenario_method method;
 	bool has_from, has_to, has_step;
 	double from, to, step; /* m */
@@ -29,7 +29,7 @@ typedef struct profile_row {
 
 /* Everything the output needs; profile_result_free frees it. */
 typedef struct profile_result {
-	scenario *scn; /* what was computed */
+	scenario *scn; /* what was computed (owned) */
 	scenario_method method;
 	rw_metrics metrics;
 	profile_row *rows; /* none with --format json */

@@ -4,7 +4,7 @@
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "commands/commands.h"
-#include "commands/common.h"
+#include "config/scenario_run.h"
 #include "cli/output.h"
 #include "cli/signals.h"
 #include "cli/renderer.h"
@@ -29,46 +29,6 @@
 #define RENDER_DEFAULT_DURATION_S 2.0
 #define RENDER_MAX_FRAMES         99999
 
-enum {
-	/* after the variation options of run (commands/common.h) */
-	OPT_START = OPT_VAR_END,
-	OPT_OUT,
-	OPT_DURATION,
-	OPT_FRAMES,
-	OPT_FPS,
-	OPT_SIZE,
-	OPT_EXAGGERATION,
-	OPT_CAMERA,
-	OPT_APNG,
-	OPT_FORCE,
-	OPT_SUPERSAMPLE,
-	OPT_FONT,
-	OPT_SLOW_MOTION,
-	OPT_VEHICLE_EXAGGERATION,
-	OPT_GIF,
-	OPT_MP4,
-};
-
-static const struct option render_own_options[] = {
-    {"start", required_argument, NULL, OPT_START},
-    {"out", required_argument, NULL, OPT_OUT},
-    {"duration", required_argument, NULL, OPT_DURATION},
-    {"frames", required_argument, NULL, OPT_FRAMES},
-    {"fps", required_argument, NULL, OPT_FPS},
-    {"size", required_argument, NULL, OPT_SIZE},
-    {"exaggeration", required_argument, NULL, OPT_EXAGGERATION},
-    {"camera", required_argument, NULL, OPT_CAMERA},
-    {"apng", required_argument, NULL, OPT_APNG},
-    {"force", no_argument, NULL, OPT_FORCE},
-    {"supersample", required_argument, NULL, OPT_SUPERSAMPLE},
-    {"font", required_argument, NULL, OPT_FONT},
-    {"slow-motion", required_argument, NULL, OPT_SLOW_MOTION},
-    {"vehicle-exaggeration", required_argument, NULL, OPT_VEHICLE_EXAGGERATION},
-    {"gif", required_argument, NULL, OPT_GIF},
-    {"mp4", required_argument, NULL, OPT_MP4},
-    {NULL, 0, NULL, 0},
-};
-
 static const num_spec NUM_RDURATION = {"s", 0.0, 3600.0, false};
 static const num_spec NUM_RFRAMES = {"frames", 1.0, RENDER_MAX_FRAMES, false};
 static const num_spec NUM_FPS = {"frames per second", 1.0, 240.0, false};
@@ -78,8 +38,7 @@ static const num_spec NUM_SUPERSAMPLE = {"(1 or 2)", 1.0, 2.0, false};
 static const num_spec NUM_SLOW_MOTION = {"a slow-down factor", 1.0, 1e4, false};
 
 typedef struct render_opts {
-	phys_opts phys;
-	variation_opts var;
+	scenario_opts scn;
 	double start; /* m */
 	const char *out, *apng, *font;
 	bool has_duration, has_frames, force;
@@ -90,7 +49,6 @@ typedef struct render_opts {
 	double exaggeration; /* 0: automatic */
 	double supersample;
 	render_camera camera;
-	model_opts model;
 	double slow_motion;          /* >= 1 */
 	double vehicle_exaggeration; /* 0: automatic */
 	const char *gif, *mp4;
@@ -181,91 +139,106 @@ static int render_size_option(const char *arg, render_opts *o, diag *d)
 	return EXIT_OK;
 }
 
-static int render_option(void *ctx, int c, const char *arg, int argc, char **argv, diag *d)
+static int render_size_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                             diag *d)
 {
-	render_opts *o = ctx;
-	(void)argc;
-	(void)argv;
-	if (variation_is_option(c))
-		return variation_option(&o->var, c, arg, d);
-	if (model_is_option(c))
-		return model_option(&o->model, c, arg, d);
-	switch (c) {
-	case OPT_START:
-		return opt_number("--start", arg, &NUM_POSITION, &o->start, d);
-	case OPT_OUT:
-		o->out = arg;
-		return arg[0] ? EXIT_OK : diag_usage(d, "--out '': empty directory name");
-	case OPT_FONT: {
-		o->font = arg;
-		/* FreeType would say "error 2" of each of these; a FIFO would
-		 * block the open */
-		struct stat st;
-		if (!arg[0] || stat(arg, &st) != 0)
-			return diag_usage(d, "--font '%s': cannot open: %s", arg,
-			                  arg[0] ? strerror(errno) : "empty file name");
-		if (!S_ISREG(st.st_mode))
-			return diag_usage(
-			    d, "--font '%s': %s (expected a TrueType or OpenType font file)", arg,
-			    S_ISDIR(st.st_mode) ? "a directory" : "not a regular file");
-		if (st.st_size == 0)
-			return diag_usage(d,
-			                  "--font '%s': an empty file (expected a TrueType or "
-			                  "OpenType font file)",
-			                  arg);
-		FILE *f = fopen(arg, "rb");
-		if (!f)
-			return diag_usage(d, "--font '%s': cannot open: %s", arg, strerror(errno));
-		fclose(f);
-		return EXIT_OK;
-	}
-	case OPT_APNG:
-		return opt_out_file("--apng", arg, &o->apng, d);
-	case OPT_GIF:
-		return opt_out_file("--gif", arg, &o->gif, d);
-	case OPT_MP4:
-		return opt_out_file("--mp4", arg, &o->mp4, d);
-	case OPT_DURATION:
-		o->has_duration = true;
-		return opt_number("--duration", arg, &NUM_RDURATION, &o->duration, d);
-	case OPT_FRAMES: {
-		o->has_frames = true;
-		int rc = opt_number("--frames", arg, &NUM_RFRAMES, &o->frames, d);
-		if (!rc && o->frames != floor(o->frames))
-			rc = diag_usage(d, "--frames '%s': expected a whole number of frames", arg);
-		return rc;
-	}
-	case OPT_FPS:
-		return opt_number("--fps", arg, &NUM_FPS, &o->fps, d);
-	case OPT_SIZE:
-		return render_size_option(arg, o, d);
-	case OPT_EXAGGERATION:
-		return opt_number("--exaggeration", arg, &NUM_EXAGGERATION, &o->exaggeration, d);
-	case OPT_CAMERA:
-		if (!render_camera_parse(arg, &o->camera))
-			return diag_usage(
-			    d,
-			    "--camera '%s': unknown camera (expected side, perspective or follow)",
-			    arg);
-		return EXIT_OK;
-	case OPT_FORCE:
-		o->force = true;
-		return EXIT_OK;
-	case OPT_SLOW_MOTION:
-		return opt_number("--slow-motion", arg, &NUM_SLOW_MOTION, &o->slow_motion, d);
-	case OPT_VEHICLE_EXAGGERATION:
-		return opt_number("--vehicle-exaggeration", arg, &NUM_EXAGGERATION,
-		                  &o->vehicle_exaggeration, d);
-	case OPT_SUPERSAMPLE: {
-		int rc = opt_number("--supersample", arg, &NUM_SUPERSAMPLE, &o->supersample, d);
-		if (!rc && o->supersample != floor(o->supersample))
-			rc = diag_usage(d, "--supersample '%s': expected 1 or 2", arg);
-		return rc;
-	}
-	default:
-		return diag_usage(d, "internal error: option %d", c);
-	}
+	(void)s;
+	(void)w;
+	return render_size_option(arg, t, d);
 }
+
+static int render_out_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                            diag *d)
+{
+	(void)s;
+	(void)w;
+	render_opts *o = t;
+	o->out = arg;
+	return arg[0] ? EXIT_OK : diag_usage(d, "--out '': empty directory name");
+}
+
+/* FreeType would say "error 2" of each of these; a FIFO would block the
+ * open. */
+static int render_font_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                             diag *d)
+{
+	(void)s;
+	(void)w;
+	render_opts *o = t;
+	o->font = arg;
+	struct stat st;
+	if (!arg[0] || stat(arg, &st) != 0)
+		return diag_usage(d, "--font '%s': cannot open: %s", arg,
+		                  arg[0] ? strerror(errno) : "empty file name");
+	if (!S_ISREG(st.st_mode))
+		return diag_usage(d, "--font '%s': %s (expected a TrueType or OpenType font file)",
+		                  arg, S_ISDIR(st.st_mode) ? "a directory" : "not a regular file");
+	if (st.st_size == 0)
+		return diag_usage(
+		    d,
+		    "--font '%s': an empty file (expected a TrueType or OpenType font "
+		    "file)",
+		    arg);
+	FILE *f = fopen(arg, "rb");
+	if (!f)
+		return diag_usage(d, "--font '%s': cannot open: %s", arg, strerror(errno));
+	fclose(f);
+	return EXIT_OK;
+}
+
+static int render_frames_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                               diag *d)
+{
+	render_opts *o = t;
+	int rc = opt_store_number(t, s, arg, w, d);
+	if (!rc && o->frames != floor(o->frames))
+		rc = diag_usage(d, "--frames '%s': expected a whole number of frames", arg);
+	return rc;
+}
+
+static int render_camera_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                               diag *d)
+{
+	(void)s;
+	(void)w;
+	render_opts *o = t;
+	if (!render_camera_parse(arg, &o->camera))
+		return diag_usage(
+		    d, "--camera '%s': unknown camera (expected side, perspective or follow)", arg);
+	return EXIT_OK;
+}
+
+static int render_supersample_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                                    diag *d)
+{
+	render_opts *o = t;
+	int rc = opt_store_number(t, s, arg, w, d);
+	if (!rc && o->supersample != floor(o->supersample))
+		rc = diag_usage(d, "--supersample '%s': expected 1 or 2", arg);
+	return rc;
+}
+
+static const opt_spec RENDER_OPTIONS[] = {
+    OPT_NUMBER_ONLY("start", render_opts, start, &NUM_POSITION),
+    OPT_CUSTOM("out", render_out_store),
+    OPT_NUMBER("duration", render_opts, duration, has_duration, &NUM_RDURATION),
+    {"frames", false, render_frames_store, offsetof(render_opts, frames),
+     offsetof(render_opts, has_frames), &NUM_RFRAMES, NULL},
+    OPT_NUMBER_ONLY("fps", render_opts, fps, &NUM_FPS),
+    OPT_CUSTOM("size", render_size_store),
+    OPT_NUMBER_ONLY("exaggeration", render_opts, exaggeration, &NUM_EXAGGERATION),
+    OPT_CUSTOM("camera", render_camera_store),
+    OPT_OUT_FILE("apng", render_opts, apng),
+    OPT_FLAG("force", render_opts, force),
+    {"supersample", false, render_supersample_store, offsetof(render_opts, supersample), OPT_NONE,
+     &NUM_SUPERSAMPLE, NULL},
+    OPT_CUSTOM("font", render_font_store),
+    OPT_NUMBER_ONLY("slow-motion", render_opts, slow_motion, &NUM_SLOW_MOTION),
+    OPT_NUMBER_ONLY("vehicle-exaggeration", render_opts, vehicle_exaggeration, &NUM_EXAGGERATION),
+    OPT_OUT_FILE("gif", render_opts, gif),
+    OPT_OUT_FILE("mp4", render_opts, mp4),
+    OPT_END,
+};
 
 /* What the GIF and the MP4 cannot take, refused before anything is made:
  * one file named for two outputs, a GIF faster than its 0.01 s delays
@@ -546,6 +519,7 @@ typedef struct render_job {
 	int frames;
 	rw_fe *fe;
 	render_renderer *r;
+	scenario_run run; /* its solver: fe */
 	render_encoder *enc;
 	render_snapshot *snap;
 	frame_row *rows;
@@ -659,34 +633,31 @@ static render_def render_make_def(const render_opts *o, const scenario *s, doubl
 	return d;
 }
 
-static int render_execute(const render_opts *o, const scenario *s, const irregularity_def *irr,
-                          int frames, double duration, diag *d)
+/* --out DIR, checked with the run before its solver is made. */
+static int render_check_out(const void *ctx, diag *d)
 {
-	rw_track track;
-	int rc = scenario_track_init(s, &track, d);
-	if (!rc)
-		rc = check_undamped_run(s, &track, o->start, duration * s->speed, d);
-	/* a measured profile must cover every wheel of the run, as for run */
-	if (!rc)
-		rc = irregularity_check_range(&o->model.irr, irr,
-		                              o->start - rw_loads_length(&s->vehicle.loads),
-		                              o->start + duration * s->speed, d);
-	if (!rc && o->out)
-		rc = render_check_dir(o->out, o->force, d);
-	if (rc)
-		return rc;
+	const render_opts *o = ctx;
+	return o->out ? render_check_dir(o->out, o->force, d) : EXIT_OK;
+}
+
+static int render_execute(const render_opts *o, const scenario *s, int frames, double duration,
+                          diag *d)
+{
 	render_job j;
 	memset(&j, 0, sizeof j);
 	j.o = o;
 	j.s = s;
 	j.frames = frames;
-	rw_beam beam = rw_track_beam_at(&track, o->start);
-	rw_status st = scenario_fe_create(s, &track, o->start, &j.fe);
-	if (st != RW_OK)
-		return scenario_solver_error(s, &beam, st, d);
-	char length[64];
-	snprintf(length, sizeof length, "--duration %g s", duration);
-	rc = scenario_check_work(s, j.fe, duration, length, d);
+	const scenario_span span = {.start = o->start,
+	                            .by_duration = true,
+	                            .duration = duration,
+	                            .within = -1.0,
+	                            .check = render_check_out,
+	                            .ctx = o};
+	int rc = scenario_run_open(s, &span, &j.run, d);
+	if (rc && !j.run.fe)
+		return rc;
+	j.fe = j.run.fe;
 	char err[RENDER_ERROR_CAP] = "";
 	render_status rs = RENDER_OK;
 	/* a renderer without the writer asked for: said once the input is good */
@@ -753,7 +724,7 @@ static int render_execute(const render_opts *o, const scenario *s, const irregul
 	}
 	progress p;
 	memset(&p, 0, sizeof p);
-	rc = render_loop(&j, &beam, &p, d);
+	rc = render_loop(&j, &j.run.beam, &p, d);
 	rs = j.rm->encoder_finish(j.enc, err, sizeof err);
 	if (j.interrupted)
 		rc = render_interrupted_note(o, frames, j.rm->encoder_done(j.enc), d);
@@ -783,25 +754,27 @@ done:
 
 /* What render does before its first frame, from its command line: the
  * options read and checked, the frame count and run length, and the
- * scenario resolved (files read, presets, variations, the model) into s
- * and irr (free irr whatever the result). Nothing is made or written. */
+ * scenario built (files read, presets, variations, the model) into s (free
+ * it whatever the result). Nothing is made or written. */
 static int render_setup(int argc, char **argv, render_opts *o, bool *help, int *frames,
-                        double *duration, scenario *s, irregularity_def *irr, diag *d)
+                        double *duration, scenario *s, diag *d)
 {
 	memset(o, 0, sizeof *o);
-	memset(irr, 0, sizeof *irr);
 	o->fps = 30.0;
 	o->width = 1920;
 	o->height = 1080;
 	o->supersample = 2.0;
 	o->camera = RENDER_CAMERA_SIDE;
 	o->slow_motion = 1.0;
-	model_opts_init(&o->model);
-	struct option own[32], table[64];
-	options_join(own, sizeof own / sizeof own[0], variation_option_table(), render_own_options);
-	options_join(table, sizeof table / sizeof table[0], own, model_option_table());
-	*help = false;
-	int rc = options_parse("render", argc, argv, &o->phys, table, render_option, o, help, d);
+	scenario_opts_init(&o->scn);
+	const opt_group groups[] = {
+	    {PHYS_OPTIONS, &o->scn.phys, NULL},
+	    {VARIATION_OPTIONS, &o->scn.var, NULL},
+	    {RENDER_OPTIONS, o, NULL},
+	    {MODEL_OPTIONS, &o->scn.model, NULL},
+	    {IRREGULARITY_OPTIONS, &o->scn.irr, NULL},
+	};
+	int rc = opt_parse("render", argc, argv, groups, 5, help, d);
 	if (rc || *help)
 		return rc;
 	if (o->has_duration && o->has_frames)
@@ -825,31 +798,25 @@ static int render_setup(int argc, char **argv, render_opts *o, bool *help, int *
 		                  "render: %.0f frames, more than %d (shorten --duration or "
 		                  "lower --fps)",
 		                  frames_d, RENDER_MAX_FRAMES);
-	if (o->vehicle_exaggeration > 0.0 && o->model.model != MODEL_VEHICLE)
+	if (o->vehicle_exaggeration > 0.0 && o->scn.model.model != MODEL_VEHICLE)
 		return diag_usage(d, "--vehicle-exaggeration %g: needs --model vehicle",
 		                  o->vehicle_exaggeration);
 	*frames = (int)frames_d;
 	*duration = (*frames - 1) / rate;
-	rc = scenario_resolve(&o->phys, s, d);
-	if (!rc)
-		rc = scenario_apply_variation(s, &o->var, d);
-	if (!rc)
-		rc = scenario_apply_model(s, &o->phys, &o->model, irr, d);
-	return rc;
+	return scenario_build(&o->scn, s, d);
 }
 
 int render_check_args(int argc, char **argv, diag *d)
 {
 	render_opts o;
-	irregularity_def irr;
-	scenario *s = malloc(sizeof *s);
+	scenario *s = calloc(1, sizeof *s);
 	if (!s)
 		return diag_fail(d, "out of memory");
 	bool help;
 	int frames;
 	double duration;
-	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, &irr, d);
-	irregularity_def_free(&irr);
+	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, d);
+	scenario_free(s);
 	free(s);
 	return rc;
 }
@@ -857,22 +824,21 @@ int render_check_args(int argc, char **argv, diag *d)
 int cmd_render(int argc, char **argv, diag *d)
 {
 	render_opts o;
-	irregularity_def irr;
-	scenario *s = malloc(sizeof *s);
+	scenario *s = calloc(1, sizeof *s);
 	if (!s)
 		return diag_fail(d, "out of memory");
 	bool help;
 	int frames = 0;
 	double duration = 0.0;
-	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, &irr, d);
+	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, d);
 	if (!rc && help)
 		render_help(stdout);
 	if (!rc && !help) {
 		/* SIGXFSZ is ignored in main: a file-size limit fails the write */
 		stop_signals_catch(render_on_signal, NULL);
-		rc = render_execute(&o, s, &irr, frames, duration, d);
+		rc = render_execute(&o, s, frames, duration, d);
 	}
-	irregularity_def_free(&irr);
+	scenario_free(s);
 	free(s);
 	return rc;
 }

@@ -147,7 +147,7 @@ const char *report_model_text(const scenario *s, char *text, size_t cap)
 	                    ? "coupled vehicle (masses and springs) with Hertz contact"
 	                    : "coupled vehicle (masses and springs) with linearised contact")
 	             : "constant moving loads",
-	         sp->law == RW_SUPPORT_LINEAR ? "viscoelastic" : model_support_name(sp->law),
+	         sp->law == RW_SUPPORT_LINEAR ? "viscoelastic" : model_law_name(sp->law),
 	         sp->law == RW_SUPPORT_LINEAR ? "" : " viscoelastic",
 	         sp->friction > 0.0 ? " with dry friction" : "");
 	return text;
@@ -193,7 +193,7 @@ static void report_model_json(textbuf *tb, const scenario *s, const char *in)
 {
 	const rw_support *sp = &s->track.support;
 	if (sp->law != RW_SUPPORT_LINEAR || sp->friction > 0.0) {
-		report_key_string(tb, in, "support", model_support_name(sp->law));
+		report_key_string(tb, in, "support", model_law_name(sp->law));
 		if (sp->law == RW_SUPPORT_HARDENING) {
 			report_key_number(tb, in, "support_k0_MPa", rw_pa_to_mpa(sp->k0));
 			report_key_number(tb, in, "support_w0_mm", rw_m_to_mm(sp->w0));

@@ -2,7 +2,7 @@
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "commands/commands.h"
-#include "commands/common.h"
+#include "config/scenario_run.h"
 #include "commands/run.h"
 #include "cli/output.h"
 #include "cli/renderer.h"
@@ -19,30 +19,6 @@
 #define RUN_DEFAULT_DISTANCE_M 100.0
 #define RUN_DEFAULT_INTERVAL_S 1e-3
 #define RUN_MAX_ROWS           5000000L
-
-enum {
-	OPT_START = OPT_VAR_END,
-	OPT_DISTANCE,
-	OPT_DURATION,
-	OPT_INTERVAL,
-	OPT_OUT,
-	OPT_SNAPSHOT,
-	OPT_SUMMARY,
-	OPT_PNG,
-};
-
-/* run's own options; the variation options come first (commands/common.h) */
-static const struct option run_own_options[] = {
-    {"start", required_argument, NULL, OPT_START},
-    {"distance", required_argument, NULL, OPT_DISTANCE},
-    {"duration", required_argument, NULL, OPT_DURATION},
-    {"interval", required_argument, NULL, OPT_INTERVAL},
-    {"out", required_argument, NULL, OPT_OUT},
-    {"snapshot", required_argument, NULL, OPT_SNAPSHOT},
-    {"summary", required_argument, NULL, OPT_SUMMARY},
-    {"png", required_argument, NULL, OPT_PNG},
-    {NULL, 0, NULL, 0},
-};
 
 static const num_spec NUM_DISTANCE = {"m", 0.0, 1e6, true};
 static const num_spec NUM_DURATION = {"s", 0.0, 1e4, true};
@@ -111,50 +87,35 @@ int run_set_snapshot(run_opts *o, const char *time, const char *file, diag *d)
 	return EXIT_OK;
 }
 
-static int run_snapshot_option(const char *arg, int argc, char **argv, run_opts *o, diag *d)
+static int run_snapshot_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                              diag *d)
 {
-	double t;
-	int rc = opt_number("--snapshot", arg, &NUM_SNAP_TIME, &t, d);
+	(void)s;
+	run_opts *o = t;
+	double time;
+	int rc = opt_number("--snapshot", arg, &NUM_SNAP_TIME, &time, d);
 	if (rc)
 		return rc;
 	/* the second value of --snapshot is the next word */
-	if (optind >= argc || argv[optind][0] == '\0' ||
-	    (argv[optind][0] == '-' && argv[optind][1] == '-'))
+	if (optind >= w->argc || w->argv[optind][0] == '\0' ||
+	    (w->argv[optind][0] == '-' && w->argv[optind][1] == '-'))
 		return diag_usage(
 		    d, "--snapshot %s: needs a FILE after the time (--snapshot T FILE)", arg);
-	return run_set_snapshot(o, arg, argv[optind++], d);
+	return run_set_snapshot(o, arg, w->argv[optind++], d);
 }
 
-static int run_option(void *ctx, int c, const char *arg, int argc, char **argv, diag *d)
-{
-	run_opts *o = ctx;
-	if (variation_is_option(c))
-		return variation_option(&o->var, c, arg, d);
-	if (model_is_option(c))
-		return model_option(&o->model, c, arg, d);
-	switch (c) {
-	case OPT_START:
-		return opt_number("--start", arg, &NUM_POSITION, &o->start, d);
-	case OPT_DISTANCE:
-		o->has_distance = true;
-		return opt_number("--distance", arg, &NUM_DISTANCE, &o->distance, d);
-	case OPT_DURATION:
-		o->has_duration = true;
-		return opt_number("--duration", arg, &NUM_DURATION, &o->duration, d);
-	case OPT_INTERVAL:
-		return opt_number("--interval", arg, &NUM_INTERVAL, &o->interval, d);
-	case OPT_OUT:
-		return opt_out_file("--out", arg, &o->out, d);
-	case OPT_SNAPSHOT:
-		return run_snapshot_option(arg, argc, argv, o, d);
-	case OPT_SUMMARY:
-		return opt_out_file("--summary", arg, &o->summary, d);
-	case OPT_PNG:
-		return opt_out_file("--png", arg, &o->png, d);
-	default:
-		return diag_usage(d, "internal error: option %d", c);
-	}
-}
+/* run's own options; the variation options come first in the help */
+static const opt_spec RUN_OPTIONS[] = {
+    OPT_NUMBER_ONLY("start", run_opts, start, &NUM_POSITION),
+    OPT_NUMBER("distance", run_opts, distance, has_distance, &NUM_DISTANCE),
+    OPT_NUMBER("duration", run_opts, duration, has_duration, &NUM_DURATION),
+    OPT_NUMBER_ONLY("interval", run_opts, interval, &NUM_INTERVAL),
+    OPT_OUT_FILE("out", run_opts, out),
+    OPT_CUSTOM("snapshot", run_snapshot_store),
+    OPT_OUT_FILE("summary", run_opts, summary),
+    OPT_OUT_FILE("png", run_opts, png),
+    OPT_END,
+};
 
 /* The columns: t, x, w, and the coupled vehicle's. */
 static void run_columns(const rw_fe *fe, run_result *res)
@@ -241,21 +202,6 @@ static int run_snapshot(const rw_fe *fe, run_result *res, diag *d)
 	return EXIT_OK;
 }
 
-/* How long the run lasts, s. */
-static int run_duration(const run_opts *o, const scenario *s, double *out, diag *d)
-{
-	if (o->has_duration) {
-		*out = o->duration;
-		return EXIT_OK;
-	}
-	if (s->speed <= 0.0)
-		return diag_usage(
-		    d, "--speed 0 without --duration: a run over a distance needs a speed "
-		       "above 0 (or give --duration S)");
-	*out = (o->has_distance ? o->distance : RUN_DEFAULT_DISTANCE_M) / s->speed;
-	return EXIT_OK;
-}
-
 /* Steps the solver to the end, recording every `every` steps and taking
  * the snapshot at step `snap_step` (-1: none); with a summary, one step at
  * a time, following the extremes. */
@@ -293,56 +239,28 @@ static int run_loop(rw_fe *fe, const scenario *s, const rw_beam *beam, long step
 	return rc;
 }
 
-/* What sets the run's length, for a refusal of its size. */
-static void run_length_text(const run_opts *o, const scenario *s, double duration, char *buf,
-                            size_t cap)
-{
-	if (o->has_duration)
-		snprintf(buf, cap, "--duration %g s", duration);
-	else
-		snprintf(buf, cap, "--distance %g m at --speed %g km/h",
-		         o->has_distance ? o->distance : RUN_DEFAULT_DISTANCE_M,
-		         rw_ms_to_kmh(s->speed));
-}
-
 static int run_solve(const run_opts *o, const scenario *s, run_result *res, diag *d)
 {
-	rw_track track;
-	int rc = scenario_track_init(s, &track, d);
-	double duration = 0.0;
-	if (!rc)
-		rc = run_duration(o, s, &duration, d);
-	if (rc)
-		return rc;
-	if (o->has_snapshot && o->snapshot_t > duration * (1.0 + 1e-12))
-		return diag_usage(d, "--snapshot %g: after the end of the run (%g s)",
-		                  o->snapshot_t, duration);
-	rc = check_undamped_run(s, &track, o->start, duration * s->speed, d);
-	if (rc)
-		return rc;
-	const double vehicle_length = rw_loads_length(&s->vehicle.loads);
-	rc = irregularity_check_range(&o->model.irr, &res->irr, o->start - vehicle_length,
-	                              o->start + duration * s->speed, d);
-	if (rc)
-		return rc;
-	rw_beam beam = rw_track_beam_at(&track, o->start);
-	rw_fe *fe = NULL;
-	rw_status st = scenario_fe_create(s, &track, o->start, &fe);
-	if (st != RW_OK)
-		return scenario_solver_error(s, &beam, st, d);
-	run_columns(fe, res);
-	res->element = rw_fe_element(fe);
-	res->dt = rw_fe_dt(fe);
-	res->duration = duration;
-	extremes_init(&res->ext);
-	double dt = rw_fe_dt(fe);
-	char length[96];
-	run_length_text(o, s, duration, length, sizeof length);
-	rc = scenario_check_work(s, fe, duration, length, d);
+	const scenario_span span = {
+	    .start = o->start,
+	    .by_duration = o->has_duration,
+	    .duration = o->duration,
+	    .distance = o->has_distance ? o->distance : RUN_DEFAULT_DISTANCE_M,
+	    .within = o->has_snapshot ? o->snapshot_t : -1.0,
+	};
+	scenario_run run;
+	int rc = scenario_run_open(s, &span, &run, d);
 	if (rc) {
-		rw_fe_destroy(fe);
+		scenario_run_close(&run);
 		return rc;
 	}
+	rw_fe *fe = run.fe;
+	const double dt = rw_fe_dt(fe), duration = run.duration;
+	run_columns(fe, res);
+	res->element = rw_fe_element(fe);
+	res->dt = dt;
+	res->duration = duration;
+	extremes_init(&res->ext);
 	long steps = (long)ceil(duration / dt - 1e-9);
 	/* an interval longer than the run is one row at each end; compared
 	 * before rounding, as --interval 1000 --dt 1e-20 does not fit a long
@@ -363,9 +281,10 @@ static int run_solve(const run_opts *o, const scenario *s, run_result *res, diag
 	                 malloc(sizeof *res->rows * (size_t)res->cols * (size_t)res->cap))) {
 		rc = diag_fail(d, "out of memory for %ld rows", res->cap);
 	} else {
-		rc = run_loop(fe, s, &beam, steps, every, snap_step, o->summary != NULL, res, d);
+		rc =
+		    run_loop(fe, s, &run.beam, steps, every, snap_step, o->summary != NULL, res, d);
 	}
-	rw_fe_destroy(fe);
+	scenario_run_close(&run);
 	return rc;
 }
 
@@ -606,11 +525,15 @@ int run_parse(int argc, char **argv, run_opts *o, bool *help, diag *d)
 {
 	memset(o, 0, sizeof *o);
 	o->interval = RUN_DEFAULT_INTERVAL_S;
-	model_opts_init(&o->model);
-	struct option own[16], table[40];
-	options_join(own, sizeof own / sizeof own[0], variation_option_table(), run_own_options);
-	options_join(table, sizeof table / sizeof table[0], own, model_option_table());
-	int rc = options_parse("run", argc, argv, &o->phys, table, run_option, o, help, d);
+	scenario_opts_init(&o->scn);
+	const opt_group groups[] = {
+	    {PHYS_OPTIONS, &o->scn.phys, NULL},
+	    {VARIATION_OPTIONS, &o->scn.var, NULL},
+	    {RUN_OPTIONS, o, NULL},
+	    {MODEL_OPTIONS, &o->scn.model, NULL},
+	    {IRREGULARITY_OPTIONS, &o->scn.irr, NULL},
+	};
+	int rc = opt_parse("run", argc, argv, groups, 5, help, d);
 	if (!rc && !*help && o->has_distance && o->has_duration)
 		rc = diag_usage(d, "--distance %g with --duration %g: give one of them",
 		                o->distance, o->duration);
@@ -620,14 +543,10 @@ int run_parse(int argc, char **argv, run_opts *o, bool *help, diag *d)
 int run_compute(const run_opts *o, run_result *res, diag *d)
 {
 	memset(res, 0, sizeof *res);
-	res->scn = malloc(sizeof *res->scn);
+	res->scn = calloc(1, sizeof *res->scn);
 	if (!res->scn)
 		return diag_fail(d, "out of memory");
-	int rc = scenario_resolve(&o->phys, res->scn, d);
-	if (!rc)
-		rc = scenario_apply_variation(res->scn, &o->var, d);
-	if (!rc)
-		rc = scenario_apply_model(res->scn, &o->phys, &o->model, &res->irr, d);
+	int rc = scenario_build(&o->scn, res->scn, d);
 	/* bad input first, then a missing renderer, then the run */
 	if (!rc && o->png && !renderer_open("--png", d))
 		rc = EXIT_RUNTIME;
@@ -640,8 +559,9 @@ void run_result_free(run_result *res)
 {
 	free(res->rows);
 	free(res->snap);
+	if (res->scn)
+		scenario_free(res->scn);
 	free(res->scn);
-	irregularity_def_free(&res->irr);
 	memset(res, 0, sizeof *res);
 }
 

@@ -8,16 +8,14 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "commands/extremes.h"
-#include "config/model.h"
 #include "config/scenario.h"
+#include "config/scenario_options.h"
 
 #include <stdbool.h>
 #include <stdio.h>
 
 typedef struct run_opts {
-	phys_opts phys;
-	variation_opts var;
-	model_opts model;
+	scenario_opts scn;
 	const char *summary; /* --summary FILE: the run's extremes as JSON */
 	const char *png;     /* --png FILE: forces and w against time, drawn */
 	double start;        /* m */
@@ -57,8 +55,7 @@ typedef struct run_column {
 /* The recorded time series and snapshot, written after the run;
  * run_result_free frees it. */
 typedef struct run_result {
-	scenario *scn; /* what was run */
-	irregularity_def irr;
+	scenario *scn; /* what was run (owned) */
 	int cols;
 	run_column col[RUN_MAX_COLUMNS];
 	double *rows; /* cols values per row (SI) */

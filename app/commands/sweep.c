@@ -2,7 +2,7 @@
 #define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "cli/diag.h"
 #include "commands/commands.h"
-#include "commands/common.h"
+#include "config/scenario_run.h"
 #include "commands/sweep.h"
 #include "cli/options.h"
 #include "cli/output.h"
@@ -46,45 +46,6 @@
 #define SWEEP_SETTLE_MIN_S   1.0
 #define SWEEP_SETTLE_MAX_S   20.0
 #define SWEEP_SETTLE_LOADS_S 0.1 /* constant loads: at least, s */
-
-enum {
-	OPT_METHOD = OPT_COMMAND_FIRST,
-	OPT_VEHICLES,
-	OPT_SEASONS,
-	OPT_MODULI,
-	OPT_SPEEDS,
-	OPT_PNG,
-	OPT_DISTANCE,
-	OPT_JOINTS,
-	OPT_OUT,
-	OPT_RESUME,
-	OPT_PROGRESS,
-	OPT_SHARD,
-	OPT_REALISATIONS,
-	OPT_STATS,
-	OPT_RANDOM,
-	OPT_THREADS,
-};
-
-static const struct option sweep_options[] = {
-    {"method", required_argument, NULL, OPT_METHOD},
-    {"vehicles", required_argument, NULL, OPT_VEHICLES},
-    {"seasons", required_argument, NULL, OPT_SEASONS},
-    {"moduli", required_argument, NULL, OPT_MODULI},
-    {"speeds", required_argument, NULL, OPT_SPEEDS},
-    {"png", required_argument, NULL, OPT_PNG},
-    {"distance", required_argument, NULL, OPT_DISTANCE},
-    {"joints", required_argument, NULL, OPT_JOINTS},
-    {"out", required_argument, NULL, OPT_OUT},
-    {"resume", no_argument, NULL, OPT_RESUME},
-    {"progress", no_argument, NULL, OPT_PROGRESS},
-    {"shard", required_argument, NULL, OPT_SHARD},
-    {"realisations", required_argument, NULL, OPT_REALISATIONS},
-    {"stats", required_argument, NULL, OPT_STATS},
-    {"random-stiffness", required_argument, NULL, OPT_RANDOM},
-    {"threads", required_argument, NULL, OPT_THREADS},
-    {NULL, 0, NULL, 0},
-};
 
 static const num_spec NUM_SWEEP_DISTANCE = {"m", 0.0, 1e5, true};
 static const num_spec NUM_REALISATIONS = {"realisations", 1.0, 100000.0, false};
@@ -198,103 +159,144 @@ static int sweep_shard_option(sweep_opts *o, const char *arg, diag *d)
 	return EXIT_OK;
 }
 
-/* The lists are parsed once the whole command line is known. */
-static int sweep_option(void *ctx, int c, const char *arg, int argc, char **argv, diag *d)
+static int sweep_out_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
 {
-	sweep_opts *o = ctx;
-	(void)argc;
-	switch (c) {
-	case OPT_OUT:
-		sweep_skip(o, arg, argv);
-		return opt_out_file("--out", arg, &o->out, d);
-	case OPT_RESUME:
-		sweep_skip(o, NULL, argv);
-		o->resume = true;
-		return EXIT_OK;
-	case OPT_PROGRESS:
-		sweep_skip(o, NULL, argv);
-		o->progress = true;
-		return EXIT_OK;
-	case OPT_SHARD:
-		sweep_skip(o, arg, argv);
-		return sweep_shard_option(o, arg, d);
-	case OPT_PNG:
-		sweep_skip(o, arg, argv);
-		break;
-	case OPT_STATS:
-		sweep_skip(o, arg, argv);
-		return opt_out_file("--stats", arg, &o->stats, d);
-	case OPT_RANDOM:
-		return variation_option(&o->var, OPT_VAR_RANDOM, arg, d);
-	case OPT_THREADS: {
-		/* how the work is spread, not what it computes: not fingerprinted */
-		sweep_skip(o, arg, argv);
-		double n = 1.0;
-		int rc = opt_number("--threads", arg, &NUM_THREADS, &n, d);
-		if (!rc && n != floor(n))
-			rc = diag_usage(d, "--threads %s: expected a whole number, 1 to 256", arg);
-		o->threads = (int)n;
-		return rc;
-	}
-	case OPT_REALISATIONS: {
-		double n = 1.0;
-		int rc = opt_number("--realisations", arg, &NUM_REALISATIONS, &n, d);
-		if (!rc && n != floor(n))
-			rc = diag_usage(
-			    d, "--realisations %s: expected a whole number, 1 to 100000", arg);
-		o->has_realisations = true;
-		o->realisations = (long)n;
-		return rc;
-	}
-	default:
-		break;
-	}
-	if (model_is_option(c))
-		return model_option(&o->model, c, arg, d);
-	if (c == OPT_JOINTS)
-		return variation_option(&o->var, OPT_VAR_JOINTS, arg, d);
-	if (c == OPT_DISTANCE) {
-		o->has_distance = true;
-		return opt_number("--distance", arg, &NUM_SWEEP_DISTANCE, &o->distance, d);
-	}
-	if (c == OPT_PNG) {
-		return opt_out_file("--png", arg, &o->png, d);
-	}
-	if (c == OPT_METHOD) {
-		o->has_method = true;
-		return scenario_parse_method("--method", arg, &o->method, d);
-	}
-	const char **slot = c == OPT_VEHICLES  ? &o->vehicles
-	                    : c == OPT_SEASONS ? &o->seasons
-	                    : c == OPT_MODULI  ? &o->moduli
-	                                       : &o->speeds;
-	const char *name = c == OPT_VEHICLES  ? "--vehicles"
-	                   : c == OPT_SEASONS ? "--seasons"
-	                   : c == OPT_MODULI  ? "--moduli"
-	                                      : "--speeds";
-	if (arg[0] == '\0')
-		return diag_usage(d, "%s '': empty value", name);
-	*slot = arg;
+	(void)s;
+	sweep_opts *o = t;
+	sweep_skip(o, arg, w->argv);
+	return opt_out_file("--out", arg, &o->out, d);
+}
+
+static int sweep_resume_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                              diag *d)
+{
+	(void)s;
+	(void)arg;
+	(void)d;
+	sweep_opts *o = t;
+	sweep_skip(o, NULL, w->argv);
+	o->resume = true;
 	return EXIT_OK;
 }
+
+static int sweep_progress_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                                diag *d)
+{
+	(void)s;
+	(void)arg;
+	(void)d;
+	sweep_opts *o = t;
+	sweep_skip(o, NULL, w->argv);
+	o->progress = true;
+	return EXIT_OK;
+}
+
+static int sweep_shard_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                             diag *d)
+{
+	(void)s;
+	sweep_opts *o = t;
+	sweep_skip(o, arg, w->argv);
+	return sweep_shard_option(o, arg, d);
+}
+
+static int sweep_png_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	sweep_opts *o = t;
+	sweep_skip(o, arg, w->argv);
+	return opt_out_file("--png", arg, &o->png, d);
+}
+
+static int sweep_stats_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                             diag *d)
+{
+	(void)s;
+	sweep_opts *o = t;
+	sweep_skip(o, arg, w->argv);
+	return opt_out_file("--stats", arg, &o->stats, d);
+}
+
+/* How the work is spread, not what it computes: not fingerprinted. */
+static int sweep_threads_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                               diag *d)
+{
+	(void)s;
+	sweep_opts *o = t;
+	sweep_skip(o, arg, w->argv);
+	double n = 1.0;
+	int rc = opt_number("--threads", arg, &NUM_THREADS, &n, d);
+	if (!rc && n != floor(n))
+		rc = diag_usage(d, "--threads %s: expected a whole number, 1 to 256", arg);
+	o->threads = (int)n;
+	return rc;
+}
+
+static int sweep_realisations_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                                    diag *d)
+{
+	(void)s;
+	(void)w;
+	sweep_opts *o = t;
+	double n = 1.0;
+	int rc = opt_number("--realisations", arg, &NUM_REALISATIONS, &n, d);
+	if (!rc && n != floor(n))
+		rc = diag_usage(d, "--realisations %s: expected a whole number, 1 to 100000", arg);
+	o->has_realisations = true;
+	o->realisations = (long)n;
+	return rc;
+}
+
+static int sweep_method_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                              diag *d)
+{
+	(void)s;
+	(void)w;
+	sweep_opts *o = t;
+	o->has_method = true;
+	return scenario_parse_method("--method", arg, &o->method, d);
+}
+
+/* The lists are parsed once the whole command line is known. */
+static const opt_spec SWEEP_OPTIONS[] = {
+    OPT_CUSTOM("method", sweep_method_store),
+    OPT_TEXT("vehicles", sweep_opts, vehicles, NULL),
+    OPT_TEXT("seasons", sweep_opts, seasons, NULL),
+    OPT_TEXT("moduli", sweep_opts, moduli, NULL),
+    OPT_TEXT("speeds", sweep_opts, speeds, NULL),
+    OPT_CUSTOM("png", sweep_png_store),
+    OPT_NUMBER("distance", sweep_opts, distance, has_distance, &NUM_SWEEP_DISTANCE),
+    OPT_CUSTOM("out", sweep_out_store),
+    OPT_CUSTOM_FLAG("resume", sweep_resume_store),
+    OPT_CUSTOM_FLAG("progress", sweep_progress_store),
+    OPT_CUSTOM("shard", sweep_shard_store),
+    OPT_CUSTOM("realisations", sweep_realisations_store),
+    OPT_CUSTOM("stats", sweep_stats_store),
+    OPT_CUSTOM("threads", sweep_threads_store),
+    OPT_END,
+};
+
+/* The variation options a sweep takes: the joints of --model vehicle, the
+ * random field of --realisations. */
+static const char *const SWEEP_VARIATION[] = {"joints", "random-stiffness", NULL};
 
 /* Options that name the same axis twice. */
 static int sweep_conflicts(const sweep_opts *o, diag *d)
 {
-	if (o->vehicles && (o->phys.vehicle || o->phys.loads))
+	if (o->vehicles && (o->scn.phys.vehicle || o->scn.phys.loads))
 		return diag_usage(d, "--vehicles '%s' with %s: give one of them", o->vehicles,
-		                  o->phys.vehicle ? "--vehicle" : "--loads");
+		                  o->scn.phys.vehicle ? "--vehicle" : "--loads");
 	if (o->seasons && o->moduli)
 		return diag_usage(d, "--seasons '%s' with --moduli '%s': give one of them",
 		                  o->seasons, o->moduli);
-	if ((o->seasons || o->moduli) && (o->phys.season || o->phys.has_modulus))
+	if ((o->seasons || o->moduli) && (o->scn.phys.season || o->scn.phys.has_modulus))
 		return diag_usage(d, "%s with %s: give one of them",
 		                  o->seasons ? "--seasons" : "--moduli",
-		                  o->phys.season ? "--season" : "--modulus");
-	if (o->speeds && o->phys.has_speed)
+		                  o->scn.phys.season ? "--season" : "--modulus");
+	if (o->speeds && o->scn.phys.has_speed)
 		return diag_usage(d, "--speeds '%s' with --speed: give one of them", o->speeds);
 	if (o->has_realisations) {
-		bool vehicle = o->model.model == MODEL_VEHICLE;
+		bool vehicle = o->scn.model.model == MODEL_VEHICLE;
 		if (!vehicle && (!o->has_method || o->method != METHOD_FE))
 			return diag_usage(
 			    d,
@@ -302,18 +304,18 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 			    "are time-domain runs (give --method fe, or --model "
 			    "vehicle)",
 			    o->realisations);
-		if (!o->var.random && !(vehicle && o->model.irr.track_class > 0))
+		if (!o->scn.var.random && !(vehicle && o->scn.irr.track_class > 0))
 			return diag_usage(
 			    d,
 			    "--realisations %ld: nothing in the track is random (give "
 			    "--random-stiffness LO:HI:CORR_M:SEED, or with --model "
 			    "vehicle --track-class)",
 			    o->realisations);
-	} else if (o->var.random) {
+	} else if (o->scn.var.random) {
 		return diag_usage(d,
 		                  "--random-stiffness '%s' without --realisations: a sweep over a "
 		                  "random track takes N realisations of it (--realisations N)",
-		                  o->var.random);
+		                  o->scn.var.random);
 	}
 	if (o->stats && (!o->has_realisations || o->realisations < 2))
 		return diag_usage(d,
@@ -325,15 +327,16 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 		                  "--stats '%s' with --shard %ld/%ld: a shard holds part of each "
 		                  "case's realisations (railwave merge --stats FILE does them)",
 		                  o->stats, o->shard, o->shards);
-	if (o->var.random && (o->seasons || o->moduli || o->phys.season || o->phys.has_modulus))
+	if (o->scn.var.random &&
+	    (o->seasons || o->moduli || o->scn.phys.season || o->scn.phys.has_modulus))
 		return diag_usage(d,
 		                  "--random-stiffness '%s' with %s: the random field is the "
 		                  "foundation's modulus; give one of them",
-		                  o->var.random,
-		                  o->seasons       ? "--seasons"
-		                  : o->moduli      ? "--moduli"
-		                  : o->phys.season ? "--season"
-		                                   : "--modulus");
+		                  o->scn.var.random,
+		                  o->seasons           ? "--seasons"
+		                  : o->moduli          ? "--moduli"
+		                  : o->scn.phys.season ? "--season"
+		                                       : "--modulus");
 	if (o->resume && !o->out)
 		return diag_usage(d,
 		                  "--resume without --out: the journal to resume is FILE.journal "
@@ -344,19 +347,19 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 		    "--png '%s' with --shard %ld/%ld: a shard holds part of the sweep "
 		    "(merge the shards, or draw the whole sweep)",
 		    o->png, o->shard, o->shards);
-	if (o->model.model != MODEL_VEHICLE) {
+	if (o->scn.model.model != MODEL_VEHICLE) {
 		if (o->has_distance && !o->has_realisations)
 			return diag_usage(
 			    d,
 			    "--distance %g without --model vehicle: constant loads have a "
 			    "steady state, the vehicle a run to measure",
 			    o->distance);
-		if (o->var.has_joints)
+		if (o->scn.var.has_joints)
 			return diag_usage(
 			    d,
 			    "--joints %g without --model vehicle: a sweep of constant loads "
 			    "needs uniform track",
-			    o->var.joint_spacing);
+			    o->scn.var.joint_spacing);
 	} else if (o->has_method && o->method == METHOD_EXACT) {
 		return diag_usage(d, "--method exact with --model vehicle: the coupled vehicle is "
 		                     "swept in the time domain (give --method fe or no --method)");
@@ -366,9 +369,10 @@ static int sweep_conflicts(const sweep_opts *o, diag *d)
 
 static int sweep_vehicles(const sweep_opts *o, const scenario *base, sweep_grid *g, diag *d)
 {
-	if (!o->vehicles && (o->phys.vehicle || o->phys.loads)) {
+	if (!o->vehicles && (o->scn.phys.vehicle || o->scn.phys.loads)) {
 		g->vehicles[0] = base->vehicle;
 		g->vehicle_defs[0] = base->vehicle_def;
+		g->models[0] = base->coupled;
 		g->vehicle_count = 1;
 		return EXIT_OK;
 	}
@@ -380,11 +384,13 @@ static int sweep_vehicles(const sweep_opts *o, const scenario *base, sweep_grid 
 	for (int i = 0; i < n; i++) {
 		if (items[i][0] == '\0')
 			return diag_usage(d, "--vehicles '%s': item %d is empty", list, i + 1);
-		int rc = scenario_load_vehicle("--vehicles", items[i], o->phys.has_axle_load,
-		                               o->phys.axle_load, &g->vehicles[i], d);
-		if (!rc && base->model == MODEL_VEHICLE)
-			rc = scenario_couple_vehicle(items[i], &o->phys, &o->model, &g->vehicles[i],
-			                             &g->vehicle_defs[i], d);
+		int rc = scenario_load_vehicle("--vehicles", items[i], o->scn.phys.has_axle_load,
+		                               o->scn.phys.axle_load, &g->vehicles[i], d);
+		if (!rc && base->model == MODEL_VEHICLE) {
+			rc = scenario_couple_vehicle(items[i], &o->scn, &g->vehicles[i],
+			                             &g->vehicle_defs[i], &g->owned[i], d);
+			g->models[i] = g->owned[i];
+		}
 		if (rc)
 			return rc;
 	}
@@ -401,7 +407,7 @@ static int sweep_foundations(const sweep_opts *o, const scenario *base, sweep_gr
 		g->foundation_count = 1;
 		return EXIT_OK;
 	}
-	bool explicit_one = o->phys.season || o->phys.has_modulus || o->phys.track;
+	bool explicit_one = o->scn.phys.season || o->scn.phys.has_modulus || o->scn.phys.track;
 	if (!o->seasons && !o->moduli && explicit_one) {
 		snprintf(g->foundations[0].season, sizeof g->foundations[0].season, "%s",
 		         base->season);
@@ -447,7 +453,7 @@ static int sweep_speeds(const sweep_opts *o, const scenario *base, sweep_grid *g
 	double v[3];
 	int n;
 	const char *text = o->speeds ? o->speeds : SWEEP_DEFAULT_SPEEDS;
-	if (!o->speeds && o->phys.has_speed) {
+	if (!o->speeds && o->scn.phys.has_speed) {
 		n = 1;
 		v[0] = rw_ms_to_kmh(base->speed);
 	} else {
@@ -566,19 +572,12 @@ static int sweep_check_undamped(const sweep_grid *g, diag *d)
 }
 
 /* How long the coupled vehicle runs after the rail settled before it is
- * measured: four e-foldings of its least damped rigid-track mode. Constant
- * loads over a random track (a Monte Carlo sweep): eight e-foldings of the
- * rail's own transient, whose amplitude decays as exp(-c t / 2m). NaN when
- * the modes found no memory. */
-static double sweep_settle_time(const rw_fe *fe)
+ * measured: four e-foldings of its least damped rigid-track mode. NaN
+ * when the modes found no memory. */
+static double sweep_vehicle_settle(const rw_vehicle *v)
 {
-	if (!rw_fe_vehicle(fe)) {
-		rw_beam b = rw_track_beam_at(rw_fe_track(fe), rw_fe_position(fe));
-		double t = b.damping > 0.0 ? 16.0 * b.mass / b.damping : HUGE_VAL;
-		return fmin(fmax(t, SWEEP_SETTLE_LOADS_S), SWEEP_SETTLE_MAX_S);
-	}
 	rw_mode modes[RW_MAX_VEHICLE_DOFS];
-	int n = rw_vehicle_modes(rw_fe_vehicle(fe), modes, RW_MAX_VEHICLE_DOFS);
+	int n = rw_vehicle_modes(v, modes, RW_MAX_VEHICLE_DOFS);
 	if (n == 0)
 		return (double)NAN; /* out of memory (railwave/vehicle.h) */
 	double rate = HUGE_VAL;     /* 1/s */
@@ -586,6 +585,28 @@ static double sweep_settle_time(const rw_fe *fe)
 		rate = fmin(rate, 2.0 * M_PI * modes[i].frequency * modes[i].damping_ratio);
 	double t = rate > 0.0 ? 4.0 / rate : HUGE_VAL;
 	return fmin(fmax(t, SWEEP_SETTLE_MIN_S), SWEEP_SETTLE_MAX_S);
+}
+
+/* The coupled vehicles' lead-ins, each once from its modes. */
+static int sweep_settle_times(sweep_grid *g, diag *d)
+{
+	for (int vi = 0; vi < g->vehicle_count; vi++)
+		if (isnan(g->settle[vi] = sweep_vehicle_settle(g->models[vi])))
+			return diag_fail(d, "out of memory");
+	return EXIT_OK;
+}
+
+/* How long a case runs before it is measured: its vehicle's lead-in; with
+ * constant loads over a random track (a Monte Carlo sweep), eight
+ * e-foldings of the rail's own transient, whose amplitude decays as
+ * exp(-c t / 2m). */
+static double sweep_settle_time(const sweep_grid *g, const rw_fe *fe, int vehicle)
+{
+	if (g->base->model == MODEL_VEHICLE)
+		return g->settle[vehicle];
+	rw_beam b = rw_track_beam_at(rw_fe_track(fe), rw_fe_position(fe));
+	double t = b.damping > 0.0 ? 16.0 * b.mass / b.damping : HUGE_VAL;
+	return fmin(fmax(t, SWEEP_SETTLE_LOADS_S), SWEEP_SETTLE_MAX_S);
 }
 
 /* Set by a stop signal (cli/signals.h, cmd_sweep): the workers stop within a
@@ -598,16 +619,15 @@ static void sweep_on_signal(int sig)
 	sweep_stop = 1;
 }
 
-/* --model vehicle: settle, then measure over the distance, the field's
- * metrics every SWEEP_SAMPLE_M. */
-static rw_status sweep_run_vehicle(const sweep_grid *g, rw_fe *fe, sweep_case *c)
+/* A time-domain case (--model vehicle, or constant loads over a random
+ * track with --realisations): its own lead-in, then measured over the
+ * distance, the field's metrics every SWEEP_SAMPLE_M. */
+static rw_status sweep_run_measured(const sweep_grid *g, rw_fe *fe, sweep_case *c)
 {
 	const double dt = rw_fe_dt(fe), speed = g->speeds[c->speed];
 	rw_status st = RW_OK;
 	/* the lead-in in pieces of about 0.1 s, so a signal is heard */
-	const double settle = sweep_settle_time(fe);
-	if (isnan(settle))
-		return RW_ERR_NOMEM; /* not another settling, nor other numbers */
+	const double settle = sweep_settle_time(g, fe, c->vehicle);
 	for (long left = lround(settle / dt); st == RW_OK && left > 0 && !sweep_stop;) {
 		long n = lround(0.1 / dt) > 0 ? lround(0.1 / dt) : 1;
 		n = n < left ? n : left;
@@ -633,7 +653,7 @@ static rw_status sweep_run_vehicle(const sweep_grid *g, rw_fe *fe, sweep_case *c
 	return st;
 }
 
-/* --model vehicle or --realisations (the runs sweep_run_vehicle makes),
+/* --model vehicle or --realisations (the runs sweep_run_measured makes),
  * before any case runs: every speed above 0 (the run is a distance), and
  * the slowest case of each vehicle and foundation (the longest run) within
  * the work a run may take, so that its step counts are known to fit. */
@@ -655,23 +675,13 @@ static int sweep_check_vehicle_runs(const sweep_grid *g, diag *d)
 			rw_track track;
 			if (sweep_track(g, fi, g->cases[0].seed, &def, &track) != RW_OK)
 				continue; /* reported by the case */
-			rw_fe_def fd = rw_fe_default_def();
-			fd.element = g->base->element;
-			fd.dt = g->base->dt;
-			fd.speed = slowest;
+			const scenario_case one = {&g->vehicles[vi], &g->vehicle_defs[vi], slowest,
+			                           false, 0};
 			rw_fe *fe = NULL;
-			rw_status st = g->base->model == MODEL_VEHICLE
-			                   ? rw_fe_create_coupled(&fe, &track, &g->vehicle_defs[vi],
-			                                          &g->base->coupling, &fd)
-			                   : rw_fe_create(&fe, &track, &g->vehicles[vi].loads, &fd);
-			if (st != RW_OK)
+			if (scenario_fe_create(g->base, &track, &one, 0.0, &fe) != RW_OK)
 				continue; /* reported by the case */
 			char length[160];
-			const double settle = sweep_settle_time(fe);
-			if (isnan(settle)) {
-				rw_fe_destroy(fe);
-				return diag_fail(d, "out of memory");
-			}
+			const double settle = sweep_settle_time(g, fe, vi);
 			double duration = settle + g->distance / slowest;
 			snprintf(length, sizeof length,
 			         "--distance %g m at %g km/h (after %.3g s of settling)",
@@ -702,24 +712,15 @@ static rw_status sweep_solve_case(const sweep_grid *g, sweep_case *c)
 		st = rw_steady_init(&steady, &beam, speed);
 		return st == RW_OK ? rw_steady_metrics(&steady, &def, vehicle, &c->metrics) : st;
 	}
-	rw_fe_def fd = rw_fe_default_def();
-	fd.element = g->base->element;
-	fd.dt = g->base->dt;
-	fd.speed = speed;
+	const scenario_case one = {&g->vehicles[c->vehicle], &g->vehicle_defs[c->vehicle], speed,
+	                           g->monte_carlo, c->seed};
 	rw_fe *fe = NULL;
-	rw_coupling_def coupling = g->base->coupling;
-	if (g->monte_carlo)
-		coupling.irregularity.seed = c->seed;
-	if (g->base->model == MODEL_VEHICLE)
-		st =
-		    rw_fe_create_coupled(&fe, &track, &g->vehicle_defs[c->vehicle], &coupling, &fd);
-	else
-		st = rw_fe_create(&fe, &track, vehicle, &fd);
+	st = scenario_fe_create(g->base, &track, &one, 0.0, &fe);
 	if (st != RW_OK)
 		return st;
 	if (g->base->model == MODEL_VEHICLE || g->monte_carlo) {
-		st =
-		    sweep_run_vehicle(g, fe, c); /* its own settling: irregularities never settle */
+		/* its own settling: irregularities never settle */
+		st = sweep_run_measured(g, fe, c);
 	} else {
 		st = rw_fe_settle(fe);
 		if (st == RW_OK)
@@ -863,16 +864,16 @@ static void sweep_run(sweep_grid *g)
  * then a measured profile the runs went beyond. */
 static int sweep_check_cases(const sweep_grid *g, diag *d);
 
-static int sweep_check(const sweep_grid *g, const irregularity_opts *o, const irregularity_def *irr,
-                       diag *d)
+static int sweep_check(const sweep_grid *g, diag *d)
 {
 	int rc = EXIT_OK;
-	for (long k = g->shard; !rc && o->profile && k < g->unit_count; k += g->shards) {
+	const char *file = g->base->profile_file;
+	for (long k = g->shard; !rc && file && k < g->unit_count; k += g->shards) {
 		const sweep_case *c = &g->cases[k];
 		if (g->restored[k] == 1 || (c->status != RW_OK && c->status != RW_ERR_RANGE))
 			continue; /* checked by the run that computed it, or failed otherwise */
 		double from = -rw_loads_length(&g->vehicles[c->vehicle].loads);
-		rc = irregularity_check_range(o, irr, from, c->x_end, d);
+		rc = irregularity_check_range(file, &g->base->profile, from, c->x_end, d);
 	}
 	return rc ? rc : sweep_check_cases(g, d);
 }
@@ -1185,13 +1186,13 @@ static void sweep_plot_subtitle(const sweep_grid *g, char *sub, size_t cap)
 		         "coupled vehicle (masses and springs), %s contact, %s support; rail %s, "
 		         "damping %g kN\xc2\xb7s/m\xc2\xb2; extremes over %g m after the lead-in",
 		         g->base->coupling.contact == RW_CONTACT_HERTZ ? "Hertz" : "linearised",
-		         model_support_name(t->support.law), t->rail.name, rw_ns_to_kns(t->damping),
+		         model_law_name(t->support.law), t->rail.name, rw_ns_to_kns(t->damping),
 		         g->distance);
 	} else if (t->support.law != RW_SUPPORT_LINEAR || t->support.friction > 0.0) {
 		snprintf(sub, cap,
 		         "constant moving loads, beam on a %s foundation%s; rail %s, damping %g "
 		         "kN\xc2\xb7s/m\xc2\xb2, added mass %g kg/m",
-		         model_support_name(t->support.law),
+		         model_law_name(t->support.law),
 		         t->support.friction > 0.0 ? " with dry friction" : "", t->rail.name,
 		         rw_ns_to_kns(t->damping), t->added_mass);
 	} else {
@@ -1372,12 +1373,14 @@ static int sweep_build_grid(const sweep_opts *o, const scenario *base, sweep_gri
 		    d,
 		    "sweep --method exact with --support %s%s: the exact steady state "
 		    "needs a linear support without friction (give --method fe)",
-		    model_support_name(base->track.support.law),
+		    model_law_name(base->track.support.law),
 		    base->track.support.friction > 0.0 ? " and --support-friction" : "");
 	g->base = base;
 	g->method = base->model == MODEL_VEHICLE || o->has_realisations ? METHOD_FE : o->method;
 	g->distance = o->has_distance ? o->distance : SWEEP_DEFAULT_DISTANCE;
 	rc = sweep_build(o, base, g, d);
+	if (!rc && base->model == MODEL_VEHICLE)
+		rc = sweep_settle_times(g, d);
 	if (!rc)
 		rc = sweep_check_undamped(g, d);
 	if (!rc && (base->model == MODEL_VEHICLE || g->monte_carlo))
@@ -1390,40 +1393,41 @@ int sweep_parse(int argc, char **argv, sweep_opts *o, bool *help, diag *d)
 	memset(o, 0, sizeof *o);
 	o->argc = argc;
 	o->argv = argv;
-	model_opts_init(&o->model);
-	struct option table[40];
-	options_join(table, sizeof table / sizeof table[0], sweep_options, model_option_table());
-	int rc = options_parse("sweep", argc, argv, &o->phys, table, sweep_option, o, help, d);
+	scenario_opts_init(&o->scn);
+	const opt_group groups[] = {
+	    {PHYS_OPTIONS, &o->scn.phys, NULL},
+	    {SWEEP_OPTIONS, o, NULL},
+	    {VARIATION_OPTIONS, &o->scn.var, SWEEP_VARIATION},
+	    {MODEL_OPTIONS, &o->scn.model, NULL},
+	    {IRREGULARITY_OPTIONS, &o->scn.irr, NULL},
+	};
+	int rc = opt_parse("sweep", argc, argv, groups, 5, help, d);
 	if (!rc && !*help)
 		rc = sweep_conflicts(o, d);
 	/* a Monte Carlo sweep's --seed draws its realisations, whatever the
 	 * model: with constant loads it is not the coupled model's option */
-	o->master_seed = o->model.irr.seed;
-	if (!rc && o->has_realisations && o->model.model != MODEL_VEHICLE)
-		o->model.irr.seed_text = NULL;
+	o->master_seed = o->scn.irr.seed;
+	if (!rc && o->has_realisations && o->scn.model.model != MODEL_VEHICLE)
+		o->scn.irr.seed_text = NULL;
 	return rc;
 }
 
 int sweep_prepare(const sweep_opts *o, sweep_result *res, diag *d)
 {
 	memset(res, 0, sizeof *res);
-	res->base = malloc(sizeof *res->base);
+	res->base = calloc(1, sizeof *res->base);
 	res->grid = calloc(1, sizeof *res->grid);
 	if (!res->base || !res->grid)
 		return diag_fail(d, "out of memory");
-	res->irr_opts = o->model.irr;
-	int rc = scenario_resolve(&o->phys, res->base, d);
-	if (!rc)
-		rc = scenario_apply_variation(res->base, &o->var, d);
-	if (!rc)
-		rc = scenario_apply_model(res->base, &o->phys, &o->model, &res->irr, d);
+	int rc = scenario_build(&o->scn, res->base, d);
 	if (!rc)
 		rc = sweep_build_grid(o, res->base, res->grid, d);
 	/* where a measured profile ends: every run must stay on it */
 	res->grid->profile_lo = res->grid->profile_hi = 0.0;
-	if (!rc && o->model.irr.profile && res->irr.def.profile_count >= 2) {
-		res->grid->profile_lo = res->irr.profile_x[0];
-		res->grid->profile_hi = res->irr.profile_x[res->irr.def.profile_count - 1];
+	const rail_profile *p = &res->base->profile;
+	if (!rc && res->base->profile_file && p->count >= 2) {
+		res->grid->profile_lo = p->x[0];
+		res->grid->profile_hi = p->x[p->count - 1];
 	}
 	return rc;
 }
@@ -1437,7 +1441,7 @@ int sweep_solve(sweep_result *res, diag *d)
 		sweep_parallel_runner->run(g, 0, g->ranks);
 	else
 		sweep_run(g);
-	return sweep_check(res->grid, &res->irr_opts, &res->irr, d);
+	return sweep_check(res->grid, d);
 }
 
 int sweep_compute(const sweep_opts *o, sweep_result *res, diag *d)
@@ -1455,10 +1459,13 @@ void sweep_result_free(sweep_result *res)
 			free(res->grid->row[u]);
 		free(res->grid->row);
 		free(res->grid->restored);
+		for (int i = 0; i < SWEEP_MAX_VEHICLES; i++)
+			rw_vehicle_destroy(res->grid->owned[i]);
 	}
 	free(res->grid);
+	if (res->base)
+		scenario_free(res->base);
 	free(res->base);
-	irregularity_def_free(&res->irr);
 	memset(res, 0, sizeof *res);
 }
 

@@ -8,8 +8,8 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "commands/extremes.h"
-#include "config/model.h"
 #include "config/scenario.h"
+#include "config/scenario_options.h"
 
 #include <stdatomic.h>
 #include <stdbool.h>
@@ -20,9 +20,7 @@
 #define SWEEP_MAX_FOUNDATIONS 64
 
 typedef struct sweep_opts {
-	phys_opts phys;
-	model_opts model;
-	variation_opts var; /* --joints only: the foundations are the grid's */
+	scenario_opts scn; /* of the variations --joints and --random-stiffness only */
 	bool has_method, has_distance;
 	double distance; /* m, --model vehicle: the run measured after settling */
 	scenario_method method;
@@ -69,6 +67,9 @@ typedef struct sweep_grid {
 	scenario_method method;
 	vehicle_desc vehicles[SWEEP_MAX_VEHICLES];
 	rw_vehicle_def vehicle_defs[SWEEP_MAX_VEHICLES]; /* --model vehicle: their masses */
+	const rw_vehicle *models[SWEEP_MAX_VEHICLES];    /* ... built from them once */
+	rw_vehicle *owned[SWEEP_MAX_VEHICLES];           /* those the grid built (--vehicles) */
+	double settle[SWEEP_MAX_VEHICLES];               /* s, their lead-in before a case's run */
 	int vehicle_count;
 	double distance; /* m, --model vehicle */
 	sweep_foundation foundations[SWEEP_MAX_FOUNDATIONS];
@@ -92,8 +93,8 @@ typedef struct sweep_grid {
 	unsigned char *restored;
 	struct journal *journal; /* NULL: none (standard output, a device, a shard's stdout) */
 	struct sweep_progress *progress;
-	int ranks;   /* processes the units are spread over (MPI); 1: this one */
-	int threads; /* --threads; 0: one per core the process may use */
+	int ranks;                     /* processes the units are spread over (MPI); 1: this one */
+	int threads;                   /* --threads; 0: one per core the process may use */
 	double profile_lo, profile_hi; /* m, a measured profile's extent; equal: none */
 	atomic_long next;
 } sweep_grid;
@@ -103,8 +104,6 @@ typedef struct sweep_grid {
 typedef struct sweep_result {
 	scenario *base;
 	sweep_grid *grid;
-	irregularity_def irr;       /* --model vehicle: what base->coupling points into */
-	irregularity_opts irr_opts; /* as given, for the measured profile's check */
 } sweep_result;
 
 /* The options (argv[0] is the subcommand's name); *help set for --help. */

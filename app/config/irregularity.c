@@ -1,5 +1,5 @@
-/* railwave app: the irregularity options, the measured profile's file, and
- * the core's definition built from them. */
+/* railwave app: the irregularity options and the core's definition built
+ * from them. */
 #include "config/irregularity.h"
 
 #include "cli/numbers.h"
@@ -13,18 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-
-/* The order the help text lists them in. */
-static const struct option irregularity_options[] = {
-    {"wheel-harmonics", required_argument, NULL, OPT_IRR_WHEEL_HARMONICS},
-    {"wheel-flat", required_argument, NULL, OPT_IRR_WHEEL_FLAT},
-    {"rail-harmonic", required_argument, NULL, OPT_IRR_RAIL_HARMONIC},
-    {"joint-dip", required_argument, NULL, OPT_IRR_JOINT_DIP},
-    {"track-class", required_argument, NULL, OPT_IRR_TRACK_CLASS},
-    {"seed", required_argument, NULL, OPT_IRR_SEED},
-    {"irregularity", required_argument, NULL, OPT_IRR_PROFILE},
-    {NULL, 0, NULL, 0},
-};
 
 /* The ranges, in the units typed. Out-of-round wheels measure tenths of a
  * millimetre, flats tens of millimetres, dipped joints a few mrad: the
@@ -48,8 +36,6 @@ void irregularity_opts_init(irregularity_opts *o)
 	memset(o, 0, sizeof *o);
 	o->seed = 1;
 }
-
-const struct option *irregularity_option_table(void) { return irregularity_options; }
 
 /* A whole number written with digits only, at most hi. */
 static bool whole_number(const char *text, unsigned long long hi, unsigned long long *out)
@@ -168,42 +154,70 @@ static int track_class(irregularity_opts *o, const char *text, diag *d)
 	return diag_usage(d, "--track-class '%s': expected FRA1 to FRA6 (or 1 to 6)", text);
 }
 
-int irregularity_option(irregularity_opts *o, int code, const char *arg, diag *d)
+/* The rows' stores: target is the irregularity_opts. */
+static int harmonics_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
 {
-	switch (code) {
-	case OPT_IRR_WHEEL_HARMONICS:
-		return wheel_harmonics(o, arg, d);
-	case OPT_IRR_WHEEL_FLAT:
-		return wheel_flat(o, arg, d);
-	case OPT_IRR_RAIL_HARMONIC:
-		return rail_harmonic(o, arg, d);
-	case OPT_IRR_JOINT_DIP: {
-		int rc = opt_number("--joint-dip", arg, &irr_joint_dip, &o->joint_dip_mrad, d);
-		if (!rc)
-			o->joint_dip = arg;
-		return rc;
-	}
-	case OPT_IRR_TRACK_CLASS:
-		return track_class(o, arg, d);
-	case OPT_IRR_SEED: {
-		unsigned long long seed;
-		if (!whole_number(arg, UINT64_MAX, &seed))
-			return diag_usage(d, "--seed '%s': expected a whole number, 0 or more",
-			                  arg);
-		o->seed = (uint64_t)seed;
-		o->seed_text = arg;
-		return EXIT_OK;
-	}
-	case OPT_IRR_PROFILE:
-		if (arg[0] == '\0')
-			return diag_usage(d, "--irregularity '': empty value (expected a CSV file "
-			                     "with the header x_m,z_mm)");
-		o->profile = arg;
-		return EXIT_OK;
-	default:
-		return diag_usage(d, "internal error: unknown irregularity option %d", code);
-	}
+	(void)s;
+	(void)w;
+	return wheel_harmonics(t, arg, d);
 }
+
+static int flat_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	return wheel_flat(t, arg, d);
+}
+
+static int rail_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	return rail_harmonic(t, arg, d);
+}
+
+static int dip_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	irregularity_opts *o = t;
+	int rc = opt_number("--joint-dip", arg, &irr_joint_dip, &o->joint_dip_mrad, d);
+	if (!rc)
+		o->joint_dip = arg;
+	return rc;
+}
+
+static int class_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	return track_class(t, arg, d);
+}
+
+static int seed_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	irregularity_opts *o = t;
+	unsigned long long seed;
+	if (!whole_number(arg, UINT64_MAX, &seed))
+		return diag_usage(d, "--seed '%s': expected a whole number, 0 or more", arg);
+	o->seed = (uint64_t)seed;
+	o->seed_text = arg;
+	return EXIT_OK;
+}
+
+/* In the order the help text lists them. */
+const opt_spec IRREGULARITY_OPTIONS[] = {
+    OPT_CUSTOM("wheel-harmonics", harmonics_store),
+    OPT_CUSTOM("wheel-flat", flat_store),
+    OPT_CUSTOM("rail-harmonic", rail_store),
+    OPT_CUSTOM("joint-dip", dip_store),
+    OPT_CUSTOM("track-class", class_store),
+    OPT_CUSTOM("seed", seed_store),
+    OPT_TEXT("irregularity", irregularity_opts, profile, "a CSV file with the header x_m,z_mm"),
+    OPT_END,
+};
 
 void irregularity_help(FILE *f)
 {
@@ -236,18 +250,10 @@ void irregularity_help(FILE *f)
 	        RW_PROFILE_GAP_MAX);
 }
 
-void irregularity_def_free(irregularity_def *def)
+int irregularity_build(const irregularity_opts *o, rw_irregularity_def *def, rail_profile *profile,
+                       diag *d)
 {
-	rw_free(def->profile_x);
-	rw_free(def->profile_z);
-	memset(def, 0, sizeof *def);
-	def->def = rw_irregularity_default_def();
-}
-
-int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *d)
-{
-	memset(out, 0, sizeof *out);
-	rw_irregularity_def *def = &out->def;
+	memset(profile, 0, sizeof *profile);
 	*def = rw_irregularity_default_def();
 	if (o->seed_text && !o->track_class)
 		return diag_usage(d,
@@ -271,17 +277,14 @@ int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *
 	def->track_class = o->track_class;
 	def->seed = o->seed;
 	if (o->profile) {
-		rail_profile rows;
 		char err[512];
-		config_status st = rail_profile_read(o->profile, &rows, err, sizeof err);
+		config_status st = rail_profile_read(o->profile, profile, err, sizeof err);
 		if (st != CONFIG_OK)
 			return diag_set(d, config_exit(st), "--irregularity '%s': %s", o->profile,
 			                err);
-		out->profile_x = rows.x;
-		out->profile_z = rows.z;
-		def->profile_count = rows.count;
-		def->profile_x = rows.x;
-		def->profile_z = rows.z;
+		def->profile_count = profile->count;
+		def->profile_x = profile->x;
+		def->profile_z = profile->z;
 	}
 	/* what the options allow, the core accepts (the joints are checked
 	 * with the track, irregularity_check_joints) */
@@ -289,7 +292,8 @@ int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *
 	rw_status st = rw_irregularity_create(&ir, def, NULL);
 	rw_irregularity_destroy(ir);
 	if (st != RW_OK) {
-		irregularity_def_free(out);
+		rail_profile_free(profile);
+		*def = rw_irregularity_default_def();
 		return diag_set(d, st == RW_ERR_NOMEM ? EXIT_RUNTIME : EXIT_USAGE,
 		                "irregularities: %s", rw_status_why(st));
 	}
@@ -338,17 +342,17 @@ int irregularity_check_joints(const irregularity_opts *o, double joint_spacing, 
 	return EXIT_OK;
 }
 
-int irregularity_check_range(const irregularity_opts *o, const irregularity_def *def, double from,
-                             double to, diag *d)
+int irregularity_check_range(const char *file, const rail_profile *profile, double from, double to,
+                             diag *d)
 {
-	if (!o->profile || def->def.profile_count < 2)
+	if (!file || profile->count < 2)
 		return EXIT_OK;
-	double lo = def->profile_x[0], hi = def->profile_x[def->def.profile_count - 1];
+	double lo = profile->x[0], hi = profile->x[profile->count - 1];
 	if (from < lo || to > hi)
 		return diag_usage(
 		    d,
 		    "--irregularity '%s': the profile covers x = %g to %g m, the wheels "
 		    "pass x = %g to %g m (expected a profile over the whole run)",
-		    o->profile, lo, hi, from, to);
+		    file, lo, hi, from, to);
 	return EXIT_OK;
 }

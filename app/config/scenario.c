@@ -67,7 +67,7 @@ static int scenario_rail(const phys_opts *o, scenario *s, diag *d)
 	return EXIT_OK;
 }
 
-int scenario_set_season(scenario *s, const char *what, const char *name, diag *d)
+static int scenario_set_season(scenario *s, const char *what, const char *name, diag *d)
 {
 	const rw_season *season = rw_season_find(name);
 	if (!season)
@@ -287,7 +287,9 @@ static int scenario_random(scenario *s, const char *text, diag *d)
 	return EXIT_OK;
 }
 
-int scenario_apply_variation(scenario *s, const variation_opts *v, diag *d)
+/* The options of a track whose support varies, on top of the resolved
+ * track. */
+static int scenario_apply_variation(scenario *s, const variation_opts *v, diag *d)
 {
 	/* the core's random field replaces the modulus of every segment */
 	if (v->modulus_profile && v->random)
@@ -307,8 +309,7 @@ int scenario_apply_variation(scenario *s, const variation_opts *v, diag *d)
 	return EXIT_OK;
 }
 
-/* The smallest modulus anywhere on the track, Pa: hardening starts below it. */
-static double scenario_min_modulus(const rw_track_def *t)
+double scenario_min_modulus(const rw_track_def *t)
 {
 	double k = t->random.enabled ? t->random.lo : t->modulus;
 	for (int i = 0; i < t->segment_count && !t->random.enabled; i++)
@@ -318,18 +319,19 @@ static double scenario_min_modulus(const rw_track_def *t)
 	return k;
 }
 
-/* --support, --support-k0, --support-w0, --support-friction. */
-static int scenario_support(scenario *s, const model_opts *o, diag *d)
+/* --support, --support-k0, --support-w0, --support-friction: the
+ * foundation's law. */
+static int scenario_law(scenario *s, const model_opts *o, diag *d)
 {
 	rw_support *sp = &s->track.support;
-	const char *law = model_support_name(o->support);
-	if (o->support != RW_SUPPORT_HARDENING && (o->has_k0 || o->has_w0))
+	const char *law = model_law_name(o->law);
+	if (o->law != RW_SUPPORT_HARDENING && (o->has_k0 || o->has_w0))
 		return diag_usage(d, "%s %g with --support %s: it shapes --support hardening",
 		                  o->has_k0 ? "--support-k0" : "--support-w0",
 		                  o->has_k0 ? o->k0_mpa : o->w0_mm, law);
-	sp->law = o->support;
+	sp->law = o->law;
 	sp->friction = o->has_friction ? rw_kn_to_n(o->friction_kn_per_m) : 0.0;
-	if (o->support != RW_SUPPORT_HARDENING)
+	if (o->law != RW_SUPPORT_HARDENING)
 		return EXIT_OK;
 	if (!o->has_k0 || !o->has_w0)
 		return diag_usage(d,
@@ -349,52 +351,103 @@ static int scenario_support(scenario *s, const model_opts *o, diag *d)
 	return EXIT_OK;
 }
 
-int scenario_couple_vehicle(const char *spec, const phys_opts *p, const model_opts *o,
-                            vehicle_desc *v, rw_vehicle_def *out, diag *d)
+scenario_masses scenario_vehicle_masses(const vehicle_desc *v, double axle_load,
+                                        rw_vehicle_def *out, double *bare)
 {
-	char why[192];
-	if (p->loads)
+	if (bare) {
+		rw_vehicle_def alone = v->body_def;
+		alone.body_mass = 0.0;
+		*bare = rw_vehicle_def_axle_load(&alone);
+	}
+	if (!v->has_masses)
+		return MASSES_NONE;
+	*out = v->body_def;
+	if (axle_load > 0.0 && rw_vehicle_def_set_axle_load(out, axle_load) != RW_OK)
+		return MASSES_LIGHT;
+	return MASSES_OK;
+}
+
+int scenario_masses_error(scenario_masses m, scenario_masses_for purpose, const char *spec,
+                          const vehicle_desc *v, double axle_load_kn, double bare, diag *d)
+{
+	char why[200];
+	if (m == MASSES_LIGHT)
+		return diag_usage(
+		    d,
+		    purpose == MASSES_FOR_MODES
+		        ? "--axle-load '%g': below what the bogies and wheelsets of "
+		          "'%s' alone put on an axle, %.1f kN (the body's mass is "
+		          "scaled to reach the axle load)"
+		        : "--axle-load %g: below what the bogies and wheelsets of '%s' "
+		          "alone put on an axle, %.1f kN (the body's mass is scaled "
+		          "to reach the axle load)",
+		    axle_load_kn, spec, rw_n_to_kn(bare));
+	if (m != MASSES_NONE)
+		return EXIT_OK;
+	if (purpose == MASSES_FOR_MODES && !v->has_formula)
+		return diag_usage(d,
+		                  "--vehicle '%s': a [wheels] list of loads has no masses (modes "
+		                  "needs a [formula] vehicle with [body], [bogie], [wheelset], "
+		                  "[primary] and [secondary])",
+		                  spec);
+	vehicle_masses_missing(v, why, sizeof why);
+	if (purpose == MASSES_FOR_MODES)
+		return diag_usage(
+		    d,
+		    "--vehicle '%s': %s; modes needs the masses and springs (railwave "
+		    "presets lists the vehicles that have them)",
+		    spec, why);
+	return diag_usage(d, "--model vehicle: vehicle '%s' cannot be coupled: %s", spec, why);
+}
+
+int scenario_build_vehicle(const char *spec, const rw_vehicle_def *def, rw_vehicle **out, diag *d)
+{
+	*out = NULL;
+	rw_status st = rw_vehicle_create(out, def);
+	if (st == RW_OK)
+		return EXIT_OK;
+	*out = NULL;
+	return diag_set(d, st == RW_ERR_NOMEM ? EXIT_RUNTIME : EXIT_USAGE, "--vehicle '%s': %s",
+	                spec, rw_status_why(st));
+}
+
+int scenario_couple_vehicle(const char *spec, const scenario_opts *o, vehicle_desc *v,
+                            rw_vehicle_def *out, rw_vehicle **built, diag *d)
+{
+	*built = NULL;
+	if (o->phys.loads)
 		return diag_usage(
 		    d, "--model vehicle with --loads: explicit wheel loads have no masses "
 		       "(give --vehicle A, C, D, quarter or a file with masses)");
-	if (vehicle_masses_missing(v, why, sizeof why))
-		return diag_usage(d, "--model vehicle: vehicle '%s' cannot be coupled: %s", spec,
-		                  why);
-	*out = v->body_def;
-	if (p->has_axle_load &&
-	    rw_vehicle_def_set_axle_load(out, rw_kn_to_n(p->axle_load)) != RW_OK) {
-		rw_vehicle_def bare = v->body_def;
-		bare.body_mass = 0.0;
-		return diag_usage(d,
-		                  "--axle-load %g: below what the bogies and wheelsets of '%s' "
-		                  "alone put on an axle, %.1f kN (the body's mass is scaled to "
-		                  "reach the axle load)",
-		                  p->axle_load, spec, rw_n_to_kn(rw_vehicle_def_axle_load(&bare)));
-	}
+	const double axle_load = o->phys.has_axle_load ? rw_kn_to_n(o->phys.axle_load) : 0.0;
+	double bare = 0.0;
+	scenario_masses m = scenario_vehicle_masses(v, axle_load, out, &bare);
+	if (m != MASSES_OK)
+		return scenario_masses_error(m, MASSES_FOR_COUPLING, spec, v, o->phys.axle_load,
+		                             bare, d);
 	/* the loads the masses stand for, on rigid track: what the reports and
 	 * the window's size go by */
-	rw_vehicle *veh = NULL;
-	rw_status st = rw_vehicle_create(&veh, out);
-	if (st != RW_OK)
-		return diag_set(d, st == RW_ERR_NOMEM ? EXIT_RUNTIME : EXIT_USAGE,
-		                "--vehicle '%s': %s", spec, rw_status_why(st));
-	rw_vehicle_static_loads(veh, &v->loads);
-	rw_vehicle_destroy(veh);
+	int rc = scenario_build_vehicle(spec, out, built, d);
+	if (rc)
+		return rc;
+	rw_vehicle_static_loads(*built, &v->loads);
 	return irregularity_check_vehicle(&o->irr, v->loads.wheel_count, out->wheel_radius, d);
 }
 
-int scenario_apply_model(scenario *s, const phys_opts *p, const model_opts *o,
-                         irregularity_def *irr, diag *d)
+/* The model's options on top of the resolved (and varied) scenario: the
+ * foundation's law for either model; for --model vehicle the masses
+ * (refused with what is missing), --axle-load as a scaled body mass, the
+ * contact and the irregularities, which the scenario then owns. The
+ * options of the coupled model without it are refused. */
+static int scenario_apply_model(scenario *s, const scenario_opts *o, diag *d)
 {
-	memset(irr, 0, sizeof *irr);
-	irr->def = rw_irregularity_default_def();
 	s->model = MODEL_LOADS;
 	s->coupling = rw_coupling_default_def();
-	int rc = scenario_support(s, o, d);
+	int rc = scenario_law(s, &o->model, d);
 	if (rc)
 		return rc;
-	const char *coupled_only = model_coupled_option(o);
-	if (o->model != MODEL_VEHICLE) {
+	const char *coupled_only = model_coupled_option(&o->model, &o->irr);
+	if (o->model.model != MODEL_VEHICLE) {
 		if (coupled_only)
 			return diag_usage(
 			    d,
@@ -403,15 +456,36 @@ int scenario_apply_model(scenario *s, const phys_opts *p, const model_opts *o,
 			    coupled_only);
 		return EXIT_OK;
 	}
-	if ((rc = scenario_couple_vehicle(s->vehicle_spec, p, o, &s->vehicle, &s->vehicle_def,
-	                                  d)) != EXIT_OK ||
+	rw_irregularity_def irr;
+	if ((rc = scenario_couple_vehicle(s->vehicle_spec, o, &s->vehicle, &s->vehicle_def,
+	                                  &s->coupled, d)) != EXIT_OK ||
 	    (rc = irregularity_check_joints(&o->irr, s->track.joints.spacing, d)) != EXIT_OK ||
-	    (rc = irregularity_build(&o->irr, irr, d)) != EXIT_OK)
+	    (rc = irregularity_build(&o->irr, &irr, &s->profile, d)) != EXIT_OK)
 		return rc;
 	s->model = MODEL_VEHICLE;
-	s->coupling.contact = o->contact;
-	s->coupling.irregularity = irr->def;
+	s->coupling.contact = o->model.contact;
+	s->coupling.irregularity = irr;
+	s->profile_file = o->irr.profile;
 	return EXIT_OK;
+}
+
+int scenario_build(const scenario_opts *o, scenario *s, diag *d)
+{
+	int rc = scenario_resolve(&o->phys, s, d);
+	if (!rc)
+		rc = scenario_apply_variation(s, &o->var, d);
+	if (!rc)
+		rc = scenario_apply_model(s, o, d);
+	return rc;
+}
+
+void scenario_free(scenario *s)
+{
+	rw_vehicle_destroy(s->coupled);
+	s->coupled = NULL;
+	rail_profile_free(&s->profile);
+	s->coupling.irregularity.profile_count = 0;
+	s->coupling.irregularity.profile_x = s->coupling.irregularity.profile_z = NULL;
 }
 
 int scenario_parse_method(const char *what, const char *arg, scenario_method *out, diag *d)
@@ -426,192 +500,3 @@ int scenario_parse_method(const char *what, const char *arg, scenario_method *ou
 }
 
 const char *scenario_method_name(scenario_method m) { return m == METHOD_FE ? "fe" : "exact"; }
-
-/* The checks of rw_track_init, with a message naming the value: the track
- * may come from a file and from options applied on top of it. */
-static int scenario_check_track(const scenario *s, diag *d)
-{
-	const rw_track_def *t = &s->track;
-	const char *name = s->track_name;
-	for (int i = 1; i < t->segment_count; i++)
-		if (!(t->segments[i].x > t->segments[i - 1].x))
-			return diag_usage(d,
-			                  "track '%s': segment %d at x = %g m does not start after "
-			                  "segment %d at x = %g m (segments must be sorted by x)",
-			                  name, i + 1, t->segments[i].x, i, t->segments[i - 1].x);
-	const rw_joints *j = &t->joints;
-	if (j->spacing > 0.0 && j->zone > j->spacing)
-		return diag_usage(d,
-		                  "track '%s': joint spacing %g m (--joints or spacing_m) is "
-		                  "shorter than the joint zone %g m (the spacing must be at "
-		                  "least the zone)",
-		                  name, j->spacing, j->zone);
-	if (j->spacing > 0.0 && j->bar_length >= j->zone)
-		return diag_usage(d,
-		                  "track '%s': joint bar length %g m is not shorter than the "
-		                  "joint zone %g m",
-		                  name, j->bar_length, j->zone);
-	const rw_random *r = &t->random;
-	if (r->enabled && !(r->hi > r->lo))
-		return diag_usage(d, "track '%s': random modulus HI %g MPa must exceed LO %g MPa",
-		                  name, rw_pa_to_mpa(r->hi), rw_pa_to_mpa(r->lo));
-	if (r->enabled && !(r->corr > 0.0))
-		return diag_usage(
-		    d, "track '%s': random correlation length %g m must be greater than 0", name,
-		    r->corr);
-	return EXIT_OK;
-}
-
-int scenario_track_init(const scenario *s, rw_track *track, diag *d)
-{
-	int rc = scenario_check_track(s, d);
-	if (rc)
-		return rc;
-	rw_status st = rw_track_init(track, &s->track);
-	if (st == RW_OK)
-		return EXIT_OK;
-	if (st == RW_ERR_NOMEM)
-		return diag_fail(d, "%s", rw_status_why(st));
-	return diag_usage(d, "track '%s': %s", s->track_name, rw_status_why(st));
-}
-
-int scenario_undamped_error(const char *what, double speed, const char *where, const rw_beam *beam,
-                            diag *d)
-{
-	double vcr = rw_ms_to_kmh(rw_beam_critical_speed(beam));
-	return diag_usage(d,
-	                  "%s %g km/h with damping 0%s: at or above the critical speed %.1f "
-	                  "km/h there is no steady state without damping (give --damping "
-	                  "greater than 0 or a speed below %.1f km/h)",
-	                  what, rw_ms_to_kmh(speed), where, vcr, vcr);
-}
-
-/* The element the FE picks by itself for this track, vehicle and speed,
- * m; 0 when it cannot say. */
-static double scenario_auto_element(const rw_track *track, const rw_loads *vehicle, double speed)
-{
-	rw_fe_def fd = rw_fe_default_def();
-	fd.speed = speed;
-	rw_fe *fe = NULL;
-	if (rw_fe_create(&fe, track, vehicle, &fd) != RW_OK)
-		return 0.0;
-	double h = rw_fe_element(fe);
-	rw_fe_destroy(fe);
-	return h;
-}
-
-/* v rounded down to three significant digits: a limit printed so is one
- * that may be given (0.2638 is "0.263", not "0.264", which is too coarse). */
-static double scenario_floor3(double v)
-{
-	if (!(v > 0.0) || !isfinite(v))
-		return v;
-	double unit = pow(10.0, floor(log10(v)) - 2.0);
-	return floor(v / unit * (1.0 + 1e-12)) * unit;
-}
-
-int scenario_coarse_error(const rw_track_def *def, const rw_loads *vehicle, double speed,
-                          double element, double dt, diag *d)
-{
-	rw_track track;
-	if (rw_track_init(&track, def) != RW_OK)
-		return diag_usage(d, "%s", rw_status_message(RW_ERR_COARSE));
-	/* the step limit depends on the element: the one given or the automatic one */
-	double h = element > 0.0 ? element : scenario_auto_element(&track, vehicle, speed);
-	double h_max, dt_max;
-	rw_fe_limits(&track, speed, h, &h_max, &dt_max);
-	char given[96];
-	if (element > h_max * (1.0 + 1e-12) && dt > 0.0)
-		snprintf(given, sizeof given, "--element %g m with --dt %g s", element, dt);
-	else if (element > h_max * (1.0 + 1e-12))
-		snprintf(given, sizeof given, "--element %g m", element);
-	else
-		snprintf(given, sizeof given, "--dt %g s", dt);
-	return diag_usage(d,
-	                  "%s: too coarse for this track at %g km/h (at most --element "
-	                  "%.3g m and --dt %.3g s)",
-	                  given, rw_ms_to_kmh(speed), scenario_floor3(h_max),
-	                  scenario_floor3(dt_max));
-}
-
-rw_status scenario_fe_step(rw_fe *fe, long n)
-{
-	while (n > 0) {
-		int chunk = n > INT_MAX ? INT_MAX : (int)n;
-		rw_status st = rw_fe_step(fe, chunk);
-		if (st != RW_OK)
-			return st;
-		n -= chunk;
-	}
-	return RW_OK;
-}
-
-int scenario_check_work(const scenario *s, const rw_fe *fe, double duration, const char *length,
-                        diag *d)
-{
-	rw_fe_view view;
-	rw_fe_view_get(fe, &view);
-	double dt = rw_fe_dt(fe);
-	double steps = ceil(duration / dt - 1e-9);
-	if (steps <= SCENARIO_MAX_STEPS && steps * view.nodes <= SCENARIO_MAX_WORK)
-		return EXIT_OK;
-	const char *step_is = s->dt > 0.0 ? "" : " (the automatic step)";
-	if (steps > SCENARIO_MAX_STEPS)
-		return diag_usage(d,
-		                  "%s with --dt %g s%s: %.3g time steps, more than %.0e "
-		                  "(give a shorter run or a larger --dt)",
-		                  length, dt, step_is, steps, SCENARIO_MAX_STEPS);
-	return diag_usage(d,
-	                  "%s with --dt %g s%s: %.3g time steps x %d nodes, more than "
-	                  "%.0e (about a minute of work; give a shorter run, a larger "
-	                  "--dt or a larger --element)",
-	                  length, dt, step_is, steps, view.nodes, SCENARIO_MAX_WORK);
-}
-
-int scenario_solver_error(const scenario *s, const rw_beam *beam, rw_status st, diag *d)
-{
-	/* the exit status from the status's kind (railwave/status.h): 2 for
-	 * input no run can succeed with, 1 for a run that failed */
-	const int code = rw_status_is_input(st) ? EXIT_USAGE : EXIT_RUNTIME;
-	switch (st) {
-	case RW_OK:
-		return EXIT_OK;
-	case RW_ERR_UNDAMPED_CRITICAL:
-		return scenario_undamped_error("--speed", s->speed, "", beam, d);
-	case RW_ERR_COARSE:
-		return scenario_coarse_error(&s->track, &s->vehicle.loads, s->speed, s->element,
-		                             s->dt, d);
-	case RW_ERR_ROOTS:
-		return diag_usage(
-		    d,
-		    "%s (modulus %g MPa, EI %g MN*m^2, mass %g kg/m, damping %g kN*s/m^2, %g "
-		    "km/h): give values nearer the usual ones for track",
-		    rw_status_why(st), rw_pa_to_mpa(beam->modulus), rw_nm2_to_mnm2(beam->ei),
-		    beam->mass, rw_ns_to_kns(beam->damping), rw_ms_to_kmh(s->speed));
-	case RW_ERR_NONFINITE:
-		return diag_fail(
-		    d, "the solution became non-finite (NaN or infinite); nothing was printed");
-	case RW_ERR_NOMEM:
-		return diag_set(d, code, "%s", rw_status_why(st));
-	case RW_ERR_NOT_SETTLED:
-		return diag_set(d, code,
-		                "%s: damping %g kN*s/m^2 is light at %g km/h (v/v_cr %.3g); "
-		                "--method exact gives the steady state",
-		                rw_status_why(st), rw_ns_to_kns(beam->damping),
-		                rw_ms_to_kmh(s->speed), s->speed / rw_beam_critical_speed(beam));
-	case RW_ERR_TOO_LARGE: {
-		char element[64] = "automatic";
-		if (s->element > 0.0)
-			snprintf(element, sizeof element, "%g m", s->element);
-		return diag_set(d, code,
-		                "%s (damping %g kN*s/m^2, %g km/h, v/v_cr %.3g, element %s): "
-		                "give more damping, a lower speed or a larger --element, "
-		                "or use --method exact",
-		                rw_status_why(st), rw_ns_to_kns(beam->damping),
-		                rw_ms_to_kmh(s->speed), s->speed / rw_beam_critical_speed(beam),
-		                element);
-	}
-	default:
-		return diag_set(d, code, "%s", rw_status_why(st));
-	}
-}

@@ -33,7 +33,7 @@ static bool scenario_entry(ini_doc *doc, void *user, const char *section, const 
 		return ini_doc_error(doc, "[%s]: expected the section [scenario]", section);
 	if (strcmp(name, "scenario") == 0)
 		return ini_doc_error(doc, "scenario: a scenario file cannot name another");
-	if (!scenario_in_table(phys_option_table(), name) && !scenario_in_table(r->extra, name))
+	if (!opt_table_has_value(PHYS_OPTIONS, name) && !scenario_in_table(r->extra, name))
 		return ini_doc_error(
 		    doc,
 		    "'%s': not an option of the explorer (expected an option's whole "

@@ -3,6 +3,8 @@
 
 #include "tui/coupled.h"
 
+#include "config/scenario_run.h"
+
 #include "cli/diag.h"
 #include "railwave/units.h"
 

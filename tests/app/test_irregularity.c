@@ -21,22 +21,37 @@
 
 #include "scratch.h"
 
-static int code_of(const char *name)
+static const opt_spec *row_of(const char *name)
 {
-	for (const struct option *p = irregularity_option_table(); p->name; p++)
+	for (const opt_spec *p = IRREGULARITY_OPTIONS; p->name; p++)
 		if (strcmp(p->name, name) == 0)
-			return p->val;
+			return p;
 	fail_msg("no option --%s", name);
-	return 0;
+	return NULL;
 }
 
-/* Gives one option to o; its exit status. */
+/* Gives one option to o, as the option loop does; its exit status. */
 static int give(irregularity_opts *o, const char *name, const char *arg, diag *d)
 {
-	int code = code_of(name);
-	assert_true(irregularity_is_option(code));
-	return irregularity_option(o, code, arg, d);
+	const opt_spec *row = row_of(name);
+	assert_false(row->flag);
+	const opt_words none = {0, NULL};
+	return row->store(o, row, arg, &none, d);
 }
+
+/* What irregularity_build makes: the core's definition and the measured
+ * profile it points into. */
+typedef struct built {
+	rw_irregularity_def def;
+	rail_profile profile;
+} built;
+
+static int build(const irregularity_opts *o, built *b, diag *d)
+{
+	return irregularity_build(o, &b->def, &b->profile, d);
+}
+
+static void built_free(built *b) { rail_profile_free(&b->profile); }
 
 /* The option is refused with exactly this message, as bad usage. */
 static void refused(const char *name, const char *arg, const char *message)
@@ -53,13 +68,13 @@ static void refused(const char *name, const char *arg, const char *message)
 /* o builds, or fails with exactly this message (exit status 2). */
 static void build_refused(const irregularity_opts *o, const char *message)
 {
-	irregularity_def def;
+	built def;
 	diag d;
 	diag_init(&d);
-	assert_int_equal(irregularity_build(o, &def, &d), EXIT_USAGE);
+	assert_int_equal(build(o, &def, &d), EXIT_USAGE);
 	assert_int_equal(d.code, EXIT_USAGE);
 	assert_string_equal(d.msg, message);
-	assert_null(def.profile_x);
+	assert_null(def.profile.x);
 	assert_int_equal(def.def.profile_count, 0);
 }
 
@@ -81,8 +96,8 @@ static void options_store_their_values_and_build_them_in_si(void **state)
 	const char *csv = file_with("p.csv", "x_m,z_mm\n0,0.5\n0.5,-1\n1.5,2\n");
 	assert_int_equal(give(&o, "irregularity", csv, &d), 0);
 	assert_int_equal(d.code, EXIT_OK);
-	irregularity_def def;
-	assert_int_equal(irregularity_build(&o, &def, &d), 0);
+	built def;
+	assert_int_equal(build(&o, &def, &d), 0);
 	const rw_irregularity_def *r = &def.def;
 	assert_int_equal(r->harmonic_count, 3);
 	const int order[3] = {1, 3, 7};
@@ -105,14 +120,14 @@ static void options_store_their_values_and_build_them_in_si(void **state)
 		assert_near(r->profile_x[i], px[i]);
 		assert_near(r->profile_z[i], pz[i]);
 	}
-	assert_ptr_equal(r->profile_x, def.profile_x);
+	assert_ptr_equal(r->profile_x, def.profile.x);
 	assert_true(rw_irregularity_any(r));
 	/* the checks that need the vehicle, the track and the run pass here */
 	assert_int_equal(irregularity_check_vehicle(&o, 8, 0.625, &d), 0);
 	assert_int_equal(irregularity_check_joints(&o, 25.0, &d), 0);
-	assert_int_equal(irregularity_check_range(&o, &def, 0.0, 1.5, &d), 0);
-	irregularity_def_free(&def);
-	assert_null(def.profile_x);
+	assert_int_equal(irregularity_check_range(o.profile, &def.profile, 0.0, 1.5, &d), 0);
+	built_free(&def);
+	assert_null(def.profile.x);
 	/* the other spellings of a class, the largest seed */
 	assert_int_equal(give(&o, "track-class", "FRA6", &d), 0);
 	assert_int_equal(o.track_class, 6);
@@ -123,11 +138,11 @@ static void options_store_their_values_and_build_them_in_si(void **state)
 	assert_int_equal(d.code, EXIT_OK);
 	/* nothing given: no irregularity, the seed's default */
 	irregularity_opts_init(&o);
-	assert_int_equal(irregularity_build(&o, &def, &d), 0);
+	assert_int_equal(build(&o, &def, &d), 0);
 	assert_false(rw_irregularity_any(&def.def));
 	assert_true(def.def.seed == 1);
 	assert_int_equal(def.def.flat_wheel, -1);
-	irregularity_def_free(&def);
+	built_free(&def);
 }
 
 static void bad_values_are_refused_with_the_option_and_what_is_allowed(void **state)
@@ -259,17 +274,18 @@ static void what_needs_the_vehicle_track_or_run_is_refused_then(void **state)
 	diag_init(&d);
 	const char *csv = file_with("range.csv", "x_m,z_mm\n0,0\n1,0\n2,0\n3,0\n");
 	assert_int_equal(give(&o, "irregularity", csv, &d), 0);
-	irregularity_def def;
-	assert_int_equal(irregularity_build(&o, &def, &d), 0);
-	assert_int_equal(irregularity_check_range(&o, &def, 0.0, 3.0, &d), 0);
-	assert_int_equal(irregularity_check_range(&o, &def, -1.0, 2.0, &d), EXIT_USAGE);
+	built def;
+	assert_int_equal(build(&o, &def, &d), 0);
+	assert_int_equal(irregularity_check_range(o.profile, &def.profile, 0.0, 3.0, &d), 0);
+	assert_int_equal(irregularity_check_range(o.profile, &def.profile, -1.0, 2.0, &d),
+	                 EXIT_USAGE);
 	char msg[512];
 	snprintf(msg, sizeof msg,
 	         "--irregularity '%s': the profile covers x = 0 to 3 m, the wheels pass x = -1 to "
 	         "2 m (expected a profile over the whole run)",
 	         csv);
 	assert_string_equal(d.msg, msg);
-	irregularity_def_free(&def);
+	built_free(&def);
 }
 
 /* The file is refused with exactly "--irregularity 'PATH': WHY". */
@@ -357,8 +373,8 @@ static void profile_files_may_have_blanks_crlf_and_a_byte_order_mark(void **stat
 	diag d;
 	diag_init(&d);
 	assert_int_equal(give(&o, "irregularity", csv, &d), 0);
-	irregularity_def def;
-	assert_int_equal(irregularity_build(&o, &def, &d), 0);
+	built def;
+	assert_int_equal(build(&o, &def, &d), 0);
 	assert_int_equal(def.def.profile_count, 3);
 	const double px[3] = {-1.5, -0.5, 0.0}, pz[3] = {0.25e-3, -0.5e-3, 1e-3};
 	for (int i = 0; i < 3; i++) {
@@ -370,7 +386,7 @@ static void profile_files_may_have_blanks_crlf_and_a_byte_order_mark(void **stat
 	assert_int_equal(rw_irregularity_create(&ir, &def.def, NULL), RW_OK);
 	assert_near(rw_irregularity_rail(ir, -1.0), -0.125e-3);
 	rw_irregularity_destroy(ir);
-	irregularity_def_free(&def);
+	built_free(&def);
 }
 
 static void help_says_the_sign_convention_and_the_units(void **state)
@@ -385,7 +401,7 @@ static void help_says_the_sign_convention_and_the_units(void **state)
 	assert_non_null(strstr(text, "positive where it presses\nwheel and rail together"));
 	assert_non_null(strstr(text, "track positions x"));
 	assert_non_null(strstr(text, "rolled since t = 0"));
-	for (const struct option *p = irregularity_option_table(); p->name; p++) {
+	for (const opt_spec *p = IRREGULARITY_OPTIONS; p->name; p++) {
 		char name[40];
 		snprintf(name, sizeof name, "  --%s ", p->name);
 		assert_non_null(strstr(text, name));

@@ -105,21 +105,20 @@ static int track_file(void)
 /* --track FILE --vehicle FILE --speed 80, then --modulus-profile. */
 static int scenario_files(void)
 {
-	phys_opts o;
-	phys_opts_init(&o);
-	o.track = preset_file("tracks", "soft");
-	o.vehicle = preset_file("vehicles", "D");
-	o.has_speed = true;
-	o.speed = 80.0;
-	variation_opts var = {.modulus_profile = "0:50,10:80,20:40"};
+	scenario_opts o;
+	scenario_opts_init(&o);
+	o.phys.track = preset_file("tracks", "soft");
+	o.phys.vehicle = preset_file("vehicles", "D");
+	o.phys.has_speed = true;
+	o.phys.speed = 80.0;
+	o.var.modulus_profile = "0:50,10:80,20:40";
 	scenario s;
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = scenario_resolve(&o, &s, &d);
-	if (!rc)
-		rc = scenario_apply_variation(&s, &var, &d);
+	int rc = scenario_build(&o, &s, &d);
 	oom_disarm();
+	scenario_free(&s);
 	return diag_outcome(rc, &d);
 }
 
@@ -137,15 +136,16 @@ static int irregularity_profile(void)
 	irregularity_opts o;
 	irregularity_opts_init(&o);
 	o.profile = file_with("profile.csv", text);
-	irregularity_def def;
+	rw_irregularity_def def;
+	rail_profile profile;
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = irregularity_build(&o, &def, &d);
+	int rc = irregularity_build(&o, &def, &profile, &d);
 	oom_disarm();
 	if (!rc)
-		assert_int_equal(def.def.profile_count, 1501);
-	irregularity_def_free(&def); /* after a failure too (irregularity.h) */
+		assert_int_equal(def.profile_count, 1501);
+	rail_profile_free(&profile); /* empty after a failure (irregularity.h) */
 	return diag_outcome(rc, &d);
 }
 

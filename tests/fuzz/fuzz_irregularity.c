@@ -1,5 +1,5 @@
 /* Fuzz target: a measured irregularity profile (--irregularity FILE, the
- * CSV read in app/config/irregularity.c), and the core's irregularities
+ * CSV read in app/config/rail_profile.c), and the core's irregularities
  * built from it. */
 #include "fuzz.h"
 
@@ -12,9 +12,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	o.profile = fuzz_file("profile.csv", data, size);
 	static diag d;
 	diag_init(&d);
-	irregularity_def def;
-	if (irregularity_build(&o, &def, &d) == EXIT_OK)
-		irregularity_check_range(&o, &def, 0.0, 10.0, &d);
-	irregularity_def_free(&def);
+	rw_irregularity_def def;
+	rail_profile profile;
+	if (irregularity_build(&o, &def, &profile, &d) == EXIT_OK)
+		irregularity_check_range(o.profile, &profile, 0.0, 10.0, &d);
+	rail_profile_free(&profile);
 	return 0;
 }

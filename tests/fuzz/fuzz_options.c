@@ -31,10 +31,8 @@ static void fuzz_profile(int argc, char **argv)
 	bool help;
 	if (profile_parse(argc, argv, &o, &help, &d) || help)
 		return;
-	irregularity_def irr = {0};
-	if (!scenario_resolve(&o.phys, &s, &d))
-		scenario_apply_model(&s, &o.phys, &o.model, &irr, &d);
-	irregularity_def_free(&irr);
+	scenario_build(&o.scn, &s, &d);
+	scenario_free(&s);
 }
 
 static void fuzz_run(int argc, char **argv)
@@ -46,10 +44,8 @@ static void fuzz_run(int argc, char **argv)
 	bool help;
 	if (run_parse(argc, argv, &o, &help, &d) || help)
 		return;
-	irregularity_def irr = {0};
-	if (!scenario_resolve(&o.phys, &s, &d) && !scenario_apply_variation(&s, &o.var, &d))
-		scenario_apply_model(&s, &o.phys, &o.model, &irr, &d);
-	irregularity_def_free(&irr);
+	scenario_build(&o.scn, &s, &d);
+	scenario_free(&s);
 }
 
 static void fuzz_sweep(int argc, char **argv)
@@ -60,16 +56,14 @@ static void fuzz_sweep(int argc, char **argv)
 	bool help;
 	if (sweep_parse(argc, argv, &o, &help, &d) || help)
 		return;
-	if (o.model.model == MODEL_VEHICLE) {
+	if (o.scn.model.model == MODEL_VEHICLE) {
 		/* the grid's check builds the coupled solver of every vehicle and
 		 * foundation (its rail profile too): 0.1 s of work optimised,
 		 * seconds under the sanitizers, and no parsing; the first run
 		 * found it as a slow unit */
 		static scenario s;
-		irregularity_def irr = {0};
-		if (!scenario_resolve(&o.phys, &s, &d))
-			scenario_apply_model(&s, &o.phys, &o.model, &irr, &d);
-		irregularity_def_free(&irr);
+		scenario_build(&o.scn, &s, &d);
+		scenario_free(&s);
 		return;
 	}
 	sweep_result res;
@@ -100,11 +94,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		const char *name;
 		void (*parse)(int argc, char **argv);
 	} commands[] = {
-	    {"profile", fuzz_profile},
-	    {"run", fuzz_run},
-	    {"sweep", fuzz_sweep},
-	    {"modes", fuzz_modes},
-	    {"render", fuzz_render},
+	    {"profile", fuzz_profile}, {"run", fuzz_run},       {"sweep", fuzz_sweep},
+	    {"modes", fuzz_modes},     {"render", fuzz_render},
 	};
 	char *text = malloc(size + 1);
 	if (!text)

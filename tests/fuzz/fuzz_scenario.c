@@ -6,6 +6,7 @@
 
 #include "cli/options.h"
 #include "config/scenario_file.h"
+#include "config/scenario_options.h"
 
 #include <stdlib.h>
 

@@ -4,6 +4,7 @@
 #include "fuzz.h"
 
 #include "config/scenario.h"
+#include "config/scenario_run.h"
 #include "config/track_ini.h"
 
 #include <string.h>

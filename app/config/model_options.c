@@ -1,20 +1,10 @@
 /* railwave app: the model options. */
-#include "config/model.h"
+#include "config/model_options.h"
 
 #include "cli/numbers.h"
 
 #include <string.h>
 #include <strings.h>
-
-static const struct option model_own_options[] = {
-    {"model", required_argument, NULL, OPT_MODEL},
-    {"contact", required_argument, NULL, OPT_MODEL_CONTACT},
-    {"support", required_argument, NULL, OPT_MODEL_SUPPORT},
-    {"support-k0", required_argument, NULL, OPT_MODEL_SUPPORT_K0},
-    {"support-w0", required_argument, NULL, OPT_MODEL_SUPPORT_W0},
-    {"support-friction", required_argument, NULL, OPT_MODEL_SUPPORT_FRICTION},
-    {NULL, 0, NULL, 0},
-};
 
 /* The support's stiffness at no load is a fraction of a loaded track's
  * 10-200 MPa; it reaches the modulus within a few millimetres; the dry
@@ -23,28 +13,16 @@ static const num_spec NUM_SUPPORT_K0 = {"MPa", 0.0, 1000.0, true};
 static const num_spec NUM_SUPPORT_W0 = {"mm", 0.0, 50.0, true};
 static const num_spec NUM_SUPPORT_FRICTION = {"kN/m", 0.0, 100.0, false};
 
+static const char *const MODEL_NAMES[] = {"loads", "vehicle"};
+static const char *const CONTACT_NAMES[] = {"hertz", "linear"};
+static const char *const LAW_NAMES[] = {"linear", "tensionless", "hardening"};
+
 void model_opts_init(model_opts *o)
 {
 	memset(o, 0, sizeof *o);
 	o->model = MODEL_LOADS;
 	o->contact = RW_CONTACT_HERTZ;
-	o->support = RW_SUPPORT_LINEAR;
-	irregularity_opts_init(&o->irr);
-}
-
-const struct option *model_option_table(void)
-{
-	/* the model's options, then the irregularities', in one table */
-	static struct option table[16];
-	if (!table[0].name)
-		options_join(table, sizeof table / sizeof table[0], model_own_options,
-		             irregularity_option_table());
-	return table;
-}
-
-bool model_is_option(int code)
-{
-	return (code >= OPT_MODEL && code < OPT_MODEL_END) || irregularity_is_option(code);
+	o->law = RW_SUPPORT_LINEAR;
 }
 
 static int pick(const char *what, const char *arg, const char *const *names, int count, int *out,
@@ -58,44 +36,54 @@ static int pick(const char *what, const char *arg, const char *const *names, int
 	return diag_usage(d, "%s '%s': unknown value (expected %s)", what, arg, expected);
 }
 
-static const char *const MODEL_NAMES[] = {"loads", "vehicle"};
-static const char *const CONTACT_NAMES[] = {"hertz", "linear"};
-static const char *const SUPPORT_NAMES[] = {"linear", "tensionless", "hardening"};
-
-int model_option(model_opts *o, int code, const char *arg, diag *d)
+static int model_store(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                       diag *d)
 {
-	int v = 0, rc;
-	switch (code) {
-	case OPT_MODEL:
-		o->has_model = true;
-		rc = pick("--model", arg, MODEL_NAMES, 2, &v, "loads or vehicle", d);
-		o->model = (scenario_model)v;
-		return rc;
-	case OPT_MODEL_CONTACT:
-		o->has_contact = true;
-		rc = pick("--contact", arg, CONTACT_NAMES, 2, &v, "hertz or linear", d);
-		o->contact = (rw_contact_law)v;
-		return rc;
-	case OPT_MODEL_SUPPORT:
-		o->has_support = true;
-		rc = pick("--support", arg, SUPPORT_NAMES, 3, &v,
-		          "linear, tensionless or hardening", d);
-		o->support = (rw_support_law)v;
-		return rc;
-	case OPT_MODEL_SUPPORT_K0:
-		o->has_k0 = true;
-		return opt_number("--support-k0", arg, &NUM_SUPPORT_K0, &o->k0_mpa, d);
-	case OPT_MODEL_SUPPORT_W0:
-		o->has_w0 = true;
-		return opt_number("--support-w0", arg, &NUM_SUPPORT_W0, &o->w0_mm, d);
-	case OPT_MODEL_SUPPORT_FRICTION:
-		o->has_friction = true;
-		return opt_number("--support-friction", arg, &NUM_SUPPORT_FRICTION,
-		                  &o->friction_kn_per_m, d);
-	default:
-		return irregularity_option(&o->irr, code, arg, d);
-	}
+	(void)s;
+	(void)w;
+	model_opts *o = target;
+	int v = 0;
+	o->has_model = true;
+	int rc = pick("--model", arg, MODEL_NAMES, 2, &v, "loads or vehicle", d);
+	o->model = (scenario_model)v;
+	return rc;
 }
+
+static int contact_store(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                         diag *d)
+{
+	(void)s;
+	(void)w;
+	model_opts *o = target;
+	int v = 0;
+	o->has_contact = true;
+	int rc = pick("--contact", arg, CONTACT_NAMES, 2, &v, "hertz or linear", d);
+	o->contact = (rw_contact_law)v;
+	return rc;
+}
+
+static int law_store(void *target, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	model_opts *o = target;
+	int v = 0;
+	o->has_law = true;
+	int rc = pick("--support", arg, LAW_NAMES, 3, &v, "linear, tensionless or hardening", d);
+	o->law = (rw_support_law)v;
+	return rc;
+}
+
+const opt_spec MODEL_OPTIONS[] = {
+    OPT_CUSTOM("model", model_store),
+    OPT_CUSTOM("contact", contact_store),
+    OPT_CUSTOM("support", law_store),
+    OPT_NUMBER("support-k0", model_opts, k0_mpa, has_k0, &NUM_SUPPORT_K0),
+    OPT_NUMBER("support-w0", model_opts, w0_mm, has_w0, &NUM_SUPPORT_W0),
+    OPT_NUMBER("support-friction", model_opts, friction_kn_per_m, has_friction,
+               &NUM_SUPPORT_FRICTION),
+    OPT_END,
+};
 
 void model_help(FILE *f)
 {
@@ -126,9 +114,8 @@ void model_help(FILE *f)
 	irregularity_help(f);
 }
 
-const char *model_coupled_option(const model_opts *o)
+const char *model_coupled_option(const model_opts *o, const irregularity_opts *i)
 {
-	const irregularity_opts *i = &o->irr;
 	if (o->has_contact)
 		return "--contact";
 	if (i->harmonic_count > 0)
@@ -150,4 +137,4 @@ const char *model_coupled_option(const model_opts *o)
 
 const char *model_name(scenario_model m) { return MODEL_NAMES[m]; }
 const char *model_contact_name(rw_contact_law c) { return CONTACT_NAMES[c]; }
-const char *model_support_name(rw_support_law s) { return SUPPORT_NAMES[s]; }
+const char *model_law_name(rw_support_law law) { return LAW_NAMES[law]; }
