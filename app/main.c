@@ -1,7 +1,7 @@
 /* railwave: how a rail bends under a moving multi-axle locomotive.
  *
- * The command line: dispatch to the subcommands, --help and --version. This
- * is the one place that prints a failure and chooses the exit status: every
+ * The command line: the table of subcommands, --help and --version. The
+ * one place that prints a failure and chooses the exit status: every
  * command returns its status with the message in a diag (cli/diag.h).
  */
 #include "app_config.h"
@@ -30,22 +30,35 @@ int cmd_tui(int argc, char **argv, diag *d)
 bool tui_on_terminal(void) { return false; }
 #endif
 
+static int tui_run(const command_env *env, int argc, char **argv, diag *d)
+{
+	(void)env;
+	return cmd_tui(argc, argv, d);
+}
+
+static const command_steps tui_command = {.run = tui_run};
+
+/* The subcommands: railwave NAME runs its steps (commands/commands.h);
+ * the help lists them in this order, and so do the messages for a name
+ * that is none of them. */
 typedef struct command {
 	const char *name;
-	int (*run)(int argc, char **argv, diag *d);
 	const char *summary;
+	const command_steps *steps;
 } command;
 
 static const command commands[] = {
-    {"profile", cmd_profile, "steady-state profile under the vehicle (CSV or JSON)"},
-    {"run", cmd_run, "time-domain run along a track whose support varies (CSV)"},
-    {"sweep", cmd_sweep, "metrics over vehicles x seasons x speeds, on all cores (CSV)"},
-    {"merge", cmd_merge, "the shards of a sweep (--shard I/N) put together (CSV)"},
-    {"presets", cmd_presets, "the built-in rails, seasons, tracks and vehicles"},
-    {"modes", cmd_modes, "natural frequencies, P2 and the speeds excitations meet them"},
-    {"tui", cmd_tui, "the terminal explorer (also: railwave alone, on a terminal)"},
-    {"render", cmd_render, "off-screen frames and animated PNG of the deflection wave"},
+    {"profile", "steady-state profile under the vehicle (CSV or JSON)", &profile_command},
+    {"run", "time-domain run along a track whose support varies (CSV)", &run_command},
+    {"sweep", "metrics over vehicles x seasons x speeds, on all cores (CSV)", &sweep_command},
+    {"merge", "the shards of a sweep (--shard I/N) put together (CSV)", &merge_command},
+    {"presets", "the built-in rails, seasons, tracks and vehicles", &presets_command},
+    {"modes", "natural frequencies, P2 and the speeds excitations meet them", &modes_command},
+    {"tui", "the terminal explorer (also: railwave alone, on a terminal)", &tui_command},
+    {"render", "off-screen frames and animated PNG of the deflection wave", &render_command},
 };
+
+#define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 
 static void usage(FILE *f)
 {
@@ -54,7 +67,7 @@ static void usage(FILE *f)
 	      "bends under a moving multi-axle locomotive.\n\n"
 	      "Subcommands:\n",
 	      f);
-	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+	for (size_t i = 0; i < COMMAND_COUNT; i++)
 		fprintf(f, "  %-9s %s\n", commands[i].name, commands[i].summary);
 	fputs("\nrailwave SUBCOMMAND --help lists its options. Units: km/h, kN, MPa, mm, m,\n"
 	      "kN*s/m^2, MN*m^2, kg/m; w is positive downward, xi positive ahead of the\n"
@@ -64,9 +77,36 @@ static void usage(FILE *f)
 	      f);
 }
 
+/* The subcommands' names, "profile, run, ..., render", the last after
+ * `last` (", " or " or "). */
+static void command_names(char *buf, size_t cap, const char *last)
+{
+	size_t n = 0;
+	buf[0] = '\0';
+	for (size_t i = 0; i < COMMAND_COUNT && n < cap; i++) {
+		const char *sep = i == 0 ? "" : i + 1 == COMMAND_COUNT ? last : ", ";
+		int k = snprintf(buf + n, cap - n, "%s%s", sep, commands[i].name);
+		if (k < 0)
+			break;
+		n += (size_t)k;
+	}
+}
+
+/* How a sweep spreads its units over processes: MPI in a program built
+ * with it (-Dmpi=enabled), else threads only. */
+static const sweep_parallel *parallel_runner(void)
+{
+#ifdef RAILWAVE_MPI
+	return &sweep_mpi_runner;
+#else
+	return NULL;
+#endif
+}
+
 /* The subcommand named by argv[1], or the top-level options. */
 static int dispatch(int argc, char **argv, diag *d)
 {
+	const command_env env = {.parallel = parallel_runner()};
 	if (argc < 2) {
 		if (tui_on_terminal())
 			return cmd_tui(argc, argv, d);
@@ -82,19 +122,19 @@ static int dispatch(int argc, char **argv, diag *d)
 		printf("railwave %s\n", rw_version());
 		return EXIT_OK;
 	}
-	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+	for (size_t i = 0; i < COMMAND_COUNT; i++)
 		if (strcmp(name, commands[i].name) == 0)
-			return commands[i].run(argc - 1, argv + 1, d);
-	if (name[0] == '-')
+			return command_run(commands[i].steps, &env, argc - 1, argv + 1, d);
+	char names[160];
+	if (name[0] == '-') {
+		command_names(names, sizeof names, ", ");
 		return diag_usage(
-		    d,
-		    "unknown option '%s' (expected a subcommand: profile, run, sweep, "
-		    "merge, presets, modes, tui, render; see railwave --help)",
-		    name);
-	return diag_usage(d,
-	                  "unknown subcommand '%s' (expected profile, run, sweep, merge, presets, "
-	                  "modes, tui or render; see railwave --help)",
-	                  name);
+		    d, "unknown option '%s' (expected a subcommand: %s; see railwave --help)", name,
+		    names);
+	}
+	command_names(names, sizeof names, " or ");
+	return diag_usage(d, "unknown subcommand '%s' (expected %s; see railwave --help)", name,
+	                  names);
 }
 
 int main(int argc, char **argv)
@@ -102,9 +142,6 @@ int main(int argc, char **argv)
 	/* a file-size limit (or a full disk) must fail the write with EFBIG, to
 	 * be reported and the partial file removed, not kill the process */
 	signal(SIGXFSZ, SIG_IGN);
-#ifdef RAILWAVE_MPI
-	sweep_parallel_runner = &sweep_mpi_runner;
-#endif
 	diag d;
 	diag_init(&d);
 	int rc = dispatch(argc, argv, &d);

@@ -69,6 +69,7 @@ app_cmd_src = app_presets_src + files(
   'config/irregularity.c',
   'config/rail_profile.c',
   'config/model_options.c',
+  'commands/commands.c',
   'commands/report.c',
   'commands/extremes.c',
   'commands/profile.c',

@@ -317,26 +317,35 @@ int merge_shards(int n, const char *const *paths, const char *stats, textbuf *tb
 	return rc;
 }
 
-int cmd_merge(int argc, char **argv, diag *d)
+/* The command's steps (commands/commands.h). */
+typedef struct merge_opts {
+	const char *out, *stats;
+	int n;                    /* shard files */
+	const char *const *paths; /* into argv */
+} merge_opts;
+
+/* The options and then the shard files: operands, which the one option
+ * loop of the other commands refuses, so merge reads its own. */
+static int merge_parse(int argc, char **argv, void *opts, bool *help, diag *d)
 {
-	static const struct option opts[] = {
+	static const struct option table[] = {
 	    {"out", required_argument, NULL, 'o'},
 	    {"stats", required_argument, NULL, 's'},
 	    {"help", no_argument, NULL, 'h'},
 	    {NULL, 0, NULL, 0},
 	};
-	const char *out = NULL, *stats = NULL;
+	merge_opts *o = opts;
 	opterr = 0;
 	optind = 0;
 	int c;
-	while ((c = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, ":h", table, NULL)) != -1) {
 		if (c == 'h') {
-			merge_help(stdout);
+			*help = true;
 			return EXIT_OK;
 		}
 		if (c == 'o' || c == 's') {
 			int rc = opt_out_file(c == 'o' ? "merge: --out" : "merge: --stats", optarg,
-			                      c == 'o' ? &out : &stats, d);
+			                      c == 'o' ? &o->out : &o->stats, d);
 			if (rc)
 				return rc;
 			continue;
@@ -345,14 +354,35 @@ int cmd_merge(int argc, char **argv, diag *d)
 		                  c == ':' ? "missing value for" : "unknown or ambiguous",
 		                  argv[optind - 1]);
 	}
-	int n = argc - optind;
-	if (n < 1)
+	o->n = argc - optind;
+	o->paths = (const char *const *)argv + optind;
+	if (o->n < 1)
 		return diag_usage(d, "merge: no shard files given (see railwave merge --help)");
-	textbuf tb;
-	textbuf_init(&tb);
-	int rc = merge_shards(n, (const char *const *)argv + optind, stats, &tb, d);
-	if (!rc)
-		rc = out ? output_file(&tb, out, "--out", d) : output_stdout(&tb, d);
-	textbuf_free(&tb);
-	return rc;
+	return EXIT_OK;
 }
+
+static int merge_compute(const command_env *env, const void *opts, void *result, diag *d)
+{
+	(void)env;
+	const merge_opts *o = opts;
+	textbuf_init(result);
+	return merge_shards(o->n, o->paths, o->stats, result, d);
+}
+
+static int merge_write(const void *opts, const void *result, diag *d)
+{
+	const merge_opts *o = opts;
+	return o->out ? output_file(result, o->out, "--out", d) : output_stdout(result, d);
+}
+
+static void merge_free(void *result) { textbuf_free(result); }
+
+const command_steps merge_command = {
+    .opts_size = sizeof(merge_opts),
+    .result_size = sizeof(textbuf),
+    .parse = merge_parse,
+    .help = merge_help,
+    .compute = merge_compute,
+    .write = merge_write,
+    .free = merge_free,
+};

@@ -773,30 +773,42 @@ void modes_json(textbuf *tb, const modes_result *r)
 	textbuf_printf(tb, "  ]\n}\n");
 }
 
-int cmd_modes(int argc, char **argv, diag *d)
+/* The command's steps (commands/commands.h). */
+static int modes_parse_step(int argc, char **argv, void *o, bool *help, diag *d)
 {
-	modes_opts o;
-	bool help = false;
-	int rc = modes_parse(argc, argv, &o, &help, d);
-	if (rc || help) {
-		if (help)
-			modes_help(stdout);
-		return rc;
-	}
-	modes_result res;
-	rc = modes_compute(&o, &res, d);
-	if (!rc) {
-		textbuf tb;
-		textbuf_init(&tb);
-		if (o.format == MODES_JSON)
-			modes_json(&tb, &res);
-		else if (o.format == MODES_CSV)
-			modes_csv(&tb, &res);
-		else
-			modes_text(&tb, &res);
-		rc = o.out ? output_file(&tb, o.out, "--out", d) : output_stdout(&tb, d);
-		textbuf_free(&tb);
-	}
-	modes_result_free(&res);
+	return modes_parse(argc, argv, o, help, d);
+}
+
+static int modes_compute_step(const command_env *env, const void *o, void *res, diag *d)
+{
+	(void)env;
+	return modes_compute(o, res, d);
+}
+
+static int modes_write_step(const void *opts, const void *res, diag *d)
+{
+	const modes_opts *o = opts;
+	textbuf tb;
+	textbuf_init(&tb);
+	if (o->format == MODES_JSON)
+		modes_json(&tb, res);
+	else if (o->format == MODES_CSV)
+		modes_csv(&tb, res);
+	else
+		modes_text(&tb, res);
+	int rc = o->out ? output_file(&tb, o->out, "--out", d) : output_stdout(&tb, d);
+	textbuf_free(&tb);
 	return rc;
 }
+
+static void modes_free_step(void *res) { modes_result_free(res); }
+
+const command_steps modes_command = {
+    .opts_size = sizeof(modes_opts),
+    .result_size = sizeof(modes_result),
+    .parse = modes_parse_step,
+    .help = modes_help,
+    .compute = modes_compute_step,
+    .write = modes_write_step,
+    .free = modes_free_step,
+};

@@ -149,24 +149,41 @@ static int presets_vehicles(textbuf *tb, diag *d)
 	return EXIT_OK;
 }
 
-int cmd_presets(int argc, char **argv, diag *d)
+/* The command's steps (commands/commands.h): no options; the result is
+ * the text. */
+static int presets_parse(int argc, char **argv, void *o, bool *help, diag *d)
 {
-	bool help = false;
-	int rc = opt_parse("presets", argc, argv, NULL, 0, &help, d);
-	if (rc || help) {
-		if (help)
-			presets_help(stdout);
-		return rc;
-	}
-	textbuf tb;
-	textbuf_init(&tb);
-	presets_rails(&tb);
-	presets_seasons(&tb);
-	rc = presets_tracks(&tb, d);
+	(void)o;
+	return opt_parse("presets", argc, argv, NULL, 0, help, d);
+}
+
+static int presets_compute(const command_env *env, const void *o, void *result, diag *d)
+{
+	(void)env;
+	(void)o;
+	textbuf *tb = result;
+	textbuf_init(tb);
+	presets_rails(tb);
+	presets_seasons(tb);
+	int rc = presets_tracks(tb, d);
 	if (!rc)
-		rc = presets_vehicles(&tb, d);
-	if (!rc)
-		rc = output_stdout(&tb, d);
-	textbuf_free(&tb);
+		rc = presets_vehicles(tb, d);
 	return rc;
 }
+
+static int presets_write(const void *o, const void *result, diag *d)
+{
+	(void)o;
+	return output_stdout(result, d);
+}
+
+static void presets_free(void *result) { textbuf_free(result); }
+
+const command_steps presets_command = {
+    .result_size = sizeof(textbuf),
+    .parse = presets_parse,
+    .help = presets_help,
+    .compute = presets_compute,
+    .write = presets_write,
+    .free = presets_free,
+};

@@ -334,29 +334,40 @@ void profile_result_free(profile_result *res)
 	memset(res, 0, sizeof *res);
 }
 
-int cmd_profile(int argc, char **argv, diag *d)
+/* The command's steps (commands/commands.h). */
+static int profile_parse_step(int argc, char **argv, void *o, bool *help, diag *d)
 {
-	profile_opts o;
-	bool help = false;
-	int rc = profile_parse(argc, argv, &o, &help, d);
-	if (rc)
-		return rc;
-	if (help) {
-		profile_help(stdout);
-		return EXIT_OK;
-	}
-	profile_result res;
-	rc = profile_compute(&o, &res, d);
-	if (!rc) {
-		textbuf tb;
-		textbuf_init(&tb);
-		if (o.json)
-			profile_json(&tb, &res);
-		else
-			profile_csv(&tb, &res);
-		rc = output_stdout(&tb, d);
-		textbuf_free(&tb);
-	}
-	profile_result_free(&res);
+	return profile_parse(argc, argv, o, help, d);
+}
+
+static int profile_compute_step(const command_env *env, const void *o, void *res, diag *d)
+{
+	(void)env;
+	return profile_compute(o, res, d);
+}
+
+static int profile_write_step(const void *opts, const void *res, diag *d)
+{
+	const profile_opts *o = opts;
+	textbuf tb;
+	textbuf_init(&tb);
+	if (o->json)
+		profile_json(&tb, res);
+	else
+		profile_csv(&tb, res);
+	int rc = output_stdout(&tb, d);
+	textbuf_free(&tb);
 	return rc;
 }
+
+static void profile_free_step(void *res) { profile_result_free(res); }
+
+const command_steps profile_command = {
+    .opts_size = sizeof(profile_opts),
+    .result_size = sizeof(profile_result),
+    .parse = profile_parse_step,
+    .help = profile_help,
+    .compute = profile_compute_step,
+    .write = profile_write_step,
+    .free = profile_free_step,
+};

@@ -12,6 +12,7 @@
 #include "commands/report.h"
 #include "config/scenario.h"
 #include "monotonic.h"
+#include "railwave/alloc.h"
 #include "railwave/units.h"
 
 #include <ctype.h>
@@ -50,6 +51,8 @@ typedef struct render_opts {
 	double supersample;
 	render_camera camera;
 	double slow_motion;          /* >= 1 */
+	int frame_count;             /* the frames made ... */
+	double run_duration;         /* ... over this run, s */
 	double vehicle_exaggeration; /* 0: automatic */
 	const char *gif, *mp4;
 } render_opts;
@@ -752,12 +755,9 @@ done:
 	return rc;
 }
 
-/* What render does before its first frame, from its command line: the
- * options read and checked, the frame count and run length, and the
- * scenario built (files read, presets, variations, the model) into s (free
- * it whatever the result). Nothing is made or written. */
-static int render_setup(int argc, char **argv, render_opts *o, bool *help, int *frames,
-                        double *duration, scenario *s, diag *d)
+/* The options read and checked, and the frame count and run length: what
+ * render knows from its command line alone. */
+static int render_parse(int argc, char **argv, render_opts *o, bool *help, diag *d)
 {
 	memset(o, 0, sizeof *o);
 	o->fps = 30.0;
@@ -801,44 +801,54 @@ static int render_setup(int argc, char **argv, render_opts *o, bool *help, int *
 	if (o->vehicle_exaggeration > 0.0 && o->scn.model.model != MODEL_VEHICLE)
 		return diag_usage(d, "--vehicle-exaggeration %g: needs --model vehicle",
 		                  o->vehicle_exaggeration);
-	*frames = (int)frames_d;
-	*duration = (*frames - 1) / rate;
-	return scenario_build(&o->scn, s, d);
+	o->frame_count = (int)frames_d;
+	o->run_duration = (o->frame_count - 1) / rate;
+	return EXIT_OK;
 }
 
 int render_check_args(int argc, char **argv, diag *d)
 {
 	render_opts o;
-	scenario *s = calloc(1, sizeof *s);
+	bool help;
+	int rc = render_parse(argc, argv, &o, &help, d);
+	if (rc || help)
+		return rc;
+	scenario *s = rw_alloc_zero(1, sizeof *s);
 	if (!s)
 		return diag_fail(d, "out of memory");
-	bool help;
-	int frames;
-	double duration;
-	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, d);
+	rc = scenario_build(&o.scn, s, d);
 	scenario_free(s);
-	free(s);
+	rw_free(s);
 	return rc;
 }
 
-int cmd_render(int argc, char **argv, diag *d)
+/* The command's steps (commands/commands.h): the result is the scenario
+ * rendered; compute writes the frames. */
+static int render_parse_step(int argc, char **argv, void *o, bool *help, diag *d)
 {
-	render_opts o;
-	scenario *s = calloc(1, sizeof *s);
-	if (!s)
-		return diag_fail(d, "out of memory");
-	bool help;
-	int frames = 0;
-	double duration = 0.0;
-	int rc = render_setup(argc, argv, &o, &help, &frames, &duration, s, d);
-	if (!rc && help)
-		render_help(stdout);
-	if (!rc && !help) {
-		/* SIGXFSZ is ignored in main: a file-size limit fails the write */
-		stop_signals_catch(render_on_signal, NULL);
-		rc = render_execute(&o, s, frames, duration, d);
-	}
-	scenario_free(s);
-	free(s);
-	return rc;
+	return render_parse(argc, argv, o, help, d);
 }
+
+static int render_compute(const command_env *env, const void *opts, void *result, diag *d)
+{
+	(void)env;
+	const render_opts *o = opts;
+	scenario *s = result;
+	int rc = scenario_build(&o->scn, s, d);
+	if (rc)
+		return rc;
+	/* SIGXFSZ is ignored in main: a file-size limit fails the write */
+	stop_signals_catch(render_on_signal, NULL);
+	return render_execute(o, s, o->frame_count, o->run_duration, d);
+}
+
+static void render_free(void *result) { scenario_free(result); }
+
+const command_steps render_command = {
+    .opts_size = sizeof(render_opts),
+    .result_size = sizeof(scenario),
+    .parse = render_parse_step,
+    .help = render_help,
+    .compute = render_compute,
+    .free = render_free,
+};

@@ -565,21 +565,31 @@ void run_result_free(run_result *res)
 	memset(res, 0, sizeof *res);
 }
 
-int cmd_run(int argc, char **argv, diag *d)
+/* The command's steps (commands/commands.h). */
+static int run_parse_step(int argc, char **argv, void *o, bool *help, diag *d)
 {
-	run_opts o;
-	bool help = false;
-	int rc = run_parse(argc, argv, &o, &help, d);
-	if (rc)
-		return rc;
-	if (help) {
-		run_help(stdout);
-		return EXIT_OK;
-	}
-	run_result res;
-	rc = run_compute(&o, &res, d);
-	if (!rc)
-		rc = run_write(&o, &res, true, d);
-	run_result_free(&res);
-	return rc;
+	return run_parse(argc, argv, o, help, d);
 }
+
+static int run_compute_step(const command_env *env, const void *o, void *res, diag *d)
+{
+	(void)env;
+	return run_compute(o, res, d);
+}
+
+static int run_write_step(const void *o, const void *res, diag *d)
+{
+	return run_write(o, res, true, d);
+}
+
+static void run_free_step(void *res) { run_result_free(res); }
+
+const command_steps run_command = {
+    .opts_size = sizeof(run_opts),
+    .result_size = sizeof(run_result),
+    .parse = run_parse_step,
+    .help = run_help,
+    .compute = run_compute_step,
+    .write = run_write_step,
+    .free = run_free_step,
+};

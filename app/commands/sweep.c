@@ -1432,13 +1432,11 @@ int sweep_prepare(const sweep_opts *o, sweep_result *res, diag *d)
 	return rc;
 }
 
-const sweep_parallel *sweep_parallel_runner;
-
 int sweep_solve(sweep_result *res, diag *d)
 {
 	sweep_grid *g = res->grid;
 	if (g->ranks > 1)
-		sweep_parallel_runner->run(g, 0, g->ranks);
+		g->parallel->run(g, 0, g->ranks);
 	else
 		sweep_run(g);
 	return sweep_check(res->grid, d);
@@ -1521,7 +1519,8 @@ static int sweep_start_journal(const sweep_opts *o, sweep_grid *g, journal *j, b
 	return rc;
 }
 
-static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
+static int sweep_main(const sweep_parallel *par, int argc, char **argv, int rank, int ranks,
+                      diag *d)
 {
 	sweep_opts o;
 	sweep_result res;
@@ -1549,7 +1548,7 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 		if (!rc && !help)
 			sweep_fingerprint(&o, fp);
 		int root_rc = 0;
-		int job = sweep_parallel_runner->agree(fp, rc, rank, why, sizeof why, &root_rc);
+		int job = par->agree(fp, rc, rank, why, sizeof why, &root_rc);
 		/* a worker's own failure, unless rank 0 failed too and says it */
 		if (rc && rank > 0 && !root_rc) {
 			fprintf(stderr, "railwave: rank %d: %s\n", rank, d->msg);
@@ -1557,8 +1556,10 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 		}
 		if (job && !rc)
 			rc = diag_set(d, job, "%s", why);
-		if (res.grid)
+		if (res.grid) {
 			res.grid->ranks = ranks;
+			res.grid->parallel = par;
+		}
 		if (rc && res.grid && res.grid->journal)
 			journal_close(res.grid->journal, journal_new); /* refused: as it was */
 	}
@@ -1566,7 +1567,7 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 		/* a worker computes the units rank 0 hands out, and says nothing:
 		 * rank 0 speaks for the job */
 		if (!rc && !help)
-			sweep_parallel_runner->run(res.grid, rank, ranks);
+			par->run(res.grid, rank, ranks);
 		sweep_result_free(&res);
 		if (rank > 0)
 			d->msg[0] = '\0';
@@ -1631,14 +1632,15 @@ static int sweep_main(int argc, char **argv, int rank, int ranks, diag *d)
 
 /* Under MPI (a program built with -Dmpi=enabled, launched by mpirun) every
  * rank runs the same sweep: rank 0 hands out the units and writes, the
- * others compute (commands/sweep_mpi.c). */
-int cmd_sweep(int argc, char **argv, diag *d)
+ * others compute (commands/sweep_mpi.c). The whole command, its parse
+ * too, runs between the runner's begin and end. */
+static int sweep_command_run(const command_env *env, int argc, char **argv, diag *d)
 {
-	const sweep_parallel *par = sweep_parallel_runner;
+	const sweep_parallel *par = env->parallel;
 	int rank = 0, ranks = 1;
 	if (!par || !par->begin(&rank, &ranks))
-		return sweep_main(argc, argv, 0, 1, d);
-	int rc = sweep_main(argc, argv, rank, ranks, d);
+		return sweep_main(NULL, argc, argv, 0, 1, d);
+	int rc = sweep_main(par, argc, argv, rank, ranks, d);
 	/* rank 0 speaks before any rank leaves: mpirun ends the job as soon as
 	 * one exits with a failure, which would cut rank 0's line off */
 	if (rank == 0) {
@@ -1649,3 +1651,5 @@ int cmd_sweep(int argc, char **argv, diag *d)
 	par->end();
 	return rc;
 }
+
+const command_steps sweep_command = {.run = sweep_command_run};

@@ -93,9 +93,10 @@ typedef struct sweep_grid {
 	unsigned char *restored;
 	struct journal *journal; /* NULL: none (standard output, a device, a shard's stdout) */
 	struct sweep_progress *progress;
-	int ranks;                     /* processes the units are spread over (MPI); 1: this one */
-	int threads;                   /* --threads; 0: one per core the process may use */
-	double profile_lo, profile_hi; /* m, a measured profile's extent; equal: none */
+	int ranks; /* processes the units are spread over (MPI); 1: this one */
+	const struct sweep_parallel *parallel; /* how, when ranks > 1 */
+	int threads;                           /* --threads; 0: one per core the process may use */
+	double profile_lo, profile_hi;         /* m, a measured profile's extent; equal: none */
 	atomic_long next;
 } sweep_grid;
 
@@ -138,10 +139,12 @@ void *sweep_worker(void *arg);
 /* True once SIGINT, SIGTERM or SIGHUP asked the sweep to stop. */
 bool sweep_stopping(void);
 
+typedef struct sweep_parallel sweep_parallel;
+
 /* A runner of the units over processes (MPI), when the program has one:
  * begin (false when not launched as several processes), the units spread
  * over the ranks (rank 0 keeps the grid), end. */
-typedef struct sweep_parallel {
+struct sweep_parallel {
 	bool (*begin)(int *rank, int *size);
 	void (*run)(sweep_grid *g, int rank, int size);
 	/* After every rank prepared its sweep (status rc): the job's status,
@@ -151,9 +154,9 @@ typedef struct sweep_parallel {
 	int (*agree)(const char *fingerprint, int rc, int rank, char *why, size_t cap,
 	             int *root_rc);
 	void (*end)(void);
-} sweep_parallel;
-extern const sweep_parallel *sweep_parallel_runner; /* NULL: threads only */
-/* commands/sweep_mpi.c, in a program built with -Dmpi=enabled */
+};
+/* commands/sweep_mpi.c, in a program built with -Dmpi=enabled: main hands
+ * it to the command (commands/commands.h, command_env). */
 extern const sweep_parallel sweep_mpi_runner;
 
 /* --stats from the rows of a Monte Carlo sweep (no line breaks; case k's

@@ -164,7 +164,8 @@ static int merge_shards(void)
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = cmd_merge(5, argv, &d);
+	const command_env env = {NULL};
+	int rc = command_run(&merge_command, &env, 5, argv, &d);
 	oom_disarm();
 	if (rc)
 		assert_int_equal(access(out, F_OK), -1); /* nothing half-written */
@@ -190,7 +191,8 @@ static int merge_stats(void)
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = cmd_merge(7, argv, &d);
+	const command_env env = {NULL};
+	int rc = command_run(&merge_command, &env, 7, argv, &d);
 	oom_disarm();
 	if (rc) {
 		assert_int_equal(access(out, F_OK), -1);
