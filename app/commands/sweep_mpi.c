@@ -50,7 +50,7 @@ static bool mpi_begin(int *rank, int *size)
 
 static void mpi_end(void)
 {
-	/* every rank is past what it had to say (see cmd_sweep) before any
+	/* every rank is past what it had to say (see sweep_command_run) before any
 	 * leaves: mpirun ends the job at the first that exits with a failure */
 	MPI_Barrier(MPI_COMM_WORLD);
 	MPI_Finalize();
