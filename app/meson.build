@@ -60,6 +60,7 @@ app_presets_src = files(
 app_cmd_src = app_presets_src + files(
   'cli/options.c',
   'cli/output.c',
+  'cli/frames_dir.c',
   'cli/signals.c',
   'cli/renderer.c',
   'config/scenario.c',

@@ -2,6 +2,7 @@
  * FreeType, libpng), PNG files and an animated PNG. */
 #include "app_config.h"
 #include "cli/diag.h"
+#include "cli/frames_dir.h"
 #include "cli/options.h"
 #include "commands/commands.h"
 #include "config/scenario_run.h"
@@ -16,9 +17,7 @@
 #include "railwave/units.h"
 
 #include <ctype.h>
-#include <dirent.h>
 #include <errno.h>
-#include <fnmatch.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -298,75 +297,55 @@ static void render_on_signal(int sig)
 	render_interrupted = 1;
 }
 
-/* DIR: created when missing; refused when it holds anything and --force is
- * not given; with --force, frames of an earlier render are removed so the
- * directory holds one animation. */
-/* What --out refuses as bad input, checked before anything is made: a
- * file that is not a directory, or a directory that holds anything
- * without --force. Nothing is changed. */
+/* --out DIR (cli/frames_dir.h): what it refuses as bad input, checked
+ * before anything is made: a file that is not a directory, or a directory
+ * that holds anything without --force. Nothing is changed. */
 static int render_check_dir(const char *dir, bool force, diag *d)
 {
-	struct stat st;
-	if (stat(dir, &st) != 0)
-		return EXIT_OK; /* made later; an error there is told then */
-	if (!S_ISDIR(st.st_mode))
+	frames_dir_state st = frames_dir_look(dir);
+	if (st == FRAMES_DIR_NOT_DIR)
 		return diag_usage(d, "--out '%s': exists and is not a directory", dir);
-	if (force)
-		return EXIT_OK;
-	DIR *dh = opendir(dir);
-	if (!dh)
-		return EXIT_OK; /* told by render_prepare_dir */
-	int rc = EXIT_OK;
-	for (struct dirent *e; rc == EXIT_OK && (e = readdir(dh)) != NULL;)
-		if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0)
-			rc = diag_usage(d,
-			                "--out '%s': the directory is not empty (give --force "
-			                "to write into it)",
-			                dir);
-	closedir(dh);
-	return rc;
+	if (st == FRAMES_DIR_FULL && !force)
+		return diag_usage(d,
+		                  "--out '%s': the directory is not empty (give --force to write "
+		                  "into it)",
+		                  dir);
+	return EXIT_OK; /* a failure to make or read it is told by render_prepare_dir */
 }
 
+/* --out DIR made ready: created when missing, with --force the frames of
+ * an earlier render removed, so the directory holds one animation. */
 static int render_prepare_dir(const char *dir, bool force, diag *d)
 {
-	struct stat st;
-	if (stat(dir, &st) != 0) {
-		if (errno != ENOENT)
-			return diag_fail(d, "--out '%s': %s", dir, strerror(errno));
-		if (mkdir(dir, 0777) != 0)
-			return diag_fail(d, "--out '%s': cannot create the directory: %s", dir,
-			                 strerror(errno));
-		return EXIT_OK;
-	}
-	if (!S_ISDIR(st.st_mode))
+	frames_dir_state st = frames_dir_look(dir);
+	int e = errno;
+	char name[512] = "";
+	switch (st) {
+	case FRAMES_DIR_UNKNOWN:
+		return diag_fail(d, "--out '%s': %s", dir, strerror(e));
+	case FRAMES_DIR_MISSING:
+		e = frames_dir_make(dir);
+		return e ? diag_fail(d, "--out '%s': cannot create the directory: %s", dir,
+		                     strerror(e))
+		         : EXIT_OK;
+	case FRAMES_DIR_NOT_DIR:
 		return diag_usage(d, "--out '%s': exists and is not a directory", dir);
-	DIR *dh = opendir(dir);
-	if (!dh)
+	case FRAMES_DIR_UNREADABLE:
+		return diag_fail(d, "--out '%s': cannot read the directory: %s", dir, strerror(e));
+	case FRAMES_DIR_EMPTY:
+		return EXIT_OK;
+	case FRAMES_DIR_FULL:
+		break;
+	}
+	if (!force)
+		return render_check_dir(dir, force, d);
+	e = frames_dir_clear(dir, name, sizeof name);
+	if (e < 0)
 		return diag_fail(d, "--out '%s': cannot read the directory: %s", dir,
 		                 strerror(errno));
-	int rc = EXIT_OK;
-	struct dirent *e;
-	while (rc == EXIT_OK && (e = readdir(dh)) != NULL) {
-		if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-			continue;
-		if (!force) {
-			rc = diag_usage(d,
-			                "--out '%s': the directory is not empty (give --force "
-			                "to write into it)",
-			                dir);
-			break;
-		}
-		if (fnmatch("frame_[0-9]*.png", e->d_name, 0) == 0 ||
-		    fnmatch(".frame_[0-9]*.png.part-*", e->d_name, 0) == 0) {
-			char path[4400];
-			snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-			if (unlink(path) != 0 && errno != ENOENT)
-				rc = diag_fail(d, "--out '%s': cannot remove '%s': %s", dir,
-				               e->d_name, strerror(errno));
-		}
-	}
-	closedir(dh);
-	return rc;
+	if (e > 0)
+		return diag_fail(d, "--out '%s': cannot remove '%s': %s", dir, name, strerror(e));
+	return EXIT_OK;
 }
 
 /* Progress on standard error: a bar on a terminal, lines otherwise. */

@@ -2,6 +2,7 @@
 #include "tui/record.h"
 
 #include "cli/diag.h"
+#include "cli/frames_dir.h"
 #include "cli/options.h"
 #include "cli/renderer.h"
 #include "render.h"
@@ -11,15 +12,11 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 
-#include <dirent.h>
 #include <errno.h>
-#include <fnmatch.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 static const num_spec NUM_RECORD_SECONDS = {"s", 0.0, TUI_RECORD_MAX_SECONDS, true};
 static const num_spec NUM_RECORD_PX = {"px", RENDER_MIN_SIZE, RENDER_MAX_SIZE, false};
@@ -90,40 +87,30 @@ int tui_record_dir_option(tui_record_opts *o, const char *arg, diag *d)
 	return EXIT_OK;
 }
 
-/* 1: dir holds something, 0: it is empty, -1: it cannot be read (errno). */
-static int dir_has_entries(const char *dir)
-{
-	DIR *d = opendir(dir);
-	if (!d)
-		return -1;
-	int found = 0;
-	for (struct dirent *e; !found && (e = readdir(d)) != NULL;)
-		found = strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
-	closedir(d);
-	return found;
-}
-
 int tui_record_check_dir(const tui_record_opts *o, diag *d)
 {
-	struct stat st;
 	if (!o->dir[0])
 		return EXIT_OK;
-	if (stat(o->dir, &st) != 0)
-		return errno == ENOENT
-		           ? EXIT_OK /* r creates it */
-		           : diag_usage(d, "--record-dir '%s': %s", o->dir, strerror(errno));
-	if (!S_ISDIR(st.st_mode))
+	frames_dir_state st = frames_dir_look(o->dir);
+	int e = errno;
+	switch (st) {
+	case FRAMES_DIR_MISSING: /* r creates it */
+	case FRAMES_DIR_EMPTY:
+		return EXIT_OK;
+	case FRAMES_DIR_UNKNOWN:
+		return diag_usage(d, "--record-dir '%s': %s", o->dir, strerror(e));
+	case FRAMES_DIR_NOT_DIR:
 		return diag_usage(d, "--record-dir '%s': exists and is not a directory", o->dir);
-	int full = dir_has_entries(o->dir);
-	if (full < 0)
+	case FRAMES_DIR_UNREADABLE:
 		return diag_usage(d, "--record-dir '%s': cannot read the directory: %s", o->dir,
-		                  strerror(errno));
-	if (full)
-		return diag_usage(d,
-		                  "--record-dir '%s': the directory is not empty (a "
-		                  "recording would mix with what is there)",
-		                  o->dir);
-	return EXIT_OK;
+		                  strerror(e));
+	case FRAMES_DIR_FULL:
+		break;
+	}
+	return diag_usage(d,
+	                  "--record-dir '%s': the directory is not empty (a recording would mix "
+	                  "with what is there)",
+	                  o->dir);
 }
 
 typedef enum record_state {
@@ -194,19 +181,6 @@ void tui_record_info_get(const tui_record *r, tui_record_info *out)
 	out->said_until = r->said_until;
 }
 
-/* The whole frames a recording left in dir. */
-static int count_frames(const char *dir)
-{
-	DIR *d = opendir(dir);
-	if (!d)
-		return 0;
-	int n = 0;
-	for (struct dirent *e; (e = readdir(d)) != NULL;)
-		n += fnmatch("frame_[0-9]*.png", e->d_name, 0) == 0;
-	closedir(d);
-	return n;
-}
-
 /* The directory of a new recording: --record-dir (created when missing,
  * refused unless empty), or the first free railwave-rec-NNN here. mkdir
  * itself decides what is free, so two explorers never share one. */
@@ -215,46 +189,46 @@ static bool make_dir(tui_record *r, char *err, size_t cap)
 	r->made_dir = false;
 	if (r->opts.dir[0]) {
 		snprintf(r->dir, sizeof r->dir, "%s", r->opts.dir);
-		if (mkdir(r->dir, 0777) == 0) {
+		int e = frames_dir_make(r->dir);
+		if (e == 0) {
 			r->made_dir = true;
 			return true;
 		}
-		if (errno != EEXIST) {
-			snprintf(err, cap, "cannot create %s: %s", r->dir, strerror(errno));
+		if (e != EEXIST) {
+			snprintf(err, cap, "cannot create %s: %s", r->dir, strerror(e));
 			return false;
 		}
-		int full = dir_has_entries(r->dir);
-		if (full != 0) {
+		frames_dir_state st = frames_dir_look(r->dir);
+		if (st != FRAMES_DIR_EMPTY) {
 			snprintf(err, cap,
-			         full > 0 ? "%s is not empty (one recording per --record-dir; "
-			                    "without it each r makes a new railwave-rec-NNN)"
-			                  : "%s: cannot read the directory",
+			         st == FRAMES_DIR_FULL
+			             ? "%s is not empty (one recording per --record-dir; "
+			               "without it each r makes a new railwave-rec-NNN)"
+			             : "%s: cannot read the directory",
 			         r->dir);
 			return false;
 		}
 		return true;
 	}
-	for (int i = 1; i <= TUI_RECORD_AUTO_MAX; i++) {
-		snprintf(r->dir, sizeof r->dir, "railwave-rec-%03d", i);
-		if (mkdir(r->dir, 0777) == 0) {
-			r->made_dir = true;
-			return true;
-		}
-		if (errno != EEXIST) {
-			snprintf(err, cap, "cannot create %s: %s", r->dir, strerror(errno));
-			return false;
-		}
+	int e =
+	    frames_dir_make_numbered("railwave-rec", TUI_RECORD_AUTO_MAX, r->dir, sizeof r->dir);
+	if (e == 0) {
+		r->made_dir = true;
+		return true;
 	}
-	snprintf(err, cap, "railwave-rec-001 to -%03d all exist here", TUI_RECORD_AUTO_MAX);
+	if (e == EEXIST)
+		snprintf(err, cap, "railwave-rec-001 to -%03d all exist here", TUI_RECORD_AUTO_MAX);
+	else
+		snprintf(err, cap, "cannot create %s: %s", r->dir, strerror(e));
 	return false;
 }
 
 /* After a recording: a directory made for it and left empty goes. */
 static int record_ended(tui_record *r)
 {
-	int n = count_frames(r->dir);
+	int n = frames_dir_count(r->dir);
 	if (n == 0 && r->made_dir)
-		rmdir(r->dir); /* fails, harmlessly, if anything else is in it */
+		frames_dir_drop_if_empty(r->dir);
 	r->state = RECORD_IDLE;
 	return n;
 }
