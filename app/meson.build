@@ -26,7 +26,7 @@ assets_c = custom_target('assets_data.c',
   command : [embed_exe, '@OUTPUT@', '@INPUT@'])
 
 # What the build chose, for the code: which features there are and where
-# the renderer module is installed (see cli/renderer.c).
+# the renderer module is installed (see cli/render_loader.c).
 bindir_up = []
 foreach part : get_option('bindir').split('/')
   bindir_up += '..'
@@ -62,7 +62,7 @@ app_cmd_src = app_presets_src + files(
   'cli/output.c',
   'cli/frames_dir.c',
   'cli/signals.c',
-  'cli/renderer.c',
+  'cli/render_loader.c',
   'config/scenario.c',
   'config/scenario_options.c',
   'config/scenario_run.c',
@@ -85,7 +85,8 @@ app_cmd_src = app_presets_src + files(
   'commands/merge.c',
   'commands/presets.c',
   'commands/modes.c',
-  'commands/render.c',
+  'commands/render_options.c',
+  'commands/render_frames.c',
   # the snapshot of the solver a frame is drawn from, taken in the program
   # so that only plain data crosses into the renderer module
   '../render/api/snapshot.c',

@@ -5,7 +5,7 @@
 #include "config/scenario_run.h"
 #include "commands/run.h"
 #include "cli/output.h"
-#include "cli/renderer.h"
+#include "cli/render_loader.h"
 #include "commands/report.h"
 #include "config/scenario.h"
 #include "railwave/units.h"
@@ -388,7 +388,7 @@ int run_plot_thin(const run_result *res, int k, int buckets, double *t, double *
 
 int run_plot(const char *path, const run_result *res, diag *d)
 {
-	const render_api *rm = renderer_open("--png", d);
+	const render_api *rm = render_loader_open("--png", d);
 	if (!rm)
 		return EXIT_RUNTIME;
 	const scenario *s = res->scn;
@@ -548,7 +548,7 @@ int run_compute(const run_opts *o, run_result *res, diag *d)
 		return diag_fail(d, "out of memory");
 	int rc = scenario_build(&o->scn, res->scn, d);
 	/* bad input first, then a missing renderer, then the run */
-	if (!rc && o->png && !renderer_open("--png", d))
+	if (!rc && o->png && !render_loader_open("--png", d))
 		rc = EXIT_RUNTIME;
 	if (!rc)
 		rc = run_solve(o, res->scn, res, d);

@@ -3,7 +3,7 @@
  * journal, its MPI ranks, the stop signals and what it writes. */
 #include "cli/diag.h"
 #include "cli/output.h"
-#include "cli/renderer.h"
+#include "cli/render_loader.h"
 #include "cli/signals.h"
 #include "commands/commands.h"
 #include "commands/journal.h"
@@ -86,7 +86,7 @@ static int sweep_main(const sweep_parallel *par, int argc, char **argv, int rank
 	/* rank 0's own checks come before the ranks agree, so that a refusal
 	 * here (a journal to resume, no renderer) leaves no worker waiting */
 	bool journal_new = false;
-	if (!rc && !help && rank == 0 && o.png && !renderer_open("--png", d))
+	if (!rc && !help && rank == 0 && o.png && !render_loader_open("--png", d))
 		rc = EXIT_RUNTIME;
 	if (!rc && !help && rank == 0)
 		rc = sweep_start_journal(&o, res.grid, &j, &journal_new, d);

@@ -1,5 +1,5 @@
 /* railwave sweep: --png, drawn by the renderer module. */
-#include "cli/renderer.h"
+#include "cli/render_loader.h"
 #include "commands/report.h"
 #include "commands/sweep_internal.h"
 #include "railwave/units.h"
@@ -92,7 +92,7 @@ static void sweep_plot_stats(const sweep_grid *g, long k, int p, bool vehicle, d
  * code (render_plot_write). */
 int sweep_plot(const char *path, const sweep_grid *g, diag *d)
 {
-	const render_api *rm = renderer_open("--png", d);
+	const render_api *rm = render_loader_open("--png", d);
 	if (!rm)
 		return EXIT_RUNTIME;
 	const bool vehicle = g->base->model == MODEL_VEHICLE, mc = g->monte_carlo;

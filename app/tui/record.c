@@ -4,7 +4,7 @@
 #include "cli/diag.h"
 #include "cli/frames_dir.h"
 #include "cli/options.h"
-#include "cli/renderer.h"
+#include "cli/render_loader.h"
 #include "render.h"
 #include "tui/model.h"
 
@@ -238,7 +238,7 @@ static bool record_start(tui_record *r, const tui_model *m, tui_note *note)
 	if (!r->rm) {
 		diag d;
 		diag_init(&d);
-		r->rm = renderer_open("r", &d);
+		r->rm = render_loader_open("r", &d);
 		if (!r->rm) {
 			/* "r: ..." as the other refusals of r */
 			tui_note_set(note, true, "%s", d.msg);

@@ -1,7 +1,7 @@
 /* railwave app: the renderer module, loaded when a command renders.
  *
  * Commands that only compute never load OSMesa: render, sweep --png and the
- * explorer's r call renderer_open, which finds railwave-render.so (see
+ * explorer's r call render_loader_open, which finds railwave-render.so (see
  * render/module.h) and returns its table of functions. The module stays
  * loaded until the process ends (OSMesa and LLVM are not made to be
  * unloaded), so a second call costs a lookup.
@@ -12,8 +12,8 @@
  * install's module directory relative to the program (a relocated prefix)
  * and the one it was configured for.
  */
-#ifndef RAILWAVE_APP_RENDERER_H
-#define RAILWAVE_APP_RENDERER_H
+#ifndef RAILWAVE_APP_RENDER_LOADER_H
+#define RAILWAVE_APP_RENDER_LOADER_H
 
 #include "cli/diag.h"
 #include "module.h"
@@ -21,6 +21,6 @@
 /* The module's table, or NULL with d filled (EXIT_RUNTIME) naming `what`
  * (the command or option that renders) and why: not built, not found
  * (with the places looked in), or not loadable (the loader's reason). */
-const render_api *renderer_open(const char *what, diag *d);
+const render_api *render_loader_open(const char *what, diag *d);
 
 #endif

@@ -1,6 +1,6 @@
 /* railwave app: finding and loading the renderer module. */
 #define _GNU_SOURCE /* dladdr */
-#include "cli/renderer.h"
+#include "cli/render_loader.h"
 
 #include "app_config.h"
 #include "railwave/railwave.h"
@@ -23,7 +23,7 @@ static void loader_dir(char *dir, size_t cap)
 	Dl_info info;
 	char real[PATH_MAX];
 	dir[0] = '\0';
-	if (!dladdr((void *)(uintptr_t)renderer_open, &info) || !info.dli_fname ||
+	if (!dladdr((void *)(uintptr_t)render_loader_open, &info) || !info.dli_fname ||
 	    !realpath(info.dli_fname, real))
 		return;
 	char *slash = strrchr(real, '/');
@@ -67,7 +67,7 @@ static const render_api *load(const char *what, const char *path, bool *absent, 
 
 #endif
 
-const render_api *renderer_open(const char *what, diag *d)
+const render_api *render_loader_open(const char *what, diag *d)
 {
 #if !RAILWAVE_HAVE_RENDER
 	diag_fail(d,
