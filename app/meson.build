@@ -85,6 +85,8 @@ app_cmd_src = app_presets_src + files(
   'commands/merge.c',
   'commands/presets.c',
   'commands/modes.c',
+  'commands/modes_format.c',
+  'analysis/resonance.c',
   'commands/render_options.c',
   'commands/render_frames.c',
   # the snapshot of the solver a frame is drawn from, taken in the program

@@ -3,6 +3,8 @@
  * periodic excitations meet them. */
 #include "commands/modes.h"
 
+#include "analysis/resonance.h"
+
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "cli/output.h"
@@ -200,47 +202,13 @@ static int modes_vehicle_def(const modes_opts *o, const scenario *s, rw_vehicle_
 	                             p->axle_load, bare, d);
 }
 
-/* "1-4, 7" for the wheelsets of a mask, numbered from 1. */
-static void modes_wheel_list(uint64_t mask, char *buf, size_t cap)
-{
-	size_t len = 0;
-	buf[0] = '\0';
-	for (int j = 0; j < RW_MAX_WHEELS && len < cap; j++) {
-		if (!(mask >> j & 1u))
-			continue;
-		int k = j;
-		while (k + 1 < RW_MAX_WHEELS && (mask >> (k + 1) & 1u))
-			k++;
-		int n =
-		    k > j ? snprintf(buf + len, cap - len, "%s%d-%d", len ? ", " : "", j + 1, k + 1)
-		          : snprintf(buf + len, cap - len, "%s%d", len ? ", " : "", j + 1);
-		if (n < 0)
-			break;
-		len += (size_t)n;
-		j = k;
-	}
-}
-
-/* P2 per wheelset, one entry for each distinct value: the unsprung mass on
- * one rail and the contact spring linearised at the static wheel load. */
+/* P2 per wheelset, one entry for each distinct value; where the track's
+ * modulus varies, P2's range over its moduli. */
 static void modes_p2_all(modes_result *r, const rw_vehicle *veh, const rw_vehicle_def *def)
 {
 	rw_loads loads;
 	rw_vehicle_static_loads(veh, &loads);
-	const double hertz = def->hertz > 0.0 ? def->hertz : rw_hertz_constant(def->wheel_radius);
-	const double mass = 0.5 * (def->wheelset_mass + def->motor_axle_share * def->motor_mass);
-	r->p2_count = 0;
-	for (int j = 0; j < loads.wheel_count; j++) {
-		double load = loads.wheels[j].load;
-		double k = rw_hertz_linear_stiffness(hertz, load);
-		double f = rw_p2_frequency(&r->beam, mass, k);
-		int g = 0;
-		while (g < r->p2_count && fabs(r->p2[g].frequency - f) > 1e-9 * f)
-			g++;
-		if (g == r->p2_count)
-			r->p2[r->p2_count++] = (modes_p2){0, mass, load, k, f};
-		r->p2[g].wheels |= (uint64_t)1 << j;
-	}
+	r->p2_count = resonance_p2s(&r->beam, def, &loads, r->p2);
 	if (!r->support_varies)
 		return;
 	/* P2 rises with the modulus: its range over the track's moduli */
@@ -267,174 +235,45 @@ static void modes_p2_all(modes_result *r, const rw_vehicle *veh, const rw_vehicl
 	}
 }
 
-static void modes_add_excitation(modes_result *r, const char *name, double wavelength)
-{
-	modes_excitation *e = &r->excitations[r->excitation_count++];
-	snprintf(e->name, sizeof e->name, "%s", name);
-	e->wavelength = wavelength;
-}
-
 /* The periodic excitations of a run, each as its wavelength along the
- * track. */
+ * track, named as modes prints them. */
 static void modes_excitations(modes_result *r, const rw_vehicle_def *def)
 {
-	const rw_formula *f = &def->formula;
-	const double turn = 2.0 * M_PI * def->wheel_radius;
-	r->excitation_count = 0;
-	for (int k = 1; k <= r->harmonics; k++) {
-		char name[40];
-		snprintf(name, sizeof name, "wheel harmonic %d", k);
-		modes_add_excitation(r, name, turn / k);
-	}
-	if (r->joint_spacing > 0.0)
-		modes_add_excitation(r, "joint passing", r->joint_spacing);
-	modes_add_excitation(r, "sleeper passing", r->scn->track.sleeper_spacing);
-	if (f->axles > 1)
-		modes_add_excitation(r, "bogie base passing", f->bogie_base);
-	if (f->axles > 2)
-		modes_add_excitation(r, "axle spacing passing", f->bogie_base / (f->axles - 1));
-	/* no section passing: the model's sections are not coupled, so no
-	 * mode feels the wheels of two sections */
-	if (f->bogies > 1)
-		modes_add_excitation(r, "bogie centres passing", f->bogie_centres);
-}
-
-/* Frequencies this close are one: the same mode of identical parts (the
- * sections of a vehicle are not coupled, nor are a bogie's pitch and its
- * body), where the eigenvectors are any mix and their names arbitrary. */
-#define MODES_EQUAL 1e-9
-
-static bool modes_same_frequency(double a, double b) { return fabs(a - b) <= MODES_EQUAL * b; }
-
-/* strcmp with digit runs compared as numbers: "bogie 2" before "bogie 10". */
-static int modes_name_cmp(const char *a, const char *b)
-{
-	while (*a && *b) {
-		if (*a >= '0' && *a <= '9' && *b >= '0' && *b <= '9') {
-			char *ea, *eb;
-			long x = strtol(a, &ea, 10), y = strtol(b, &eb, 10);
-			if (x != y)
-				return x < y ? -1 : 1;
-			a = ea;
-			b = eb;
-			continue;
-		}
-		if (*a != *b)
-			return (unsigned char)*a - (unsigned char)*b;
-		a++;
-		b++;
-	}
-	return (unsigned char)*a - (unsigned char)*b;
-}
-
-static int modes_mode_name_cmp(const void *a, const void *b)
-{
-	return modes_name_cmp(((const rw_mode *)a)->name, ((const rw_mode *)b)->name);
-}
-
-/* Modes of one frequency in the order of their names, so that the output
- * does not depend on which mix of them the eigensolver returned. */
-static void modes_order_ties(modes_result *r)
-{
-	for (int i = 0; i < r->mode_count;) {
-		int j = i + 1;
-		while (j < r->mode_count &&
-		       modes_same_frequency(r->modes[j].frequency, r->modes[i].frequency))
-			j++;
-		qsort(r->modes + i, (size_t)(j - i), sizeof r->modes[0], modes_mode_name_cmp);
-		i = j;
-	}
-}
-
-/* "bogie 3 pitch" into its part ("bogie"), number (3) and motion ("pitch");
- * false for any other form. */
-static bool modes_numbered(const char *name, char *part, size_t cap, int *number,
-                           const char **motion)
-{
-	const char *sp = strchr(name, ' ');
-	if (!sp || (size_t)(sp - name) >= cap || sp[1] < '0' || sp[1] > '9')
-		return false;
-	char *end;
-	long n = strtol(sp + 1, &end, 10);
-	if (*end != ' ' || n < 1 || n > RW_MAX_WHEELS)
-		return false;
-	snprintf(part, cap, "%.*s", (int)(sp - name), name);
-	*number = (int)n;
-	*motion = end + 1;
-	return true;
-}
-
-/* One name for the modes first..last of one frequency: "bogies 1-4 pitch"
- * for the same motion of numbered parts, "bogies bounce in phase (2
- * modes)" for one name repeated, else the names one after the other. */
-static void modes_group_name(const rw_mode *modes, int first, int last, char *out, size_t cap)
-{
-	const char *name = modes[first].name;
-	if (first == last) {
-		snprintf(out, cap, "%s", name);
-		return;
-	}
-	char part[16], part_i[16];
-	const char *motion, *motion_i;
-	int n;
-	uint64_t numbers = 0;
-	bool numbered = modes_numbered(name, part, sizeof part, &n, &motion);
-	bool same = true;
-	for (int i = first; i <= last; i++) {
-		const char *ni = modes[i].name;
-		same = same && strcmp(ni, name) == 0;
-		if (numbered && modes_numbered(ni, part_i, sizeof part_i, &n, &motion_i) &&
-		    strcmp(part_i, part) == 0 && strcmp(motion_i, motion) == 0 &&
-		    !(numbers >> (n - 1) & 1u))
-			numbers |= (uint64_t)1 << (n - 1);
+	resonance_excitation x[RESONANCE_MAX_EXCITATIONS];
+	int n = resonance_excitations(def->wheel_radius, r->harmonics, 0, r->joint_spacing,
+	                              r->scn->track.sleeper_spacing, &def->formula, x);
+	static const char *const names[] = {
+	    [RESONANCE_JOINTS] = "joint passing",
+	    [RESONANCE_SLEEPERS] = "sleeper passing",
+	    [RESONANCE_BOGIE_BASE] = "bogie base passing",
+	    [RESONANCE_AXLE_SPACING] = "axle spacing passing",
+	    [RESONANCE_BOGIE_CENTRES] = "bogie centres passing",
+	};
+	r->excitation_count = n;
+	for (int i = 0; i < n; i++) {
+		modes_excitation *e = &r->excitations[i];
+		e->x = x[i];
+		if (x[i].kind == RESONANCE_HARMONIC)
+			snprintf(e->name, sizeof e->name, "wheel harmonic %d", x[i].order);
 		else
-			numbered = false;
-	}
-	if (numbered) {
-		char list[48];
-		modes_wheel_list(numbers, list, sizeof list);
-		const char *plural = strcmp(part, "body") == 0 ? "bodies" : NULL;
-		if (plural)
-			snprintf(out, cap, "%s %s %s", plural, list, motion);
-		else
-			snprintf(out, cap, "%ss %s %s", part, list, motion);
-	} else if (same)
-		snprintf(out, cap, "%s (%d modes)", name, last - first + 1);
-	else {
-		size_t len = 0;
-		out[0] = '\0';
-		for (int i = first; i <= last && len < cap; i++) {
-			int k = snprintf(out + len, cap - len, "%s%s", i > first ? " / " : "",
-			                 modes[i].name);
-			if (k < 0)
-				break;
-			len += (size_t)k;
-		}
+			snprintf(e->name, sizeof e->name, "%s", names[x[i].kind]);
 	}
 }
 
 /* What the excitations can meet: the body and bogie modes, those of one
- * frequency as one, and P2 (the rigid track's wheelset modes are the P2
- * bounce once the rail gives). */
+ * frequency as one, and P2. */
 static void modes_targets(modes_result *r)
 {
+	resonance_group groups[RW_MAX_VEHICLE_DOFS];
+	int n = resonance_groups(r->modes, r->mode_count, groups);
 	r->target_count = 0;
-	for (int m = 0; m < r->mode_count;) {
-		const rw_mode *md = &r->modes[m];
-		int last = m;
-		while (last + 1 < r->mode_count &&
-		       modes_same_frequency(r->modes[last + 1].frequency, md->frequency))
-			last++;
-		if (strncmp(md->name, "wheelset", 8) != 0) {
-			modes_target *t = &r->targets[r->target_count++];
-			char name[sizeof t->name];
-			modes_group_name(r->modes, m, last, name, sizeof name);
-			memcpy(t->name, name, sizeof name);
-			t->frequency = md->frequency;
-			t->damping_ratio = md->damping_ratio;
-			t->has_damping = true;
-		}
-		m = last + 1;
+	for (int i = 0; i < n; i++) {
+		const rw_mode *md = &r->modes[groups[i].first];
+		modes_target *t = &r->targets[r->target_count++];
+		resonance_group_name(r->modes, groups[i], t->name, sizeof t->name);
+		t->frequency = md->frequency;
+		t->damping_ratio = md->damping_ratio;
+		t->has_damping = true;
 	}
 	for (int g = 0; g < r->p2_count; g++) {
 		modes_target *t = &r->targets[r->target_count++];
@@ -442,7 +281,7 @@ static void modes_targets(modes_result *r)
 			snprintf(t->name, sizeof t->name, "P2");
 		else {
 			char list[64];
-			modes_wheel_list(r->p2[g].wheels, list, sizeof list);
+			resonance_wheel_list(r->p2[g].wheels, list, sizeof list);
 			snprintf(t->name, sizeof t->name, "P2 wheelsets %s", list);
 		}
 		t->frequency = r->p2[g].frequency;
@@ -451,32 +290,22 @@ static void modes_targets(modes_result *r)
 	}
 }
 
-static int modes_hit_cmp(const void *a, const void *b)
-{
-	const modes_hit *x = a, *y = b;
-	if (x->speed != y->speed)
-		return x->speed < y->speed ? -1 : 1;
-	if (x->excitation != y->excitation)
-		return x->excitation - y->excitation;
-	return x->target - y->target;
-}
-
 /* Every (excitation, target) whose frequencies meet within the speed
- * range: v = f wavelength. */
+ * range. */
 static int modes_hits(modes_result *r, diag *d)
 {
 	size_t cap = (size_t)r->excitation_count * (size_t)r->target_count;
 	r->hits = calloc(cap ? cap : 1, sizeof *r->hits);
 	if (!r->hits)
 		return diag_fail(d, "out of memory");
-	const double tol = 1e-12 * r->vmax; /* a range's own ends count */
+	resonance_excitation x[RESONANCE_MAX_EXCITATIONS];
+	double f[RW_MAX_VEHICLE_DOFS + RW_MAX_WHEELS];
 	for (int e = 0; e < r->excitation_count; e++)
-		for (int t = 0; t < r->target_count; t++) {
-			double v = r->targets[t].frequency * r->excitations[e].wavelength;
-			if (v >= r->vmin - tol && v <= r->vmax + tol)
-				r->hits[r->hit_count++] = (modes_hit){e, t, v};
-		}
-	qsort(r->hits, (size_t)r->hit_count, sizeof *r->hits, modes_hit_cmp);
+		x[e] = r->excitations[e].x;
+	for (int t = 0; t < r->target_count; t++)
+		f[t] = r->targets[t].frequency;
+	r->hit_count =
+	    resonance_hits(x, r->excitation_count, f, r->target_count, r->vmin, r->vmax, r->hits);
 	return EXIT_OK;
 }
 
@@ -514,7 +343,7 @@ int modes_compute(const modes_opts *o, modes_result *res, diag *d)
 	rw_vehicle_destroy(veh);
 	if (res->mode_count == 0)
 		return diag_fail(d, "out of memory");
-	modes_order_ties(res);
+	resonance_order_ties(res->modes, res->mode_count);
 	modes_excitations(res, &def);
 	modes_targets(res);
 	return modes_hits(res, d);
@@ -527,250 +356,6 @@ void modes_result_free(modes_result *res)
 	free(res->scn);
 	free(res->hits);
 	memset(res, 0, sizeof *res);
-}
-
-/* The header line shared by the text: vehicle, track and its modulus. */
-static void modes_text_header(textbuf *tb, const modes_result *r)
-{
-	const scenario *s = r->scn;
-	textbuf_printf(tb, "Vehicle %s (axle load %.1f kN) on track %s: %s, %s, modulus %g MPa\n",
-	               s->vehicle_spec, rw_n_to_kn(rw_vehicle_def_axle_load(&r->vehicle)),
-	               s->track_name, s->track.rail.name, s->season, rw_pa_to_mpa(r->beam.modulus));
-	textbuf_printf(tb, "(on one rail: half of every whole-vehicle mass, spring and damper)\n");
-}
-
-static void modes_text_rigid(textbuf *tb, const modes_result *r)
-{
-	textbuf_printf(tb,
-	               "\nRigid track (the wheelsets on the contact springs linearised at the "
-	               "static wheel load)\n  %-30s %12s %14s\n",
-	               "mode", "frequency Hz", "damping ratio");
-	for (int m = 0; m < r->mode_count; m++)
-		textbuf_printf(tb, "  %-30s %12.4g %14.3f\n", r->modes[m].name,
-		               r->modes[m].frequency, r->modes[m].damping_ratio);
-}
-
-static void modes_text_p2(textbuf *tb, const modes_result *r)
-{
-	textbuf_printf(tb,
-	               "\nP2: the wheelset on the track (EI %g MN*m^2, %g kg/m, modulus %g MPa)\n"
-	               "  %-12s %12s %14s %13s %13s\n",
-	               rw_nm2_to_mnm2(r->beam.ei), r->beam.mass, rw_pa_to_mpa(r->beam.modulus),
-	               "wheelsets", "unsprung kg", "wheel load kN", "contact MN/m", "frequency Hz");
-	for (int g = 0; g < r->p2_count; g++) {
-		char list[200];
-		modes_wheel_list(r->p2[g].wheels, list, sizeof list);
-		textbuf_printf(tb, "  %-12s %12.4g %14.4g %13.4g %13.4g\n", list, r->p2[g].mass,
-		               rw_n_to_kn(r->p2[g].load), r->p2[g].k_contact * 1e-6,
-		               r->p2[g].frequency);
-	}
-	if (r->support_varies)
-		textbuf_printf(
-		    tb,
-		    "  the track's modulus varies from %g to %g MPa: P2 from %.4g to %.4g "
-		    "Hz;\n  this P2, and the coincidences with it, at %g MPa\n",
-		    rw_pa_to_mpa(r->k_lo), rw_pa_to_mpa(r->k_hi), r->p2_lo, r->p2_hi,
-		    rw_pa_to_mpa(r->beam.modulus));
-}
-
-static void modes_text_excitations(textbuf *tb, const modes_result *r)
-{
-	char lo[32], hi[32];
-	snprintf(lo, sizeof lo, "Hz at %g km/h", rw_ms_to_kmh(r->vmin));
-	snprintf(hi, sizeof hi, "Hz at %g km/h", rw_ms_to_kmh(r->vmax));
-	textbuf_printf(tb,
-	               "\nExcitations (frequency = speed / wavelength)\n  %-24s %12s %16s %16s\n",
-	               "excitation", "wavelength m", lo, hi);
-	for (int e = 0; e < r->excitation_count; e++) {
-		const modes_excitation *x = &r->excitations[e];
-		textbuf_printf(tb, "  %-24s %12.4g %16.4g %16.4g\n", x->name, x->wavelength,
-		               r->vmin / x->wavelength, r->vmax / x->wavelength);
-	}
-	if (!(r->joint_spacing > 0.0))
-		textbuf_printf(tb,
-		               "  no joint passing: welded rail (--joints SPACING gives joints)\n");
-}
-
-static void modes_text_hits(textbuf *tb, const modes_result *r)
-{
-	textbuf_printf(tb,
-	               "\nCoincidences within %g-%g km/h (an excitation's frequency on a mode's)\n",
-	               rw_ms_to_kmh(r->vmin), rw_ms_to_kmh(r->vmax));
-	if (r->hit_count == 0) {
-		textbuf_printf(tb, "  none\n");
-		return;
-	}
-	textbuf_printf(tb, "  %10s  %-21s  %-36s %12s %13s\n", "speed km/h", "excitation", "mode",
-	               "frequency Hz", "damping ratio");
-	for (int i = 0; i < r->hit_count; i++) {
-		const modes_hit *h = &r->hits[i];
-		const modes_target *t = &r->targets[h->target];
-		textbuf_printf(tb, "  %10.1f  %-21s  %-36s %12.4g", rw_ms_to_kmh(h->speed),
-		               r->excitations[h->excitation].name, t->name, t->frequency);
-		if (t->has_damping)
-			textbuf_printf(tb, " %13.3f\n", t->damping_ratio);
-		else
-			textbuf_printf(tb, " %13s\n", "-");
-	}
-}
-
-void modes_text(textbuf *tb, const modes_result *r)
-{
-	modes_text_header(tb, r);
-	modes_text_rigid(tb, r);
-	modes_text_p2(tb, r);
-	modes_text_excitations(tb, r);
-	modes_text_hits(tb, r);
-}
-
-/* One CSV row; names hold no commas or quotes (the core's mode names and
- * this file's excitations). */
-static void modes_csv_row(textbuf *tb, const char *table, const char *mode, double f,
-                          const double *zeta, const char *excitation, double wavelength,
-                          double speed)
-{
-	textbuf_printf(tb, "%s,%s,", table, mode ? mode : "");
-	if (f >= 0.0)
-		report_number(tb, f);
-	textbuf_putc(tb, ',');
-	if (zeta)
-		report_number(tb, *zeta);
-	textbuf_printf(tb, ",%s,", excitation ? excitation : "");
-	if (wavelength > 0.0)
-		report_number(tb, wavelength);
-	textbuf_putc(tb, ',');
-	if (speed >= 0.0)
-		report_number(tb, speed);
-	textbuf_putc(tb, '\n');
-}
-
-void modes_csv(textbuf *tb, const modes_result *r)
-{
-	textbuf_printf(tb, "table,mode,frequency_Hz,damping_ratio,excitation,wavelength_m,"
-	                   "speed_kmh\n");
-	for (int m = 0; m < r->mode_count; m++)
-		modes_csv_row(tb, "rigid_track", r->modes[m].name, r->modes[m].frequency,
-		              &r->modes[m].damping_ratio, NULL, 0.0, -1.0);
-	for (int t = 0; t < r->target_count; t++)
-		if (!r->targets[t].has_damping)
-			modes_csv_row(tb, "p2", r->targets[t].name, r->targets[t].frequency, NULL,
-			              NULL, 0.0, -1.0);
-	for (int e = 0; e < r->excitation_count; e++)
-		modes_csv_row(tb, "excitation", NULL, -1.0, NULL, r->excitations[e].name,
-		              r->excitations[e].wavelength, -1.0);
-	for (int i = 0; i < r->hit_count; i++) {
-		const modes_hit *h = &r->hits[i];
-		const modes_target *t = &r->targets[h->target];
-		modes_csv_row(tb, "coincidence", t->name, t->frequency,
-		              t->has_damping ? &t->damping_ratio : NULL,
-		              r->excitations[h->excitation].name,
-		              r->excitations[h->excitation].wavelength, rw_ms_to_kmh(h->speed));
-	}
-}
-
-static void modes_json_key(textbuf *tb, const char *indent, const char *key, double v,
-                           const char *end)
-{
-	textbuf_printf(tb, "%s\"%s\": ", indent, key);
-	report_number(tb, v);
-	textbuf_printf(tb, "%s", end);
-}
-
-static void modes_json_inputs(textbuf *tb, const modes_result *r)
-{
-	const scenario *s = r->scn;
-	textbuf_printf(tb, "  \"vehicle\": ");
-	textbuf_json_string(tb, s->vehicle_spec);
-	textbuf_printf(tb, ",\n");
-	modes_json_key(tb, "  ", "axle_load_kN", rw_n_to_kn(rw_vehicle_def_axle_load(&r->vehicle)),
-	               ",\n");
-	modes_json_key(tb, "  ", "wheel_radius_m", r->vehicle.wheel_radius, ",\n");
-	textbuf_printf(tb, "  \"track\": {\n    \"name\": ");
-	textbuf_json_string(tb, s->track_name);
-	textbuf_printf(tb, ",\n    \"rail\": ");
-	textbuf_json_string(tb, s->track.rail.name);
-	textbuf_printf(tb, ",\n    \"season\": ");
-	textbuf_json_string(tb, s->season);
-	textbuf_printf(tb, ",\n");
-	modes_json_key(tb, "    ", "ei_MNm2", rw_nm2_to_mnm2(r->beam.ei), ",\n");
-	modes_json_key(tb, "    ", "mass_kg_per_m", r->beam.mass, ",\n");
-	modes_json_key(tb, "    ", "modulus_MPa", rw_pa_to_mpa(r->beam.modulus), ",\n");
-	textbuf_printf(tb, "    \"modulus_varies\": %s,\n", r->support_varies ? "true" : "false");
-	modes_json_key(tb, "    ", "sleeper_spacing_m", s->track.sleeper_spacing, ",\n");
-	if (r->joint_spacing > 0.0)
-		modes_json_key(tb, "    ", "joint_spacing_m", r->joint_spacing, "\n");
-	else
-		textbuf_printf(tb, "    \"joint_spacing_m\": null\n");
-	textbuf_printf(tb, "  },\n  \"speed_range_kmh\": [");
-	report_number(tb, rw_ms_to_kmh(r->vmin));
-	textbuf_printf(tb, ", ");
-	report_number(tb, rw_ms_to_kmh(r->vmax));
-	textbuf_printf(tb, "],\n  \"wheel_harmonics\": %d,\n", r->harmonics);
-}
-
-static void modes_json_p2(textbuf *tb, const modes_result *r)
-{
-	modes_json_key(tb, "  ", "p2_frequency_Hz", r->p2[0].frequency, ",\n");
-	textbuf_printf(tb, "  \"p2\": [\n");
-	for (int g = 0; g < r->p2_count; g++) {
-		const modes_p2 *p = &r->p2[g];
-		textbuf_printf(tb, "    {\"wheelsets\": [");
-		for (int j = 0, n = 0; j < RW_MAX_WHEELS; j++)
-			if (p->wheels >> j & 1u)
-				textbuf_printf(tb, "%s%d", n++ ? ", " : "", j + 1);
-		textbuf_printf(tb, "], ");
-		modes_json_key(tb, "", "unsprung_mass_kg", p->mass, ", ");
-		modes_json_key(tb, "", "wheel_load_kN", rw_n_to_kn(p->load), ", ");
-		modes_json_key(tb, "", "contact_stiffness_MN_per_m", p->k_contact * 1e-6, ", ");
-		modes_json_key(tb, "", "frequency_Hz", p->frequency, "");
-		textbuf_printf(tb, "}%s\n", g + 1 < r->p2_count ? "," : "");
-	}
-	textbuf_printf(tb, "  ],\n");
-	if (r->support_varies) {
-		textbuf_printf(tb, "  \"p2_range_Hz\": [");
-		report_number(tb, r->p2_lo);
-		textbuf_printf(tb, ", ");
-		report_number(tb, r->p2_hi);
-		textbuf_printf(tb, "],\n");
-	}
-}
-
-void modes_json(textbuf *tb, const modes_result *r)
-{
-	textbuf_printf(tb, "{\n");
-	modes_json_inputs(tb, r);
-	textbuf_printf(tb, "  \"rigid_track\": [\n");
-	for (int m = 0; m < r->mode_count; m++) {
-		textbuf_printf(tb, "    {\"name\": ");
-		textbuf_json_string(tb, r->modes[m].name);
-		modes_json_key(tb, ", ", "frequency_Hz", r->modes[m].frequency, "");
-		modes_json_key(tb, ", ", "damping_ratio", r->modes[m].damping_ratio, "");
-		textbuf_printf(tb, "}%s\n", m + 1 < r->mode_count ? "," : "");
-	}
-	textbuf_printf(tb, "  ],\n");
-	modes_json_p2(tb, r);
-	textbuf_printf(tb, "  \"excitations\": [\n");
-	for (int e = 0; e < r->excitation_count; e++) {
-		textbuf_printf(tb, "    {\"name\": ");
-		textbuf_json_string(tb, r->excitations[e].name);
-		modes_json_key(tb, ", ", "wavelength_m", r->excitations[e].wavelength, "");
-		textbuf_printf(tb, "}%s\n", e + 1 < r->excitation_count ? "," : "");
-	}
-	textbuf_printf(tb, "  ],\n  \"coincidences\": [\n");
-	for (int i = 0; i < r->hit_count; i++) {
-		const modes_hit *h = &r->hits[i];
-		const modes_target *t = &r->targets[h->target];
-		textbuf_printf(tb, "    {\"excitation\": ");
-		textbuf_json_string(tb, r->excitations[h->excitation].name);
-		textbuf_printf(tb, ", \"mode\": ");
-		textbuf_json_string(tb, t->name);
-		modes_json_key(tb, ", ", "speed_kmh", rw_ms_to_kmh(h->speed), "");
-		modes_json_key(tb, ", ", "frequency_Hz", t->frequency, "");
-		modes_json_key(tb, ", ", "wavelength_m", r->excitations[h->excitation].wavelength,
-		               "");
-		textbuf_printf(tb, "}%s\n", i + 1 < r->hit_count ? "," : "");
-	}
-	textbuf_printf(tb, "  ]\n}\n");
 }
 
 /* The command's steps (commands/commands.h). */

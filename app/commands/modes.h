@@ -6,6 +6,7 @@
 #ifndef RAILWAVE_APP_COMMANDS_MODES_H
 #define RAILWAVE_APP_COMMANDS_MODES_H
 
+#include "analysis/resonance.h"
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "cli/output.h"
@@ -39,21 +40,10 @@ typedef struct modes_opts {
 	const char *out; /* NULL: standard output */
 } modes_opts;
 
-/* P2 of the wheelsets in the mask (bit j: wheelset j, leading first), which
- * share these values; the JSON's p2_frequency_Hz is the first entry's, the
- * leading wheelset's. */
-typedef struct modes_p2 {
-	uint64_t wheels;
-	double mass;      /* kg, unsprung, on one rail */
-	double load;      /* N, static wheel load */
-	double k_contact; /* N/m, Hertz linearised at the load */
-	double frequency; /* Hz */
-} modes_p2;
-
-/* A periodic excitation of frequency v / wavelength. */
+/* A periodic excitation of frequency v / wavelength, with its name. */
 typedef struct modes_excitation {
 	char name[40];
-	double wavelength; /* m */
+	resonance_excitation x;
 } modes_excitation;
 
 /* What an excitation can meet: a body or bogie mode of the rigid track, or
@@ -64,11 +54,6 @@ typedef struct modes_target {
 	double damping_ratio;
 	bool has_damping; /* P2 has none of its own here */
 } modes_target;
-
-typedef struct modes_hit {
-	int excitation, target; /* indices into the result's tables */
-	double speed;           /* m/s */
-} modes_hit;
 
 /* Everything the output needs; modes_result_free frees it. */
 typedef struct modes_result {
@@ -84,13 +69,13 @@ typedef struct modes_result {
 	int mode_count;
 	rw_mode modes[RW_MAX_VEHICLE_DOFS];
 	int p2_count;
-	modes_p2 p2[RW_MAX_WHEELS];
+	resonance_p2 p2[RW_MAX_WHEELS];
 	int excitation_count;
 	modes_excitation excitations[MODES_MAX_EXCITATIONS];
 	int target_count;
 	modes_target targets[RW_MAX_VEHICLE_DOFS + RW_MAX_WHEELS];
 	int hit_count;
-	modes_hit *hits;
+	resonance_hit *hits;
 } modes_result;
 
 /* The options (argv[0] is the subcommand's name); *help set for --help. */

@@ -9,6 +9,7 @@
  * anything); this file chooses the inputs and keeps the values. */
 #include "tui/coupled.h"
 
+#include "analysis/resonance.h"
 #include "railwave/units.h"
 
 #include <math.h>
@@ -217,13 +218,13 @@ static void modes_update(tui_model *m)
 	rw_loads loads;
 	rw_vehicle_static_loads(veh, &loads);
 	rw_vehicle_destroy(veh);
-	/* P2 as `railwave modes` gives it: the unsprung mass on one rail on the
-	 * nominal track through the contact spring at the leading wheel's load */
-	const double hertz = vd.hertz > 0.0 ? vd.hertz : rw_hertz_constant(vd.wheel_radius);
-	const double mass = 0.5 * (vd.wheelset_mass + vd.motor_axle_share * vd.motor_mass);
+	/* P2 as `railwave modes` gives it, on the nominal track: the leading
+	 * wheelset's */
 	const rw_track_def *t = &m->track_def;
 	rw_beam b = {t->rail.ei, t->rail.mass + t->added_mass, t->modulus, t->damping};
-	md->p2 = rw_p2_frequency(&b, mass, rw_hertz_linear_stiffness(hertz, loads.wheels[0].load));
+	resonance_p2 p2[RW_MAX_WHEELS];
+	resonance_p2s(&b, &vd, &loads, p2);
+	md->p2 = p2[0].frequency;
 	md->radius = vd.wheel_radius;
 	md->ok = true;
 }

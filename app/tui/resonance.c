@@ -1,8 +1,11 @@
-/* railwave explorer: the resonance view, `railwave modes` as a picture.
- * The excitation frequencies of the run against speed, the vehicle's modes
- * on rigid track and P2 as bands, the current speed as a cursor, the
- * coincidences marked; beside it Fig. 4 live over the same speeds. */
+/* railwave explorer: the resonance view, `railwave modes` as a picture
+ * (the one analysis of both: analysis/resonance.h). The excitation
+ * frequencies of the run against speed, the vehicle's modes on rigid track
+ * and P2 as bands, the current speed as a cursor, the coincidences marked;
+ * beside it Fig. 4 live over the same speeds. */
 #include "tui/plot.h"
+
+#include "analysis/resonance.h"
 
 #include "railwave/units.h"
 
@@ -41,9 +44,10 @@ static void log_axis(const tui_view *v, int y0, int rows)
 		}
 }
 
-/* The periodic excitations of the explorer's run, as wavelengths (m):
- * the wheel harmonics k = 1..TUI_MODES_HARMONICS (2 pi R / k), joint
- * passing (when there are joints), sleeper passing. */
+/* The periodic excitations of the explorer's run (analysis/resonance.h),
+ * as wavelengths (m): the wheel harmonics k = 1..TUI_MODES_HARMONICS and a
+ * live one above them, joint passing (when there are joints), sleeper
+ * passing. */
 typedef struct res_line {
 	double wavelength;
 	char name[16];
@@ -52,33 +56,28 @@ typedef struct res_line {
 
 static int res_lines(const tui_model *m, res_line *out)
 {
-	int n = 0;
+	resonance_excitation x[RESONANCE_MAX_EXCITATIONS];
 	/* the wheel's radius comes with its masses: without them, no harmonics */
-	const double turn = 2.0 * M_PI * m->modes.radius;
-	for (int k = 1; m->modes.ok && k <= TUI_MODES_HARMONICS; k++) {
-		out[n].wavelength = turn / k;
-		snprintf(out[n].name, sizeof out[n].name, "k%d", k);
-		out[n++].live = m->coupled && m->irr.harmonic && m->irr.order == k;
+	const double radius = m->modes.ok ? m->modes.radius : 0.0;
+	const int n = resonance_excitations(
+	    radius, TUI_MODES_HARMONICS, m->irr.harmonic ? m->irr.order : 0,
+	    m->joints ? m->track_def.joints.spacing : 0.0, m->track_def.sleeper_spacing, NULL, x);
+	for (int i = 0; i < n; i++) {
+		out[i].wavelength = x[i].wavelength;
+		out[i].live = true;
+		if (x[i].kind == RESONANCE_HARMONIC) {
+			snprintf(out[i].name, sizeof out[i].name, "k%d", x[i].order);
+			out[i].live = m->coupled && m->irr.harmonic && m->irr.order == x[i].order;
+		} else {
+			snprintf(out[i].name, sizeof out[i].name, "%s",
+			         x[i].kind == RESONANCE_JOINTS ? "joints" : "sleepers");
+		}
 	}
-	if (m->modes.ok && m->irr.harmonic && m->irr.order > TUI_MODES_HARMONICS) {
-		out[n].wavelength = turn / m->irr.order;
-		snprintf(out[n].name, sizeof out[n].name, "k%d", m->irr.order);
-		out[n++].live = m->coupled;
-	}
-	if (m->joints) {
-		out[n].wavelength = m->track_def.joints.spacing;
-		snprintf(out[n].name, sizeof out[n].name, "joints");
-		out[n++].live = true;
-	}
-	out[n].wavelength = m->track_def.sleeper_spacing;
-	snprintf(out[n].name, sizeof out[n].name, "sleepers");
-	out[n++].live = true;
 	return n;
 }
 
-/* What an excitation can meet: the body and bogie modes (the rigid
- * track's wheelset modes become P2 on the rail, as in `railwave modes`),
- * one per frequency, and P2. */
+/* What an excitation can meet: the body and bogie modes, one per
+ * frequency, and P2 (analysis/resonance.h). */
 typedef struct res_target {
 	double f, zeta; /* Hz; zeta 0: P2, no damping of its own here */
 	char name[48];
@@ -87,28 +86,22 @@ typedef struct res_target {
 
 static int res_targets(const tui_model *m, res_target *out, int cap)
 {
+	resonance_group g[RW_MAX_VEHICLE_DOFS];
+	const int ng = m->modes.ok ? resonance_groups(m->modes.mode, m->modes.count, g) : 0;
 	int n = 0;
-	for (int i = 0; m->modes.ok && i < m->modes.count && n < cap - 1; i++) {
-		const rw_mode *md = &m->modes.mode[i];
-		if (strncmp(md->name, "wheelset", 8) == 0)
-			continue;
-		if (n > 0 && fabs(out[n - 1].f - md->frequency) <= 1e-6 * md->frequency) {
-			/* identical parts: "body 1 pitch" stands for "bodies pitch" */
-			char part[16];
-			int num, len;
-			if (out[n - 1].count++ == 1 &&
-			    sscanf(out[n - 1].name, "%15[a-z] %d %n", part, &num, &len) == 2) {
-				char motion[sizeof out[0].name];
-				snprintf(motion, sizeof motion, "%s", out[n - 1].name + len);
-				snprintf(out[n - 1].name, sizeof out[0].name, "%s %.40s",
-				         strcmp(part, "body") == 0 ? "bodies" : "bogies", motion);
-			}
-			continue;
-		}
+	for (int i = 0; i < ng && n < cap - 1; i++) {
+		const rw_mode *md = &m->modes.mode[g[i].first];
 		out[n].f = md->frequency;
 		out[n].zeta = md->damping_ratio;
-		out[n].count = 1;
-		snprintf(out[n++].name, sizeof out[0].name, "%s", md->name);
+		out[n].count = g[i].last - g[i].first + 1;
+		snprintf(out[n].name, sizeof out[0].name, "%s", md->name);
+		/* identical parts: "body 1 pitch" stands for "bodies pitch" */
+		char part[16];
+		int num, len;
+		if (out[n].count > 1 && sscanf(md->name, "%15[a-z] %d %n", part, &num, &len) == 2)
+			snprintf(out[n].name, sizeof out[0].name, "%s %.40s",
+			         strcmp(part, "body") == 0 ? "bodies" : "bogies", md->name + len);
+		n++;
 	}
 	if (m->modes.ok && n < cap) {
 		out[n].f = m->modes.p2;
@@ -137,7 +130,7 @@ static void plot_modes(tui_view *v, const tui_model *m)
 	const tui_layout *l = &v->lay;
 	const int pw = 2 * l->plot_w, ph = 4 * l->res_h;
 	const double vmax = res_vmax(m);
-	res_line lines[TUI_MODES_HARMONICS + 3];
+	res_line lines[RESONANCE_MAX_EXCITATIONS];
 	const int nl = res_lines(m, lines);
 	res_target tg[RW_MAX_VEHICLE_DOFS + 1];
 	const int nt = res_targets(m, tg, RW_MAX_VEHICLE_DOFS + 1);
