@@ -109,7 +109,8 @@ if have_tui
   tui_src = files(
     'tui/main.c',
     'tui/model.c',
-    'tui/coupled.c',
+    'tui/model_vehicle.c',
+    'tui/model_history.c',
     'tui/keys.c',
     'tui/view.c',
     'tui/plot.c',

@@ -250,16 +250,9 @@ void irregularity_help(FILE *f)
 	        RW_PROFILE_GAP_MAX);
 }
 
-int irregularity_build(const irregularity_opts *o, rw_irregularity_def *def, rail_profile *profile,
-                       diag *d)
+void irregularity_to_def(const irregularity_opts *o, rw_irregularity_def *def)
 {
-	memset(profile, 0, sizeof *profile);
 	*def = rw_irregularity_default_def();
-	if (o->seed_text && !o->track_class)
-		return diag_usage(d,
-		                  "--seed '%s' without --track-class: the seed draws the random "
-		                  "profile of a track class",
-		                  o->seed_text);
 	def->harmonic_count = o->harmonic_count;
 	for (int i = 0; i < o->harmonic_count; i++)
 		def->harmonics[i] = (rw_harmonic){o->order[i], rw_mm_to_m(o->amplitude_mm[i]),
@@ -276,6 +269,19 @@ int irregularity_build(const irregularity_opts *o, rw_irregularity_def *def, rai
 		def->joint_dip = mrad_to_rad(o->joint_dip_mrad);
 	def->track_class = o->track_class;
 	def->seed = o->seed;
+}
+
+int irregularity_build(const irregularity_opts *o, rw_irregularity_def *def, rail_profile *profile,
+                       diag *d)
+{
+	memset(profile, 0, sizeof *profile);
+	*def = rw_irregularity_default_def();
+	if (o->seed_text && !o->track_class)
+		return diag_usage(d,
+		                  "--seed '%s' without --track-class: the seed draws the random "
+		                  "profile of a track class",
+		                  o->seed_text);
+	irregularity_to_def(o, def);
 	if (o->profile) {
 		char err[512];
 		config_status st = rail_profile_read(o->profile, profile, err, sizeof err);

@@ -50,6 +50,10 @@ extern const opt_spec IRREGULARITY_OPTIONS[];
  * convention. */
 void irregularity_help(FILE *f);
 
+/* The core's definition of o, in SI: the one conversion of the
+ * irregularities' units (the explorer's keys go through it too); no file
+ * is read and nothing is checked. */
+void irregularity_to_def(const irregularity_opts *o, rw_irregularity_def *def);
 /* The core's definition of o into def, in SI, and the measured profile
  * read into profile, which def points into (its owner frees it with
  * rail_profile_free). Returns 0, EXIT_USAGE for bad input or EXIT_RUNTIME

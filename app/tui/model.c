@@ -1,7 +1,7 @@
 /* railwave explorer: the model. */
 #include "tui/model.h"
 
-#include "tui/coupled.h"
+#include "tui/model_parts.h"
 
 #include "config/scenario_run.h"
 
@@ -59,7 +59,7 @@ void tui_model_loaded_vehicle(const tui_model *m, rw_loads *out)
 		out->wheels[i].load *= base > 0.0 ? m->axle_load / base : 1.0;
 }
 
-static rw_beam nominal_beam(const rw_track_def *d)
+rw_beam tui_model_nominal_beam(const rw_track_def *d)
 {
 	rw_beam b = {d->rail.ei, d->rail.mass + d->added_mass, d->modulus, d->damping};
 	return b;
@@ -67,7 +67,7 @@ static rw_beam nominal_beam(const rw_track_def *d)
 
 double tui_model_vcr(const tui_model *m)
 {
-	rw_beam b = nominal_beam(&m->track_def);
+	rw_beam b = tui_model_nominal_beam(&m->track_def);
 	return rw_beam_critical_speed(&b);
 }
 
@@ -188,12 +188,10 @@ static rw_status model_build(tui_model *m)
 	if (st != RW_OK)
 		return st;
 	tui_model_loaded_vehicle(m, &m->veh);
-	rw_fe_def def = rw_fe_default_def();
+	rw_fe_def def = scenario_fe_def(&m->start.scn, 0.0);
 	def.speed = m->target;
 	def.max_speed = window_speed(m->target);
 	def.accel = m->accel;
-	def.element = m->start.scn.element;
-	def.dt = m->start.scn.dt;
 	rw_fe *fe = NULL;
 	st = rw_fe_create(&fe, &m->track, &m->veh, &def);
 	if (st != RW_OK)
@@ -268,7 +266,7 @@ int tui_model_init(tui_model *m, const scenario *scn, double accel, diag *d)
 		                  rw_ms_to_kmh(tui_model_vmax(m)));
 	rw_status st = model_build(m);
 	if (st != RW_OK) {
-		rw_beam b = nominal_beam(&m->track_def);
+		rw_beam b = tui_model_nominal_beam(&m->track_def);
 		return scenario_solver_error(scn, &b, st, d);
 	}
 	m->series_now = -1;
@@ -483,7 +481,7 @@ bool tui_model_damping_next(tui_model *m, tui_note *note)
 		m->track_def.damping = old;
 		return false;
 	}
-	rw_beam b = nominal_beam(&m->track_def);
+	rw_beam b = tui_model_nominal_beam(&m->track_def);
 	tui_note_set(note, false,
 	             "damping %.0f kN s/m^2 = %.3f of critical (d cycles 10, 20, 30, "
 	             "45, 60, 100)",
@@ -561,30 +559,6 @@ bool tui_model_wheel_next(tui_model *m, int dir, tui_note *note)
 	return true;
 }
 
-/* One sample of w under the chosen wheel, into the ring. */
-static void time_record(tui_model *m)
-{
-	double t = rw_fe_time(m->fe);
-	if (m->last_sample >= 0.0 && t - m->last_sample < 0.999 * TUI_SAMPLE_DT)
-		return;
-	rw_point p;
-	rw_fe_eval(m->fe, rw_fe_position(m->fe) + m->veh.wheels[m->wheel].offset, &p);
-	m->samp_t[m->time_head] = (float)t;
-	m->samp_w[m->time_head] = (float)p.w;
-	if (rw_fe_vehicle(m->fe)) { /* its state read after this batch */
-		const rw_wheel_state *ws = &m->wstate[m->wheel];
-		m->samp_f[m->time_head] = (float)ws->force;
-		m->samp_r[m->time_head] = (float)(ws->rail_irregularity + ws->wheel_irregularity);
-	} else {
-		m->samp_f[m->time_head] = (float)m->veh.wheels[m->wheel].load;
-		m->samp_r[m->time_head] = 0.0f;
-	}
-	m->time_head = (m->time_head + 1) % TUI_TIME_SAMPLES;
-	if (m->time_count < TUI_TIME_SAMPLES)
-		m->time_count++;
-	m->last_sample = t;
-}
-
 long tui_model_advance(tui_model *m, long want, double deadline, double (*now_fn)(void),
                        const tui_watch *watch, bool *capped, tui_note *note)
 {
@@ -613,105 +587,13 @@ long tui_model_advance(tui_model *m, long want, double deadline, double (*now_fn
 			watch->stepped(watch->ctx, m->fe);
 		if (coupled)
 			tui_coupled_read(m);
-		time_record(m);
+		tui_model_record_time(m);
 		if (done < want && now_fn() > deadline) {
 			*capped = true;
 			break;
 		}
 	}
 	return done;
-}
-
-/* The curve of the current inputs, made when they are new; the oldest one
- * gives way when all are in use. */
-static tui_series *series_current(tui_model *m)
-{
-	tui_config c;
-	memset(&c, 0, sizeof c); /* compared with memcmp: no stray padding bytes */
-	c.vehicle = m->vehicle;
-	c.axle_load = m->axle_load;
-	c.modulus = m->track_def.modulus;
-	c.damping = m->track_def.damping;
-	c.joints = m->joints;
-	c.random = m->random;
-	c.coupled = m->coupled;
-	c.support = (int)m->support;
-	if (m->coupled) { /* the irregularities make another curve of the coupled model only */
-		c.order = m->irr.harmonic ? m->irr.order : 0;
-		c.amplitude = m->irr.harmonic ? m->irr.amplitude_mm : 0.0;
-		c.flat = m->irr.flat ? m->irr.flat_mm : 0.0;
-		c.dip = m->joints ? m->irr.dip_mrad : 0.0;
-		c.fra = m->irr.fra;
-	}
-	m->stamp++;
-	if (m->series_now >= 0 && memcmp(&m->series[m->series_now].config, &c, sizeof c) == 0) {
-		m->series[m->series_now].stamp = m->stamp;
-		return &m->series[m->series_now];
-	}
-	int pick = -1;
-	for (int i = 0; i < TUI_SERIES; i++)
-		if (m->series[i].used && memcmp(&m->series[i].config, &c, sizeof c) == 0)
-			pick = i;
-	if (pick < 0) {
-		pick = 0;
-		for (int i = 0; i < TUI_SERIES; i++) {
-			if (!m->series[i].used) {
-				pick = i;
-				break;
-			}
-			if (m->series[i].stamp < m->series[pick].stamp)
-				pick = i;
-		}
-		tui_series *s = &m->series[pick];
-		memset(s, 0, sizeof *s);
-		s->used = true;
-		s->config = c;
-		s->vmax = tui_model_vmax(m);
-		for (int i = 0; i < TUI_SPEED_BINS; i++)
-			s->fe[i] = s->exact[i] = s->force[i] = NAN;
-		char name[sizeof m->vehicle_names[0]];
-		memcpy(name, m->vehicle_names[m->vehicle], sizeof name);
-		char irr[64] = "";
-		int n = 0;
-		if (c.order)
-			n += snprintf(irr + n, sizeof irr - (size_t)n, ", k%d %.2g mm", c.order,
-			              c.amplitude);
-		if (c.flat > 0.0 && n >= 0 && (size_t)n < sizeof irr)
-			n += snprintf(irr + n, sizeof irr - (size_t)n, ", flat %.0f", c.flat);
-		if (c.dip > 0.0 && n >= 0 && (size_t)n < sizeof irr)
-			n += snprintf(irr + n, sizeof irr - (size_t)n, ", dip %.0f", c.dip);
-		if (c.fra && n >= 0 && (size_t)n < sizeof irr)
-			snprintf(irr + n, sizeof irr - (size_t)n, ", FRA%d", c.fra);
-		snprintf(s->label, sizeof s->label, "%s%s %.0f kN, %s %.0f MPa, c %.0f%s%s%s%s",
-		         name, c.coupled ? " coupled" : "", rw_n_to_kn(m->axle_load),
-		         tui_season_name(m->season), rw_pa_to_mpa(m->track_def.modulus),
-		         rw_ns_to_kns(m->track_def.damping), m->joints ? ", joints" : "",
-		         m->random ? ", random k" : "",
-		         m->support == RW_SUPPORT_LINEAR        ? ""
-		         : m->support == RW_SUPPORT_TENSIONLESS ? ", tensionless"
-		                                                : ", hardening",
-		         irr);
-	}
-	m->series_now = pick;
-	m->series[pick].stamp = m->stamp;
-	return &m->series[pick];
-}
-
-/* More points of the exact curve of s (the uniform nominal track): at least
- * one, then until the clock passes deadline (a point costs 0.6 ms below the
- * critical speed and up to 8 ms far above it). */
-static void series_exact_more(tui_model *m, tui_series *s, double deadline, double (*now_fn)(void))
-{
-	rw_beam b = nominal_beam(&m->track_def);
-	for (bool first = true; s->exact_next < TUI_SPEED_BINS && (first || now_fn() < deadline);
-	     first = false, s->exact_next++) {
-		double v = (s->exact_next + 0.5) / TUI_SPEED_BINS * s->vmax;
-		rw_steady st;
-		rw_metrics mt;
-		if (rw_steady_init(&st, &b, v) == RW_OK &&
-		    rw_steady_metrics(&st, &m->track_def, &m->veh, &mt) == RW_OK)
-			s->exact[s->exact_next] = (float)mt.max_deflection;
-	}
 }
 
 void tui_model_observe(tui_model *m, double deadline, double (*now_fn)(void))
@@ -729,7 +611,7 @@ void tui_model_observe(tui_model *m, double deadline, double (*now_fn)(void))
 		               rw_steady_metrics(&m->steady, &m->track_def, &m->veh,
 		                                 &m->steady_metrics) == RW_OK;
 	}
-	tui_series *s = series_current(m);
+	tui_series *s = tui_model_series(m);
 	/* the start and every change but speed set off a transient: leave
 	 * it out of the curve of max deflection against speed */
 	if (m->metrics_ok && rw_fe_time(m->fe) - m->changed_at > TUI_SETTLE_S) {
@@ -743,5 +625,5 @@ void tui_model_observe(tui_model *m, double deadline, double (*now_fn)(void))
 		}
 	}
 	m->force_peak = 0.0;
-	series_exact_more(m, s, deadline, now_fn);
+	tui_model_series_exact(m, s, deadline, now_fn);
 }

@@ -45,7 +45,7 @@
 #define TUI_CHUNK_MAX    256  /* steps between two looks at the clock, at most */
 #define TUI_SETTLE_S     1.0  /* s after a change before the speed curve records */
 
-/* The coupled vehicle's inputs (tui/coupled.c): steps and ranges, user
+/* The coupled vehicle's inputs (tui/model_vehicle.c): steps and ranges, user
  * units; the bounds are the command line's, railwave/limits.h. */
 #define TUI_HARMONIC_MAX_ORDER RW_HARMONIC_ORDER_MAX
 #define TUI_FLAT_MIN_MM        10.0 /* a flat's length: 10 mm steps up to */
@@ -223,7 +223,7 @@ bool tui_model_random_toggle(tui_model *m, tui_note *note);
 bool tui_model_wheel_next(tui_model *m, int dir, tui_note *note);
 bool tui_model_reset(tui_model *m, tui_note *note);
 
-/* The coupled vehicle's keys (tui/coupled.c). Each switches live: a
+/* The coupled vehicle's keys (tui/model_vehicle.c). Each switches live: a
  * refusal from the core is told in the note and the previous model keeps
  * running. */
 bool tui_model_coupled_toggle(tui_model *m, tui_note *note);

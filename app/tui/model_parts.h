@@ -1,6 +1,8 @@
-/* railwave explorer: the coupled vehicle inside the model, shared by
- * model.c (the inputs every model has) and coupled.c (the masses on the
- * rail, their irregularities, support and readings). Not for the view. */
+/* railwave explorer: what the files of the model share (not for the
+ * view): model.c (the inputs every model has, the solver, the readings),
+ * model_vehicle.c (the masses on the rail, their irregularities, the
+ * support's law, the wheels' and bodies' readings, the modes) and
+ * model_history.c (the second view's curves and w(t)). */
 #ifndef RAILWAVE_APP_TUI_COUPLED_H
 #define RAILWAVE_APP_TUI_COUPLED_H
 
@@ -12,8 +14,21 @@
 void tui_model_changed(tui_model *m);
 /* The current vehicle's constant loads at the chosen axle load. */
 void tui_model_loaded_vehicle(const tui_model *m, rw_loads *out);
+/* The uniform beam of the nominal track of d. */
+rw_beam tui_model_nominal_beam(const rw_track_def *d);
 
-/* coupled.c */
+/* model_history.c */
+/* One sample of w under the chosen wheel, into the ring (every
+ * TUI_SAMPLE_DT of simulated time at most). */
+void tui_model_record_time(tui_model *m);
+/* The curve of the current inputs, made when they are new; the oldest one
+ * gives way when all are in use. */
+tui_series *tui_model_series(tui_model *m);
+/* More points of the exact curve of s: at least one, then until the clock
+ * passes deadline (s, from now_fn). */
+void tui_model_series_exact(tui_model *m, tui_series *s, double deadline, double (*now_fn)(void));
+
+/* model_vehicle.c */
 /* The irregularities' starting values (all off). */
 void tui_coupled_defaults(tui_model *m);
 /* The support's law of the inputs into d (k0 of hardening from its moduli). */

@@ -1,15 +1,17 @@
-/* railwave explorer: the coupled vehicle. The keys that put the vehicle's
- * masses on the rail and excite them (the irregularities of the command
- * line: a wheel harmonic of the paper's eq. 2, a flat on the leading
- * wheel, joint dips, an FRA random profile), and the readings the screen
- * shows of it: every wheel's contact, the dynamic factor, the bodies' and
- * bogies' bounce and pitch, the modes and P2 of the resonance view. All
- * physics comes from the core (rw_fe_set_coupling switches a running
- * solver, keeping its clock and speed, and refuses before changing
- * anything); this file chooses the inputs and keeps the values. */
-#include "tui/coupled.h"
+/* railwave explorer: the model's coupled vehicle. The keys that put the
+ * vehicle's masses on the rail and excite them (the irregularities of the
+ * command line, through its options' one conversion to SI: a wheel
+ * harmonic of the paper's eq. 2, a flat on the leading wheel, joint dips,
+ * an FRA random profile), and what the screen shows of it: every wheel's
+ * contact, the dynamic factor, the bodies' and bogies' bounce and pitch,
+ * the modes and P2 of the resonance view. rw_fe_set_coupling switches the
+ * running solver, keeping its clock and speed, and refuses before
+ * changing anything. */
+#include "tui/model_parts.h"
 
 #include "analysis/resonance.h"
+#include "config/irregularity.h"
+#include "config/scenario.h"
 #include "railwave/units.h"
 
 #include <math.h>
@@ -48,50 +50,46 @@ void tui_coupled_defaults(tui_model *m)
 	applied_record(m); /* the constant loads the model is built with */
 }
 
-/* The lowest modulus anywhere on the track d describes: hardening's k0
- * must stay below it (rw_support). */
-static double lowest_modulus(const rw_track_def *d)
-{
-	double k = d->random.enabled ? d->random.lo : d->modulus;
-	for (int i = 0; !d->random.enabled && i < d->segment_count; i++)
-		k = fmin(k, d->segments[i].modulus);
-	if (d->joints.spacing > 0.0)
-		k *= fmin(1.0, fmin(d->joints.dip, d->joints.bar));
-	return k;
-}
-
 void tui_coupled_support(const tui_model *m, rw_track_def *d)
 {
 	d->support = m->base_track.support;
 	d->support.law = m->support;
 	if (m->support == RW_SUPPORT_HARDENING) {
-		d->support.k0 = TUI_HARDEN_K0_SHARE * lowest_modulus(d);
+		/* below the lowest modulus anywhere on the track, as rw_support
+		 * needs */
+		d->support.k0 = TUI_HARDEN_K0_SHARE * scenario_min_modulus(d);
 		d->support.w0 = rw_mm_to_m(TUI_HARDEN_W0_MM);
 	}
 }
 
-/* The core's irregularities for the inputs. */
+/* The irregularities the keys set, as the command line's options would
+ * give them (config/irregularity.h), into the core's definition. */
 static rw_coupling_def coupling_def(const tui_model *m)
 {
-	rw_coupling_def c = rw_coupling_default_def();
-	rw_irregularity_def *d = &c.irregularity;
+	static const char given[] = "the explorer's"; /* an option's text: given */
 	const tui_irregular *r = &m->irr;
+	irregularity_opts o;
+	irregularity_opts_init(&o);
 	if (r->harmonic) {
-		d->harmonic_count = 1;
-		d->harmonics[0].order = r->order;
-		d->harmonics[0].amplitude = rw_mm_to_m(r->amplitude_mm);
-		d->harmonics[0].phase = 0.0;
+		o.wheel_harmonics = given;
+		o.harmonic_count = 1;
+		o.order[0] = r->order;
+		o.amplitude_mm[0] = r->amplitude_mm;
+		o.phase_deg[0] = 0.0;
 	}
 	if (r->flat) {
-		d->flat_wheel = 0;
-		d->flat_length = rw_mm_to_m(r->flat_mm);
+		o.wheel_flat = given;
+		o.flat_wheel = 1; /* the leading wheel */
+		o.flat_length_mm = r->flat_mm;
 	}
-	if (r->dip_mrad > 0.0 && m->track_def.joints.spacing > 0.0)
-		d->joint_dip = r->dip_mrad * 1e-3;
-	if (r->fra > 0) {
-		d->track_class = r->fra;
-		d->seed = TUI_FRA_SEED;
+	if (r->dip_mrad > 0.0 && m->track_def.joints.spacing > 0.0) {
+		o.joint_dip = given;
+		o.joint_dip_mrad = r->dip_mrad;
 	}
+	o.track_class = r->fra;
+	o.seed = TUI_FRA_SEED;
+	rw_coupling_def c = rw_coupling_default_def();
+	irregularity_to_def(&o, &c.irregularity);
 	return c;
 }
 
@@ -99,15 +97,18 @@ static rw_coupling_def coupling_def(const tui_model *m)
 static bool vehicle_def(const tui_model *m, rw_vehicle_def *out, char *why, size_t cap)
 {
 	const vehicle_desc *v = &m->vehicles[m->vehicle];
-	if (vehicle_masses_missing(v, why, cap))
+	switch (scenario_vehicle_masses(v, m->axle_load, out, NULL)) {
+	case MASSES_OK:
+		return true;
+	case MASSES_NONE:
+		vehicle_masses_missing(v, why, cap);
 		return false;
-	*out = v->body_def;
-	if (rw_vehicle_def_set_axle_load(out, m->axle_load) != RW_OK) {
+	case MASSES_LIGHT:
 		snprintf(why, cap, "its bogies and wheelsets alone weigh more than %.0f kN an axle",
 		         rw_n_to_kn(m->axle_load));
 		return false;
 	}
-	return true;
+	return false;
 }
 
 /* Puts the current vehicle's masses and irregularities on the running
