@@ -48,6 +48,58 @@ bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const str
 	return ini_doc_error(doc, "%s '%s': %s", name, value, why);
 }
 
+void ini_key_given(void *target, const ini_key *k)
+{
+	if (k->given != INI_NONE)
+		*(bool *)((char *)target + k->given) = true;
+}
+
+bool ini_key_number(ini_doc *doc, void *target, const ini_key *k, const char *value)
+{
+	bool ok = ini_doc_number(doc, k->name, value, k->range, (double *)((char *)target + k->at));
+	if (ok)
+		ini_key_given(target, k);
+	return ok;
+}
+
+bool ini_key_section_number(ini_doc *doc, void *target, const ini_key *k, const char *value)
+{
+	char what[48];
+	snprintf(what, sizeof what, "[%s] %s", k->section, k->name);
+	bool ok = ini_doc_number(doc, what, value, k->range, (double *)((char *)target + k->at));
+	if (ok)
+		ini_key_given(target, k);
+	return ok;
+}
+
+bool ini_key_text(ini_doc *doc, void *target, const ini_key *k, const char *value)
+{
+	if (strlen(value) >= k->cap)
+		return ini_doc_error(doc, "%s: longer than %zu characters", k->name, k->cap - 1);
+	memcpy((char *)target + k->at, value, strlen(value) + 1);
+	ini_key_given(target, k);
+	return true;
+}
+
+bool ini_key_read(ini_doc *doc, const ini_key *keys, void *target, const char *section,
+                  const char *name, const char *value)
+{
+	char expected[256] = "";
+	size_t len = 0;
+	for (const ini_key *k = keys; k->section; k++) {
+		if (strcmp(k->section, section) != 0)
+			continue;
+		if (strcmp(k->name, name) == 0)
+			return k->read(doc, target, k, value);
+		int n = snprintf(expected + len, sizeof expected - len, "%s%s", len ? ", " : "",
+		                 k->name);
+		if (n > 0 && (size_t)n < sizeof expected - len)
+			len += (size_t)n;
+	}
+	return ini_doc_error(doc, "unknown key '%s' in [%s] (expected %s)", name, section,
+	                     expected);
+}
+
 /* A line longer than INI_LINE_MAX_CHARS (or than inih's buffer, which
  * would hand it over in pieces and shift every later line number) is
  * refused. str is the whole line, len its bytes with its line break, if

@@ -66,6 +66,37 @@ struct num_spec;
 bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const struct num_spec *spec,
                     double *out);
 
+/* A section's keys as a reader's table: each row names its section and
+ * key, the function that reads the value and where it goes in the
+ * reader's struct (the target), with its range or size. A reader hands
+ * each entry to ini_key_read, which finds its row or refuses the key,
+ * listing the section's keys in the table's order. */
+typedef struct ini_key ini_key;
+/* Reads value into target for row k; false after ini_doc_error. */
+typedef bool (*ini_read_fn)(ini_doc *doc, void *target, const ini_key *k, const char *value);
+#define INI_NONE ((size_t)-1)
+struct ini_key {
+	const char *section; /* without the brackets; NULL ends a table */
+	const char *name;
+	ini_read_fn read;
+	size_t at;                    /* offset of the value in the target */
+	size_t given;                 /* offset of a bool set when read; INI_NONE: none */
+	const struct num_spec *range; /* a number's */
+	size_t cap;                   /* a text's field, bytes */
+};
+/* A number in its range ("NAME 'V': REASON"), the same naming its
+ * section ("[SECTION] NAME 'V': REASON"), a text that fits its field
+ * ("NAME: longer than N characters"). */
+bool ini_key_number(ini_doc *doc, void *target, const ini_key *k, const char *value);
+bool ini_key_section_number(ini_doc *doc, void *target, const ini_key *k, const char *value);
+bool ini_key_text(ini_doc *doc, void *target, const ini_key *k, const char *value);
+/* Marks row k's value given in target. */
+void ini_key_given(void *target, const ini_key *k);
+/* The row of keys for name in section, read into target; an unknown key
+ * is refused: "unknown key 'NAME' in [SECTION] (expected a, b, c)". */
+bool ini_key_read(ini_doc *doc, const ini_key *keys, void *target, const char *section,
+                  const char *name, const char *value);
+
 /* The largest INI file read, bytes: a vehicle or track file is a few
  * kilobytes; anything near this is not one. */
 #define INI_MAX_FILE_BYTES (1024L * 1024L)

@@ -8,6 +8,7 @@
 #include "railwave/units.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,64 +39,94 @@ typedef struct track_parse {
 static const num_spec NUM_BAR_LENGTH = {"m", 0.0, 10.0, false};
 static const num_spec NUM_ZONE = {"m", 0.0, 100.0, true};
 
-static bool track_text(ini_doc *doc, const char *name, const char *value, char *out, size_t cap)
+static bool track_rail(ini_doc *doc, void *target, const ini_key *k, const char *value)
 {
-	if (strlen(value) >= cap)
-		return ini_doc_error(doc, "%s: longer than %zu characters", name, cap - 1);
-	memcpy(out, value, strlen(value) + 1);
-	return true;
+	(void)k;
+	track_parse *p = target;
+	p->rail = rw_rail_find(value);
+	return p->rail ? true
+	               : ini_doc_error(doc, "rail '%s': unknown (expected R65 or UIC60)", value);
 }
 
-static bool track_key_track(ini_doc *doc, track_parse *p, const char *name, const char *value)
+static bool track_season(ini_doc *doc, void *target, const ini_key *k, const char *value)
 {
-	if (strcmp(name, "name") == 0)
-		return track_text(doc, name, value, p->name, sizeof p->name);
-	if (strcmp(name, "description") == 0)
-		return track_text(doc, name, value, p->description, sizeof p->description);
-	if (strcmp(name, "source") == 0)
-		return track_text(doc, name, value, p->source, sizeof p->source);
-	if (strcmp(name, "rail") == 0) {
-		p->rail = rw_rail_find(value);
-		return p->rail ? true
-		               : ini_doc_error(doc, "rail '%s': unknown (expected R65 or UIC60)",
-		                               value);
-	}
-	if (strcmp(name, "season") == 0) {
-		p->season = rw_season_find(value);
-		return p->season
-		           ? true
-		           : ini_doc_error(doc, "season '%s': unknown (expected summer or winter)",
-		                           value);
-	}
-	if (strcmp(name, "ei_MNm2") == 0)
-		return p->has_ei = ini_doc_number(doc, name, value, &NUM_EI, &p->ei);
-	if (strcmp(name, "rail_mass_kg_per_m") == 0)
-		return p->has_rail_mass =
-		           ini_doc_number(doc, name, value, &NUM_RAIL_MASS, &p->rail_mass);
-	if (strcmp(name, "w_foot_cm3") == 0)
-		return p->has_w_foot =
-		           ini_doc_number(doc, name, value, &NUM_SECTION_MODULUS, &p->w_foot);
-	if (strcmp(name, "w_head_cm3") == 0)
-		return p->has_w_head =
-		           ini_doc_number(doc, name, value, &NUM_SECTION_MODULUS, &p->w_head);
-	if (strcmp(name, "modulus_MPa") == 0) {
-		p->modulus_line = doc->line;
-		return p->has_modulus = ini_doc_number(doc, name, value, &NUM_MODULUS, &p->modulus);
-	}
-	if (strcmp(name, "damping_kNs_per_m2") == 0)
-		return p->has_damping = ini_doc_number(doc, name, value, &NUM_DAMPING, &p->damping);
-	if (strcmp(name, "added_mass_kg_per_m") == 0)
-		return p->has_added = ini_doc_number(doc, name, value, &NUM_ADDED_MASS, &p->added);
-	if (strcmp(name, "sleeper_spacing_m") == 0)
-		return p->has_sleeper = ini_doc_number(doc, name, value, &NUM_SLEEPER, &p->sleeper);
-	return ini_doc_error(
-	    doc,
-	    "unknown key '%s' in [track] (expected name, description, source, rail, "
-	    "ei_MNm2, rail_mass_kg_per_m, w_foot_cm3, w_head_cm3, season, modulus_MPa, "
-	    "damping_kNs_per_m2, "
-	    "added_mass_kg_per_m, sleeper_spacing_m)",
-	    name);
+	(void)k;
+	track_parse *p = target;
+	p->season = rw_season_find(value);
+	return p->season
+	           ? true
+	           : ini_doc_error(doc, "season '%s': unknown (expected summer or winter)", value);
 }
+
+/* The modulus, and its line for a refusal once the season is known. */
+static bool track_modulus(ini_doc *doc, void *target, const ini_key *k, const char *value)
+{
+	track_parse *p = target;
+	p->modulus_line = doc->line;
+	return ini_key_number(doc, target, k, value);
+}
+
+static bool track_seed(ini_doc *doc, void *target, const ini_key *k, const char *value)
+{
+	(void)k;
+	track_parse *p = target;
+	char *end = NULL;
+	errno = 0;
+	unsigned long long v = strtoull(value, &end, 10);
+	if (value[0] < '0' || value[0] > '9' || *end != '\0' || errno)
+		return ini_doc_error(doc, "seed '%s': expected a whole number, 0 or more", value);
+	p->seed = (uint64_t)v;
+	return p->has_seed = true;
+}
+
+#define TEXT(S, N, F)                                                                              \
+	{                                                                                          \
+		(S), (N), ini_key_text, offsetof(track_parse, F), INI_NONE, NULL,                  \
+		    sizeof(((track_parse *)0)->F)                                                  \
+	}
+#define NUMBER(S, N, F, G, R)                                                                      \
+	{                                                                                          \
+		(S), (N), ini_key_number, offsetof(track_parse, F), offsetof(track_parse, G), (R), \
+		    0                                                                              \
+	}
+#define OWN(S, N, FN)                                                                              \
+	{                                                                                          \
+		(S), (N), (FN), 0, INI_NONE, NULL, 0                                               \
+	}
+
+/* The keys of [track], [joints] and [random], in the order their refusals
+ * list them; [segments] has positions for keys. */
+static const ini_key track_keys[] = {
+    TEXT("track", "name", name),
+    TEXT("track", "description", description),
+    TEXT("track", "source", source),
+    OWN("track", "rail", track_rail),
+    NUMBER("track", "ei_MNm2", ei, has_ei, &NUM_EI),
+    NUMBER("track", "rail_mass_kg_per_m", rail_mass, has_rail_mass, &NUM_RAIL_MASS),
+    NUMBER("track", "w_foot_cm3", w_foot, has_w_foot, &NUM_SECTION_MODULUS),
+    NUMBER("track", "w_head_cm3", w_head, has_w_head, &NUM_SECTION_MODULUS),
+    OWN("track", "season", track_season),
+    {"track", "modulus_MPa", track_modulus, offsetof(track_parse, modulus),
+     offsetof(track_parse, has_modulus), &NUM_MODULUS, 0},
+    NUMBER("track", "damping_kNs_per_m2", damping, has_damping, &NUM_DAMPING),
+    NUMBER("track", "added_mass_kg_per_m", added, has_added, &NUM_ADDED_MASS),
+    NUMBER("track", "sleeper_spacing_m", sleeper, has_sleeper, &NUM_SLEEPER),
+    NUMBER("joints", "spacing_m", spacing, has_spacing, &NUM_JOINT_SPACING),
+    NUMBER("joints", "offset_m", offset, has_offset, &NUM_POSITION),
+    NUMBER("joints", "zone_m", zone, has_zone, &NUM_ZONE),
+    NUMBER("joints", "dip", dip, has_dip, &NUM_FACTOR),
+    NUMBER("joints", "bar", bar, has_bar, &NUM_FACTOR),
+    NUMBER("joints", "bar_length_m", bar_length, has_bar_length, &NUM_BAR_LENGTH),
+    NUMBER("random", "lo_MPa", lo, has_lo, &NUM_MODULUS),
+    NUMBER("random", "hi_MPa", hi, has_hi, &NUM_MODULUS),
+    NUMBER("random", "corr_m", corr, has_corr, &NUM_CORR),
+    OWN("random", "seed", track_seed),
+    {NULL, NULL, NULL, 0, INI_NONE, NULL, 0},
+};
+
+#undef TEXT
+#undef NUMBER
+#undef OWN
 
 /* "X = MODULUS [: DAMPING]" */
 static bool track_key_segment(ini_doc *doc, track_parse *p, const char *name, const char *value)
@@ -128,65 +159,17 @@ static bool track_key_segment(ini_doc *doc, track_parse *p, const char *name, co
 	return true;
 }
 
-static bool track_key_joints(ini_doc *doc, track_parse *p, const char *name, const char *value)
-{
-	p->in_joints = true;
-	if (strcmp(name, "spacing_m") == 0)
-		return p->has_spacing =
-		           ini_doc_number(doc, name, value, &NUM_JOINT_SPACING, &p->spacing);
-	if (strcmp(name, "offset_m") == 0)
-		return p->has_offset = ini_doc_number(doc, name, value, &NUM_POSITION, &p->offset);
-	if (strcmp(name, "zone_m") == 0)
-		return p->has_zone = ini_doc_number(doc, name, value, &NUM_ZONE, &p->zone);
-	if (strcmp(name, "dip") == 0)
-		return p->has_dip = ini_doc_number(doc, name, value, &NUM_FACTOR, &p->dip);
-	if (strcmp(name, "bar") == 0)
-		return p->has_bar = ini_doc_number(doc, name, value, &NUM_FACTOR, &p->bar);
-	if (strcmp(name, "bar_length_m") == 0)
-		return p->has_bar_length =
-		           ini_doc_number(doc, name, value, &NUM_BAR_LENGTH, &p->bar_length);
-	return ini_doc_error(
-	    doc,
-	    "unknown key '%s' in [joints] (expected spacing_m, offset_m, zone_m, dip, "
-	    "bar, bar_length_m)",
-	    name);
-}
-
-static bool track_key_random(ini_doc *doc, track_parse *p, const char *name, const char *value)
-{
-	p->in_random = true;
-	if (strcmp(name, "lo_MPa") == 0)
-		return p->has_lo = ini_doc_number(doc, name, value, &NUM_MODULUS, &p->lo);
-	if (strcmp(name, "hi_MPa") == 0)
-		return p->has_hi = ini_doc_number(doc, name, value, &NUM_MODULUS, &p->hi);
-	if (strcmp(name, "corr_m") == 0)
-		return p->has_corr = ini_doc_number(doc, name, value, &NUM_CORR, &p->corr);
-	if (strcmp(name, "seed") == 0) {
-		char *end = NULL;
-		errno = 0;
-		unsigned long long v = strtoull(value, &end, 10);
-		if (value[0] < '0' || value[0] > '9' || *end != '\0' || errno)
-			return ini_doc_error(doc, "seed '%s': expected a whole number, 0 or more",
-			                     value);
-		p->seed = (uint64_t)v;
-		return p->has_seed = true;
-	}
-	return ini_doc_error(
-	    doc, "unknown key '%s' in [random] (expected lo_MPa, hi_MPa, corr_m, seed)", name);
-}
-
 static bool track_handler(ini_doc *doc, void *user, const char *section, const char *name,
                           const char *value)
 {
 	track_parse *p = user;
-	if (strcmp(section, "track") == 0)
-		return track_key_track(doc, p, name, value);
 	if (strcmp(section, "segments") == 0)
 		return track_key_segment(doc, p, name, value);
-	if (strcmp(section, "joints") == 0)
-		return track_key_joints(doc, p, name, value);
-	if (strcmp(section, "random") == 0)
-		return track_key_random(doc, p, name, value);
+	const bool joints = strcmp(section, "joints") == 0, random = strcmp(section, "random") == 0;
+	p->in_joints |= joints;
+	p->in_random |= random;
+	if (strcmp(section, "track") == 0 || joints || random)
+		return ini_key_read(doc, track_keys, p, section, name, value);
 	if (section[0] == '\0')
 		return ini_doc_error(
 		    doc,

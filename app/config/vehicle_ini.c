@@ -8,13 +8,14 @@
 #include "railwave/units.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
-/* The keys of the masses' sections, in the order of mass_keys. */
+/* The items of the masses' sections. */
 typedef enum mass_item {
 	MASS_BODY,
 	MASS_BODY_PITCH,
@@ -48,7 +49,7 @@ typedef struct vehicle_parse {
 	rw_wheel wheels[RW_MAX_WHEELS]; /* SI */
 	const char *mass_section;       /* the first section of masses; NULL: none */
 	bool has_mass[MASS_COUNT];
-	double mass[MASS_COUNT]; /* user units, as in mass_keys */
+	double mass[MASS_COUNT]; /* user units, as in vehicle_keys */
 } vehicle_parse;
 
 static const num_spec NUM_BOGIE_BASE = {"m", 0.0, 30.0, false};
@@ -72,32 +73,6 @@ static const num_spec NUM_FRICTION = {"kN", 0.0, 1e3, false};
 static const num_spec NUM_HERTZ = {"GN/m^1.5", 1.0, 1e4, false};
 static const num_spec NUM_SHARE = {"a share", 0.0, 1.0, false};
 
-typedef struct mass_key {
-	const char *section;
-	const char *name;
-	const num_spec *spec;
-} mass_key;
-
-static const mass_key mass_keys[MASS_COUNT] = {
-    [MASS_BODY] = {"body", "mass_t", &NUM_BODY_MASS},
-    [MASS_BODY_PITCH] = {"body", "pitch_inertia_tm2", &NUM_INERTIA},
-    [MASS_BOGIE] = {"bogie", "mass_t", &NUM_BOGIE_MASS},
-    [MASS_BOGIE_PITCH] = {"bogie", "pitch_inertia_tm2", &NUM_INERTIA},
-    [MASS_WHEELSET] = {"wheelset", "mass_t", &NUM_AXLE_MASS},
-    [MASS_RADIUS] = {"wheelset", "radius_m", &NUM_RADIUS},
-    [MASS_PRIMARY_K] = {"primary", "stiffness_kN_per_mm", &NUM_SPRING},
-    [MASS_PRIMARY_C] = {"primary", "damping_kNs_per_m", &NUM_DAMPER},
-    [MASS_SECONDARY_K] = {"secondary", "stiffness_kN_per_mm", &NUM_SPRING},
-    [MASS_SECONDARY_C] = {"secondary", "damping_kNs_per_m", &NUM_DAMPER},
-    [MASS_FRICTION] = {"secondary", "friction_kN", &NUM_FRICTION},
-    [MASS_HERTZ] = {"contact", "hertz_GN_per_m1_5", &NUM_HERTZ},
-    [MASS_MOTOR] = {"motor", "mass_t", &NUM_AXLE_MASS},
-    [MASS_MOTOR_SHARE] = {"motor", "axle_share", &NUM_SHARE},
-};
-
-static const char *const mass_sections[] = {"body",      "bogie",   "wheelset", "primary",
-                                            "secondary", "contact", "motor"};
-
 #define VEHICLE_SECTIONS                                                                           \
 	"[vehicle], [formula] or [wheels]; with a [formula], for the coupled model, [body], "      \
 	"[bogie], [wheelset], [primary], [secondary], [contact], [motor]"
@@ -108,65 +83,100 @@ static const char *const mass_sections[] = {"body",      "bogie",   "wheelset", 
 #define VEHICLE_NO_MASSES                                                                          \
 	"no [body]/[bogie]/[wheelset]/[primary]/[secondary] sections: the vehicle has no masses"
 
-/* A whole positive integer up to max. */
-static bool vehicle_count(ini_doc *doc, const char *name, const char *value, int max, int *out)
+/* A whole positive count up to VEHICLE_MAX_COUNT (sections, bogies, axles). */
+#define VEHICLE_MAX_COUNT 8
+static bool vehicle_count(ini_doc *doc, void *target, const ini_key *k, const char *value)
 {
 	char *end = NULL;
 	errno = 0;
 	long v = strtol(value, &end, 10);
-	if (value[0] == '\0' || end == value || *end != '\0' || errno || v < 1 || v > max)
-		return ini_doc_error(doc, "%s '%s': expected a whole number, 1 to %d", name, value,
-		                     max);
-	*out = (int)v;
+	if (value[0] == '\0' || end == value || *end != '\0' || errno || v < 1 ||
+	    v > VEHICLE_MAX_COUNT)
+		return ini_doc_error(doc, "%s '%s': expected a whole number, 1 to %d", k->name,
+		                     value, VEHICLE_MAX_COUNT);
+	*(int *)((char *)target + k->at) = (int)v;
+	ini_key_given(target, k);
 	return true;
 }
 
-static bool vehicle_text(ini_doc *doc, const char *name, const char *value, char *out, size_t cap)
+static bool vehicle_name(ini_doc *doc, void *target, const ini_key *k, const char *value)
 {
-	if (strlen(value) >= cap)
-		return ini_doc_error(doc, "%s: longer than %zu characters", name, cap - 1);
-	memcpy(out, value, strlen(value) + 1);
-	return true;
+	if (value[0] == '\0')
+		return ini_doc_error(doc, "name: empty");
+	return ini_key_text(doc, target, k, value);
 }
 
-static bool vehicle_key_vehicle(ini_doc *doc, vehicle_parse *p, const char *name, const char *value)
-{
-	if (strcmp(name, "name") == 0) {
-		if (value[0] == '\0')
-			return ini_doc_error(doc, "name: empty");
-		return vehicle_text(doc, name, value, p->name, sizeof p->name);
+#define P vehicle_parse
+#define TEXT(S, N, F, FN)                                                                          \
+	{                                                                                          \
+		(S), (N), (FN), offsetof(P, F), INI_NONE, NULL, sizeof(((P *)0)->F)                \
 	}
-	if (strcmp(name, "description") == 0)
-		return vehicle_text(doc, name, value, p->description, sizeof p->description);
-	if (strcmp(name, "source") == 0)
-		return vehicle_text(doc, name, value, p->source, sizeof p->source);
-	return ini_doc_error(
-	    doc, "unknown key '%s' in [vehicle] (expected name, description, source)", name);
+#define COUNT(N, F, G)                                                                             \
+	{                                                                                          \
+		"formula", (N), vehicle_count, offsetof(P, F), offsetof(P, G), NULL, 0             \
+	}
+#define NUMBER(N, F, G, R)                                                                         \
+	{                                                                                          \
+		"formula", (N), ini_key_number, offsetof(P, F), offsetof(P, G), (R), 0             \
+	}
+#define MASS(S, N, I, R)                                                                           \
+	{                                                                                          \
+		(S), (N), ini_key_section_number, offsetof(P, mass[I]), offsetof(P, has_mass[I]),  \
+		    (R), 0                                                                         \
+	}
+
+/* The keys of [vehicle], [formula] and the masses' sections, in the order
+ * their refusals list them; [wheels] has one key, given once a wheel. */
+static const ini_key vehicle_keys[] = {
+    TEXT("vehicle", "name", name, vehicle_name),
+    TEXT("vehicle", "description", description, ini_key_text),
+    TEXT("vehicle", "source", source, ini_key_text),
+    COUNT("sections", sections, has_sections),
+    COUNT("bogies_per_section", bogies, has_bogies),
+    COUNT("axles_per_bogie", axles, has_axles),
+    NUMBER("bogie_base_m", base, has_base, &NUM_BOGIE_BASE),
+    NUMBER("bogie_centres_m", centres, has_centres, &NUM_CENTRES),
+    NUMBER("section_pitch_m", pitch, has_pitch, &NUM_PITCH),
+    NUMBER("axle_load_kN", axle_load, has_load, &NUM_AXLE_LOAD),
+    MASS("body", "mass_t", MASS_BODY, &NUM_BODY_MASS),
+    MASS("body", "pitch_inertia_tm2", MASS_BODY_PITCH, &NUM_INERTIA),
+    MASS("bogie", "mass_t", MASS_BOGIE, &NUM_BOGIE_MASS),
+    MASS("bogie", "pitch_inertia_tm2", MASS_BOGIE_PITCH, &NUM_INERTIA),
+    MASS("wheelset", "mass_t", MASS_WHEELSET, &NUM_AXLE_MASS),
+    MASS("wheelset", "radius_m", MASS_RADIUS, &NUM_RADIUS),
+    MASS("primary", "stiffness_kN_per_mm", MASS_PRIMARY_K, &NUM_SPRING),
+    MASS("primary", "damping_kNs_per_m", MASS_PRIMARY_C, &NUM_DAMPER),
+    MASS("secondary", "stiffness_kN_per_mm", MASS_SECONDARY_K, &NUM_SPRING),
+    MASS("secondary", "damping_kNs_per_m", MASS_SECONDARY_C, &NUM_DAMPER),
+    MASS("secondary", "friction_kN", MASS_FRICTION, &NUM_FRICTION),
+    MASS("contact", "hertz_GN_per_m1_5", MASS_HERTZ, &NUM_HERTZ),
+    MASS("motor", "mass_t", MASS_MOTOR, &NUM_AXLE_MASS),
+    MASS("motor", "axle_share", MASS_MOTOR_SHARE, &NUM_SHARE),
+    {NULL, NULL, NULL, 0, INI_NONE, NULL, 0},
+};
+
+#undef P
+#undef TEXT
+#undef COUNT
+#undef NUMBER
+#undef MASS
+
+/* The row of a mass item, for what is missing. */
+static const ini_key *vehicle_mass_key(mass_item m)
+{
+	for (const ini_key *k = vehicle_keys; k->section; k++)
+		if (k->at == offsetof(vehicle_parse, mass) + (size_t)m * sizeof(double))
+			return k;
+	return NULL;
 }
 
-static bool vehicle_key_formula(ini_doc *doc, vehicle_parse *p, const char *name, const char *value)
+/* The masses' sections, as they stand in the table, or NULL. */
+static const char *vehicle_mass_section(const char *section)
 {
-	if (strcmp(name, "sections") == 0)
-		return p->has_sections = vehicle_count(doc, name, value, 8, &p->sections);
-	if (strcmp(name, "bogies_per_section") == 0)
-		return p->has_bogies = vehicle_count(doc, name, value, 8, &p->bogies);
-	if (strcmp(name, "axles_per_bogie") == 0)
-		return p->has_axles = vehicle_count(doc, name, value, 8, &p->axles);
-	if (strcmp(name, "bogie_base_m") == 0)
-		return p->has_base = ini_doc_number(doc, name, value, &NUM_BOGIE_BASE, &p->base);
-	if (strcmp(name, "bogie_centres_m") == 0)
-		return p->has_centres = ini_doc_number(doc, name, value, &NUM_CENTRES, &p->centres);
-	if (strcmp(name, "section_pitch_m") == 0)
-		return p->has_pitch = ini_doc_number(doc, name, value, &NUM_PITCH, &p->pitch);
-	if (strcmp(name, "axle_load_kN") == 0)
-		return p->has_load =
-		           ini_doc_number(doc, name, value, &NUM_AXLE_LOAD, &p->axle_load);
-	return ini_doc_error(
-	    doc,
-	    "unknown key '%s' in [formula] (expected sections, bogies_per_section, "
-	    "axles_per_bogie, bogie_base_m, bogie_centres_m, section_pitch_m, "
-	    "axle_load_kN)",
-	    name);
+	for (const ini_key *k = vehicle_keys; k->section; k++)
+		if (k->read == ini_key_section_number && strcmp(k->section, section) == 0)
+			return k->section;
+	return NULL;
 }
 
 /* "OFFSET : LOAD" of one wheel. */
@@ -192,51 +202,18 @@ static bool vehicle_key_wheel(ini_doc *doc, vehicle_parse *p, const char *name, 
 	return true;
 }
 
-/* The section's name as it stands in mass_sections, or NULL. */
-static const char *vehicle_mass_section(const char *section)
-{
-	for (size_t i = 0; i < sizeof mass_sections / sizeof mass_sections[0]; i++)
-		if (strcmp(section, mass_sections[i]) == 0)
-			return mass_sections[i];
-	return NULL;
-}
-
-/* One key of [body], [bogie], ... [motor]. */
-static bool vehicle_key_mass(ini_doc *doc, vehicle_parse *p, const char *section, const char *name,
-                             const char *value)
-{
-	char expected[96] = "";
-	size_t len = 0;
-	for (int i = 0; i < MASS_COUNT; i++) {
-		if (strcmp(mass_keys[i].section, section) != 0)
-			continue;
-		if (strcmp(mass_keys[i].name, name) == 0) {
-			char what[48];
-			snprintf(what, sizeof what, "[%s] %s", section, name);
-			return p->has_mass[i] =
-			           ini_doc_number(doc, what, value, mass_keys[i].spec, &p->mass[i]);
-		}
-		int n = snprintf(expected + len, sizeof expected - len, "%s%s", len ? ", " : "",
-		                 mass_keys[i].name);
-		if (n > 0 && (size_t)n < sizeof expected - len)
-			len += (size_t)n;
-	}
-	return ini_doc_error(doc, "unknown key '%s' in [%s] (expected %s)", name, section,
-	                     expected);
-}
-
 static bool vehicle_handler(ini_doc *doc, void *user, const char *section, const char *name,
                             const char *value)
 {
 	vehicle_parse *p = user;
 	if (strcmp(section, "vehicle") == 0)
-		return vehicle_key_vehicle(doc, p, name, value);
+		return ini_key_read(doc, vehicle_keys, p, section, name, value);
 	if (strcmp(section, "formula") == 0) {
 		if (p->in_wheels)
 			return ini_doc_error(
 			    doc, "[formula] and [wheels] in one file: keep one of them");
 		p->in_formula = true;
-		return vehicle_key_formula(doc, p, name, value);
+		return ini_key_read(doc, vehicle_keys, p, section, name, value);
 	}
 	if (strcmp(section, "wheels") == 0) {
 		if (p->in_formula)
@@ -255,7 +232,7 @@ static bool vehicle_handler(ini_doc *doc, void *user, const char *section, const
 			return ini_doc_error(doc, VEHICLE_WHEELS_MASSES, mass_section);
 		if (!p->mass_section)
 			p->mass_section = mass_section;
-		return vehicle_key_mass(doc, p, mass_section, name, value);
+		return ini_key_read(doc, vehicle_keys, p, mass_section, name, value);
 	}
 	if (section[0] == '\0')
 		return ini_doc_error(doc, "'%s' outside a section (expected " VEHICLE_SECTIONS ")",
@@ -301,7 +278,8 @@ static bool vehicle_build_masses(const vehicle_parse *p, rw_vehicle_def *def, ve
 		else
 			snprintf(
 			    out->masses_missing, sizeof out->masses_missing, "[%s] %s is missing%s",
-			    mass_keys[missing].section, mass_keys[missing].name,
+			    vehicle_mass_key((mass_item)missing)->section,
+			    vehicle_mass_key((mass_item)missing)->name,
 			    missing == MASS_BODY_PITCH ? " (a body on two or more bogies pitches)"
 			    : missing == MASS_BOGIE_PITCH
 			        ? " (a bogie of two or more axles pitches)"
