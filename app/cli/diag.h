@@ -20,8 +20,8 @@ enum {
 #define DIAG_CAP 8192
 
 typedef struct diag {
-	int code;           /* EXIT_OK until a failure is recorded */
-	char msg[DIAG_CAP]; /* one line, without the "railwave: " prefix */
+	int code;            /* EXIT_OK until a failure is recorded */
+	char msg[DIAG_CAP];  /* one line, without the "railwave: " prefix */
 	char note[DIAG_CAP]; /* a line for the user that is no failure; "": none */
 } diag;
 

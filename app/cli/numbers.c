@@ -1,6 +1,7 @@
 /* railwave app: strict number parsing and the allowed ranges. */
 #include "cli/numbers.h"
 
+#include "railwave/alloc.h"
 #include "railwave/limits.h"
 
 #include <ctype.h>
@@ -106,4 +107,14 @@ char *text_trim(char *s)
 	while (len && (s[len - 1] == ' ' || s[len - 1] == '\t'))
 		s[--len] = '\0';
 	return s;
+}
+
+char *text_dup(const char *s, size_t n)
+{
+	char *p = rw_alloc_array(n + 1, 1);
+	if (p) {
+		memcpy(p, s, n);
+		p[n] = '\0';
+	}
+	return p;
 }

@@ -56,5 +56,8 @@ int text_split(const char *text, char sep, char *buf, size_t buf_cap, char **fie
 /* s without the blanks (spaces, tabs) around it, in place: users put them
  * after commas and around colons ("1:0.1, 3:0.05"). */
 char *text_trim(char *s);
+/* The first n bytes of s as a string of its own (strndup through the
+ * allocation hook: free it with rw_free); NULL when out of memory. */
+char *text_dup(const char *s, size_t n);
 
 #endif

@@ -1,5 +1,6 @@
 /* railwave app: option tables and the one option loop. */
 #include "cli/options.h"
+#include "railwave/alloc.h"
 
 #include "cli/diag.h"
 
@@ -240,7 +241,7 @@ int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out
 	va_start(ap, fmt);
 	int n = vsnprintf(NULL, 0, fmt, ap);
 	va_end(ap);
-	char *where = n >= 0 ? malloc((size_t)n + 1) : NULL;
+	char *where = n >= 0 ? rw_alloc_array((size_t)n + 1, 1) : NULL;
 	if (!where)
 		return diag_usage(d, "'%.40s': %s", text, why);
 	va_start(ap, fmt);
@@ -250,6 +251,6 @@ int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out
 	int shown = strlen(text) > 40 ? 40 : (int)strlen(text);
 	int rc = diag_usage(d, "%s '%.*s%s': %s", where, shown, text,
 	                    shown < (int)strlen(text) ? "..." : "", why);
-	free(where);
+	rw_free(where);
 	return rc;
 }

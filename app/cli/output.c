@@ -1,6 +1,7 @@
 /* railwave app: buffered output, written whole or not at all. */
 #define _GNU_SOURCE
 #include "cli/output.h"
+#include "railwave/alloc.h"
 
 #include "cli/diag.h"
 #include "cli/signals.h"
@@ -25,7 +26,7 @@ void textbuf_init(textbuf *tb)
 
 void textbuf_free(textbuf *tb)
 {
-	free(tb->data);
+	rw_free(tb->data);
 	textbuf_init(tb);
 }
 
@@ -39,7 +40,7 @@ static bool textbuf_reserve(textbuf *tb, size_t extra)
 	size_t cap = tb->cap ? tb->cap : 4096;
 	while (cap < tb->len + extra + 1)
 		cap *= 2;
-	char *data = realloc(tb->data, cap);
+	char *data = rw_realloc_array(tb->data, cap, 1);
 	if (!data) {
 		tb->failed = true;
 		return false;

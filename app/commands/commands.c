@@ -7,9 +7,8 @@ int command_run(const command_steps *c, const command_env *env, int argc, char *
 {
 	if (c->run)
 		return c->run(env, argc, argv, d);
-	/* at least a byte each: a size of 0 asks the hook to free */
-	void *opts = rw_alloc_zero(1, c->opts_size ? c->opts_size : 1);
-	void *result = rw_alloc_zero(1, c->result_size ? c->result_size : 1);
+	void *opts = rw_alloc_zero(1, c->opts_size);
+	void *result = rw_alloc_zero(1, c->result_size);
 	int rc = opts && result ? EXIT_OK : diag_fail(d, "out of memory");
 	bool help = false;
 	if (!rc)

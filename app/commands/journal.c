@@ -1,6 +1,7 @@
 /* railwave commands: the durable record of a sweep's finished units. */
 #include "commands/journal.h"
 #include "afile.h"
+#include "railwave/alloc.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -65,14 +66,15 @@ static void sync_dir(const char *path)
 static int read_whole(int fd, char **out, size_t *len)
 {
 	size_t cap = 1 << 16, n = 0;
-	char *buf = malloc(cap + 1);
+	char *buf = rw_alloc_array(cap + 1, 1);
 	if (!buf)
 		return ENOMEM;
 	for (;;) {
 		if (n == cap) {
-			char *b = cap > ((size_t)1 << 40) ? NULL : realloc(buf, 2 * cap + 1);
+			char *b =
+			    cap > ((size_t)1 << 40) ? NULL : rw_realloc_array(buf, 2 * cap + 1, 1);
 			if (!b) {
-				free(buf);
+				rw_free(buf);
 				return ENOMEM;
 			}
 			buf = b;
@@ -83,7 +85,7 @@ static int read_whole(int fd, char **out, size_t *len)
 			continue;
 		if (r < 0) {
 			int e = errno;
-			free(buf);
+			rw_free(buf);
 			return e;
 		}
 		if (r == 0)
@@ -169,7 +171,7 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 			if (ftruncate(fd, 0) != 0 || lseek(fd, 0, SEEK_SET) < 0 ||
 			    write_all(fd, header, header_len) != 0 || fsync(fd) != 0) {
 				int e2 = errno;
-				free(buf);
+				rw_free(buf);
 				close(fd);
 				return diag_fail(d, "--resume: cannot start '%s' again: %s",
 				                 j->path, strerror(e2));
@@ -182,7 +184,7 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 			k = k < sizeof first - 1 ? k : sizeof first - 1;
 			memcpy(first, buf, k);
 			first[k] = '\0';
-			free(buf);
+			rw_free(buf);
 			close(fd);
 			return diag_usage(
 			    d,
@@ -193,7 +195,7 @@ int journal_open(journal *j, const char *out, const char *header, bool resume, j
 		}
 		size_t good =
 		    torn ? header_len : journal_replay(buf, len, header_len, fn, ctx, restored);
-		free(buf);
+		rw_free(buf);
 		j->existed = true;
 		/* what does not hold is cut off, so new lines follow a whole one */
 		if ((!torn && good < len && ftruncate(fd, (off_t)good) != 0) ||

@@ -211,17 +211,6 @@ static int check_set(shard_file *s, int n, shard_file **by_index, diag *d)
 	return EXIT_OK;
 }
 
-/* strndup through the allocation hook. */
-static char *row_copy(const char *row, size_t len)
-{
-	char *p = rw_alloc_array(len + 1, 1);
-	if (p) {
-		memcpy(p, row, len);
-		p[len] = '\0';
-	}
-	return p;
-}
-
 /* --stats: the merged rows of a Monte Carlo sweep, case by case: its
  * realisations are the rows whose realisation column counts 0, 1, ... R-1. */
 static int merge_stats(const char *path, const shard_file *a, shard_file **by_index, diag *d)
@@ -246,7 +235,7 @@ static int merge_stats(const char *path, const shard_file *a, shard_file **by_in
 	long R = 0;
 	for (long u = 0; !rc && u < units; u++) {
 		const char *row = by_index[u % a->count]->rows[u / a->count];
-		rows[u] = row_copy(row, (size_t)(strchr(row, '\n') - row));
+		rows[u] = text_dup(row, (size_t)(strchr(row, '\n') - row));
 		if (!rows[u]) {
 			rc = diag_fail(d, "merge: out of memory");
 			break;
@@ -305,7 +294,9 @@ int merge_shards(int n, const char *const *paths, const char *stats, textbuf *tb
 			const char *e = strchr(row, '\n');
 			textbuf_printf(tb, "%.*s", (int)(e - row + 1), row);
 		}
-		if (stats)
+		/* out of memory for the merged rows: the output says so, and no
+		 * statistics are left without it */
+		if (stats && !tb->failed)
 			rc = merge_stats(stats, &s[0], by_index, d);
 	}
 	for (int i = 0; s && i < n; i++) {

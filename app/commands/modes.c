@@ -2,6 +2,7 @@
  * wheelset's P2 frequency on the track, and the speeds at which the
  * periodic excitations meet them. */
 #include "commands/modes.h"
+#include "railwave/alloc.h"
 
 #include "analysis/resonance.h"
 
@@ -295,7 +296,7 @@ static void modes_targets(modes_result *r)
 static int modes_hits(modes_result *r, diag *d)
 {
 	size_t cap = (size_t)r->excitation_count * (size_t)r->target_count;
-	r->hits = calloc(cap ? cap : 1, sizeof *r->hits);
+	r->hits = rw_alloc_zero(cap, sizeof *r->hits);
 	if (!r->hits)
 		return diag_fail(d, "out of memory");
 	resonance_excitation x[RESONANCE_MAX_EXCITATIONS];
@@ -312,7 +313,7 @@ static int modes_hits(modes_result *r, diag *d)
 int modes_compute(const modes_opts *o, modes_result *res, diag *d)
 {
 	memset(res, 0, sizeof *res);
-	res->scn = calloc(1, sizeof *res->scn);
+	res->scn = rw_alloc_zero(1, sizeof *res->scn);
 	if (!res->scn)
 		return diag_fail(d, "out of memory");
 	scenario *s = res->scn;
@@ -353,8 +354,8 @@ void modes_result_free(modes_result *res)
 {
 	if (res->scn)
 		scenario_free(res->scn);
-	free(res->scn);
-	free(res->hits);
+	rw_free(res->scn);
+	rw_free(res->hits);
 	memset(res, 0, sizeof *res);
 }
 

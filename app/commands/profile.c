@@ -8,6 +8,7 @@
 #include "commands/report.h"
 #include "config/scenario.h"
 #include "railwave/units.h"
+#include "railwave/alloc.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -139,7 +140,7 @@ static bool profile_row_finite(const profile_row *r)
 static int profile_fill_rows(const scenario *s, const profile_range *r, const rw_steady *steady,
                              const rw_fe *fe, profile_result *res, diag *d)
 {
-	res->rows = malloc(sizeof *res->rows * (size_t)r->count);
+	res->rows = rw_alloc_array((size_t)r->count, sizeof *res->rows);
 	if (!res->rows)
 		return diag_fail(d, "out of memory for %d rows", r->count);
 	res->count = r->count;
@@ -308,7 +309,7 @@ int profile_compute(const profile_opts *o, profile_result *res, diag *d)
 {
 	memset(res, 0, sizeof *res);
 	res->method = o->method;
-	res->scn = calloc(1, sizeof *res->scn);
+	res->scn = rw_alloc_zero(1, sizeof *res->scn);
 	if (!res->scn)
 		return diag_fail(d, "out of memory");
 	int rc = scenario_build(&o->scn, res->scn, d);
@@ -327,10 +328,10 @@ int profile_compute(const profile_opts *o, profile_result *res, diag *d)
 
 void profile_result_free(profile_result *res)
 {
-	free(res->rows);
+	rw_free(res->rows);
 	if (res->scn)
 		scenario_free(res->scn);
-	free(res->scn);
+	rw_free(res->scn);
 	memset(res, 0, sizeof *res);
 }
 

@@ -15,6 +15,7 @@
 #include "monotonic.h"
 #include "railwave/units.h"
 #include "render.h"
+#include "railwave/alloc.h"
 
 #include <errno.h>
 #include <math.h>
@@ -419,9 +420,9 @@ static int render_execute(const render_opts *o, const scenario *s, int frames, d
 	                         .gif = o->gif,
 	                         .video = o->mp4};
 	rs = j.rm->encoder_create(&j.enc, &ed, err, sizeof err);
-	j.snap = malloc(sizeof *j.snap);
-	j.rows = calloc((size_t)frames, sizeof *j.rows);
-	j.vehicle0 = calloc(1, sizeof *j.vehicle0);
+	j.snap = rw_alloc_array(1, sizeof *j.snap);
+	j.rows = rw_alloc_zero((size_t)frames, sizeof *j.rows);
+	j.vehicle0 = rw_alloc_zero(1, sizeof *j.vehicle0);
 	const rw_vehicle *veh = rw_fe_vehicle(j.fe);
 	if (veh) {
 		const rw_formula *fm = &rw_vehicle_get_def(veh)->formula;
@@ -430,7 +431,7 @@ static int render_execute(const render_opts *o, const scenario *s, int frames, d
 		                        .bogies = fm->bogies,
 		                        .wheels = rw_fe_loads(j.fe)->wheel_count};
 		j.nv = vehicle_values(&shape);
-		j.veh = calloc((size_t)frames * (size_t)j.nv, sizeof *j.veh);
+		j.veh = rw_alloc_zero((size_t)frames * (size_t)j.nv, sizeof *j.veh);
 	}
 	if (rs != RENDER_OK) {
 		rc = diag_fail(d, "render: %s", err[0] ? err : j.rm->status_message(rs));
@@ -463,10 +464,10 @@ done:
 	j.rm->encoder_destroy(j.enc);
 	j.rm->renderer_destroy(j.r);
 	rw_fe_destroy(j.fe);
-	free(j.snap);
-	free(j.rows);
-	free(j.veh);
-	free(j.vehicle0);
+	rw_free(j.snap);
+	rw_free(j.rows);
+	rw_free(j.veh);
+	rw_free(j.vehicle0);
 	return rc;
 }
 

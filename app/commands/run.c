@@ -10,6 +10,7 @@
 #include "config/scenario.h"
 #include "railwave/units.h"
 #include "render.h"
+#include "railwave/alloc.h"
 
 #include <assert.h>
 #include <math.h>
@@ -188,7 +189,7 @@ static int run_snapshot(const rw_fe *fe, run_result *res, diag *d)
 {
 	rw_fe_view view;
 	rw_fe_view_get(fe, &view);
-	res->snap = malloc(sizeof *res->snap * 2 * (size_t)view.nodes);
+	res->snap = rw_alloc_array(2 * (size_t)view.nodes, sizeof *res->snap);
 	if (!res->snap)
 		return diag_fail(d, "out of memory for the snapshot");
 	for (int i = 0; i < view.nodes; i++) {
@@ -278,7 +279,7 @@ static int run_solve(const run_opts *o, const scenario *s, run_result *res, diag
 		                "--interval %g: %ld rows, more than %ld (give a larger --interval)",
 		                o->interval, res->cap, RUN_MAX_ROWS);
 	} else if (!(res->rows =
-	                 malloc(sizeof *res->rows * (size_t)res->cols * (size_t)res->cap))) {
+	                 rw_alloc_array((size_t)res->cols * (size_t)res->cap, sizeof *res->rows))) {
 		rc = diag_fail(d, "out of memory for %ld rows", res->cap);
 	} else {
 		rc =
@@ -403,11 +404,11 @@ int run_plot(const char *path, const run_result *res, diag *d)
 		else if (res->col[k].kind == RUN_COL_FORCE && res->col[k].index < wheels)
 			force_col[res->col[k].index] = k;
 	}
-	render_series *series = calloc((size_t)wheels + 1, sizeof *series);
-	double *xy = malloc(sizeof *xy * 2 * (size_t)cap * ((size_t)wheels + 1));
+	render_series *series = rw_alloc_zero((size_t)wheels + 1, sizeof *series);
+	double *xy = rw_alloc_array(2 * (size_t)cap * ((size_t)wheels + 1), sizeof *xy);
 	if (!series || !xy || w_col < 0 || res->count < 1) {
-		free(series);
-		free(xy);
+		rw_free(series);
+		rw_free(xy);
 		return diag_fail(d, "--png: %s",
 		                 res->count < 1 ? "no rows to draw" : "out of memory");
 	}
@@ -462,8 +463,8 @@ int run_plot(const char *path, const run_result *res, diag *d)
 	render_plot_def def = {1600, 1000, title, sub, "wheel (offset)", 1, panel, 2};
 	char err[RENDER_ERROR_CAP] = "";
 	render_status st = rm->plot_write(path, &def, err, sizeof err);
-	free(series);
-	free(xy);
+	rw_free(series);
+	rw_free(xy);
 	return st == RENDER_OK ? EXIT_OK : diag_fail(d, "--png '%s': %s", path, err);
 }
 
@@ -543,7 +544,7 @@ int run_parse(int argc, char **argv, run_opts *o, bool *help, diag *d)
 int run_compute(const run_opts *o, run_result *res, diag *d)
 {
 	memset(res, 0, sizeof *res);
-	res->scn = calloc(1, sizeof *res->scn);
+	res->scn = rw_alloc_zero(1, sizeof *res->scn);
 	if (!res->scn)
 		return diag_fail(d, "out of memory");
 	int rc = scenario_build(&o->scn, res->scn, d);
@@ -557,11 +558,11 @@ int run_compute(const run_opts *o, run_result *res, diag *d)
 
 void run_result_free(run_result *res)
 {
-	free(res->rows);
-	free(res->snap);
+	rw_free(res->rows);
+	rw_free(res->snap);
 	if (res->scn)
 		scenario_free(res->scn);
-	free(res->scn);
+	rw_free(res->scn);
 	memset(res, 0, sizeof *res);
 }
 

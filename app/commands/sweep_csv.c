@@ -4,6 +4,7 @@
 #include "commands/report.h"
 #include "commands/sweep_internal.h"
 #include "railwave/units.h"
+#include "railwave/alloc.h"
 
 #include <inttypes.h>
 #include <math.h>
@@ -135,7 +136,7 @@ bool sweep_restore(void *ctx, long u, const char *row, size_t len)
 	if (u >= g->unit_count || u % g->shards != g->shard || g->row[u] ||
 	    sweep_row_fields(row, len) != sweep_field_count(g))
 		return false;
-	g->row[u] = strndup(row, len);
+	g->row[u] = text_dup(row, len);
 	if (!g->row[u])
 		return false;
 	g->restored[u] = 1;

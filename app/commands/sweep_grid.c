@@ -6,6 +6,7 @@
 #include "config/scenario_run.h"
 #include "railwave/limits.h"
 #include "railwave/units.h"
+#include "railwave/alloc.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -124,7 +125,7 @@ static int sweep_speeds(const sweep_opts *o, const scenario *base, sweep_grid *g
 		return diag_usage(d, "--speeds '%s': %.0f speeds, more than %d", text, count,
 		                  SWEEP_MAX_SPEEDS);
 	g->speed_count = (int)count;
-	g->speeds = malloc(sizeof *g->speeds * (size_t)g->speed_count);
+	g->speeds = rw_alloc_array((size_t)g->speed_count, sizeof *g->speeds);
 	if (!g->speeds)
 		return diag_fail(d, "out of memory");
 	for (int i = 0; i < g->speed_count; i++)
@@ -160,13 +161,13 @@ static int sweep_build(const sweep_opts *o, const scenario *base, sweep_grid *g,
 		                  g->case_count, g->realisations, SWEEP_MAX_CASES);
 	g->unit_count = g->case_count * g->realisations;
 	g->threads = o->threads;
-	g->cases = calloc((size_t)g->unit_count, sizeof *g->cases);
+	g->cases = rw_alloc_zero((size_t)g->unit_count, sizeof *g->cases);
 	if (!g->cases)
 		return diag_fail(d, "out of memory for %ld cases", g->unit_count);
 	g->shards = o->has_shard ? o->shards : 1;
 	g->shard = o->has_shard ? o->shard : 0;
-	g->row = calloc((size_t)g->unit_count, sizeof *g->row);
-	g->restored = calloc((size_t)g->unit_count, 1);
+	g->row = rw_alloc_zero((size_t)g->unit_count, sizeof *g->row);
+	g->restored = rw_alloc_zero((size_t)g->unit_count, 1);
 	if (!g->row || !g->restored)
 		return diag_fail(d, "out of memory for %ld units", g->unit_count);
 	long k = 0;
@@ -340,8 +341,8 @@ static int sweep_build_grid(const sweep_opts *o, const scenario *base, sweep_gri
 int sweep_prepare(const sweep_opts *o, sweep_result *res, diag *d)
 {
 	memset(res, 0, sizeof *res);
-	res->base = calloc(1, sizeof *res->base);
-	res->grid = calloc(1, sizeof *res->grid);
+	res->base = rw_alloc_zero(1, sizeof *res->base);
+	res->grid = rw_alloc_zero(1, sizeof *res->grid);
 	if (!res->base || !res->grid)
 		return diag_fail(d, "out of memory");
 	int rc = scenario_build(&o->scn, res->base, d);
@@ -360,18 +361,18 @@ int sweep_prepare(const sweep_opts *o, sweep_result *res, diag *d)
 void sweep_result_free(sweep_result *res)
 {
 	if (res->grid) {
-		free(res->grid->speeds);
-		free(res->grid->cases);
+		rw_free(res->grid->speeds);
+		rw_free(res->grid->cases);
 		for (long u = 0; res->grid->row && u < res->grid->unit_count; u++)
-			free(res->grid->row[u]);
-		free(res->grid->row);
-		free(res->grid->restored);
+			rw_free(res->grid->row[u]);
+		rw_free(res->grid->row);
+		rw_free(res->grid->restored);
 		for (int i = 0; i < SWEEP_MAX_VEHICLES; i++)
 			rw_vehicle_destroy(res->grid->owned[i]);
 	}
-	free(res->grid);
+	rw_free(res->grid);
 	if (res->base)
 		scenario_free(res->base);
-	free(res->base);
+	rw_free(res->base);
 	memset(res, 0, sizeof *res);
 }

@@ -13,6 +13,7 @@
  */
 #include "cli/diag.h"
 #include "commands/sweep.h"
+#include "railwave/alloc.h"
 
 #include <mpi.h>
 
@@ -67,7 +68,7 @@ static int mpi_agree(const char *fingerprint, int rc, int rank, char *why, size_
 	MPI_Comm_size(MPI_COMM_WORLD, &size);
 	agreement mine = {rc, ""};
 	snprintf(mine.fingerprint, sizeof mine.fingerprint, "%s", fingerprint);
-	agreement *all = rank == 0 ? calloc((size_t)size, sizeof *all) : NULL;
+	agreement *all = rank == 0 ? rw_alloc_zero((size_t)size, sizeof *all) : NULL;
 	MPI_Gather(&mine, (int)sizeof mine, MPI_BYTE, all, (int)sizeof mine, MPI_BYTE, 0,
 	           MPI_COMM_WORLD);
 	int job = EXIT_OK;
@@ -95,7 +96,7 @@ static int mpi_agree(const char *fingerprint, int rc, int rank, char *why, size_
 			snprintf(why, cap, "out of memory for %d ranks", size);
 		}
 	}
-	free(all);
+	rw_free(all);
 	int both[2] = {job, rc};
 	MPI_Bcast(both, 2, MPI_INT, 0, MPI_COMM_WORLD);
 	*root_rc = both[1];
@@ -135,7 +136,7 @@ static void serve(sweep_grid *g, int size)
 			g->cases[u].x_end = h.x_end;
 			if (h.status == RW_OK && h.len > 0 &&
 			    (size_t)h.len <= RESULT_CAP - sizeof h) {
-				g->row[u] = strndup(buf + sizeof h, (size_t)h.len);
+				g->row[u] = text_dup(buf + sizeof h, (size_t)h.len);
 				g->restored[u] = 2; /* the numbers are the row's */
 				if (g->row[u])
 					sweep_record(g, u);

@@ -4,6 +4,7 @@
 #include "commands/sweep_internal.h"
 #include "railwave/units.h"
 #include "render.h"
+#include "railwave/alloc.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -99,12 +100,12 @@ int sweep_plot(const char *path, const sweep_grid *g, diag *d)
 	const int panels = vehicle ? 3 : 1, n = g->vehicle_count * g->foundation_count;
 	const int per = mc ? 2 * n : n; /* lines a panel: the means, then the maxima */
 	const size_t cases = (size_t)g->case_count;
-	render_series *series = calloc((size_t)(per * panels), sizeof *series);
+	render_series *series = rw_alloc_zero((size_t)(per * panels), sizeof *series);
 	/* the speeds, then per panel: the values (means), lower and upper band, maxima */
-	double *xy = malloc(sizeof *xy * cases * (1 + 4 * (size_t)panels));
+	double *xy = rw_alloc_array(cases * (1 + 4 * (size_t)panels), sizeof *xy);
 	if (!series || !xy) {
-		free(series);
-		free(xy);
+		rw_free(series);
+		rw_free(xy);
 		return diag_fail(d, "out of memory for the plot");
 	}
 	/* the cases are ordered vehicle, foundation, speed: one run per line */
@@ -174,7 +175,7 @@ int sweep_plot(const char *path, const sweep_grid *g, diag *d)
 	render_plot_def def = {vehicle ? 2400 : 1600, 1000,   title, sub,
 	                       "vehicle, foundation", panels, panel, panels};
 	render_status st = rm->plot_write(path, &def, err, sizeof err);
-	free(series);
-	free(xy);
+	rw_free(series);
+	rw_free(xy);
 	return st == RENDER_OK ? EXIT_OK : diag_fail(d, "--png '%s': %s", path, err);
 }

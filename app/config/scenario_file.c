@@ -1,5 +1,6 @@
 /* railwave app: scenario files (parsed by inih through ini_read). */
 #include "config/scenario_file.h"
+#include "railwave/alloc.h"
 
 #include "config/ini_read.h"
 #include "config/scenario.h"
@@ -84,7 +85,7 @@ int scenario_file_read(const char *path, const char *command, const struct optio
 
 char **scenario_file_argv(int argc, char **argv, scenario_words *w)
 {
-	char **all = calloc((size_t)(argc + w->count + 1), sizeof *all);
+	char **all = rw_alloc_zero((size_t)(argc + w->count + 1), sizeof *all);
 	if (!all)
 		return NULL;
 	all[0] = argv[0];

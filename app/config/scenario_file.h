@@ -34,8 +34,8 @@ int scenario_file_read(const char *path, const char *command, const struct optio
                        option_fn fn, void *ctx, scenario_words *w, diag *d);
 
 /* argv[0], the words of w, then argv[1..argc-1], and a NULL: the argument
- * vector of argc + w->count words to parse; free it (not the words). NULL
- * when memory runs out. */
+ * vector of argc + w->count words to parse; free it (not the words) with
+ * rw_free. NULL when memory runs out. */
 char **scenario_file_argv(int argc, char **argv, scenario_words *w);
 
 #endif

@@ -23,6 +23,7 @@
 #include "commands/run.h"
 #include "commands/sweep.h"
 #include "railwave/units.h"
+#include "railwave/alloc.h"
 
 #include <locale.h>
 #include <stdio.h>
@@ -58,7 +59,7 @@ typedef struct words {
 
 static void words_free(words *w)
 {
-	free(w->argv);
+	rw_free(w->argv);
 	Py_XDECREF(w->keep);
 }
 
@@ -70,7 +71,7 @@ static bool words_from(const char *command, PyObject *list, words *w)
 		return false;
 	}
 	Py_ssize_t n = PyList_GET_SIZE(list);
-	w->argv = calloc((size_t)n + 2, sizeof *w->argv);
+	w->argv = rw_alloc_zero((size_t)n + 2, sizeof *w->argv);
 	w->keep = PyList_New(0);
 	if (!w->argv || !w->keep) {
 		words_free(w);
@@ -504,7 +505,7 @@ static PyObject *py_help(PyObject *self, PyObject *args)
 		sweep_help(f);
 	fclose(f);
 	PyObject *s = PyUnicode_FromStringAndSize(text ? text : "", (Py_ssize_t)len);
-	free(text);
+	free(text); /* open_memstream's, which libc allocated */
 	return s;
 }
 

@@ -1,5 +1,6 @@
 /* railwave explorer: recording the live state with the renderer. */
 #include "tui/record.h"
+#include "railwave/alloc.h"
 
 #include "cli/diag.h"
 #include "cli/frames_dir.h"
@@ -146,10 +147,10 @@ struct tui_record {
 
 int tui_record_create(tui_record **out, const tui_record_opts *o, diag *d)
 {
-	tui_record *r = calloc(1, sizeof *r);
+	tui_record *r = rw_alloc_zero(1, sizeof *r);
 	*out = r;
-	if (r && !(r->snap = malloc(sizeof *r->snap))) {
-		free(r);
+	if (r && !(r->snap = rw_alloc_array(1, sizeof *r->snap))) {
+		rw_free(r);
 		*out = r = NULL;
 	}
 	if (!r)
@@ -481,6 +482,6 @@ void tui_record_quit(tui_record *r, diag *d)
 	if (!r)
 		return;
 	record_finish_quietly(r, d);
-	free(r->snap);
-	free(r);
+	rw_free(r->snap);
+	rw_free(r);
 }
