@@ -1,5 +1,5 @@
 /* railwave merge: the shard files read and put together, without the
- * command line (cmd_merge) or the writing, for the fuzz target too. */
+ * command line (merge_command) or the writing, for the fuzz target too. */
 #ifndef RAILWAVE_APP_MERGE_H
 #define RAILWAVE_APP_MERGE_H
 

@@ -1,35 +1,7 @@
-/* railwave app: vehicles from preset or user INI files.
- *
- * A vehicle file has a [vehicle] section (name, description, source) and
- * either a [formula] section, the description of rw_formula with units in
- * the key names:
- *   sections, bogies_per_section, axles_per_bogie, bogie_base_m,
- *   bogie_centres_m, section_pitch_m, axle_load_kN
- * or a [wheels] section with one line per wheel on this rail:
- *   wheel_m_kN = OFFSET : LOAD   (m from the leading wheel, negative
- *                                 behind; kN on this rail)
- *
- * A [formula] vehicle may also give its masses and springs, for the coupled
- * model (rw_vehicle_def; whole-vehicle values, both rails together):
- *   [body]       mass_t, pitch_inertia_tm2        one car body per section
- *   [bogie]      mass_t, pitch_inertia_tm2        each bogie frame
- *   [wheelset]   mass_t, radius_m                 unsprung mass per wheelset
- *                                                 (with the axle's share of
- *                                                 the motor)
- *   [primary]    stiffness_kN_per_mm, damping_kNs_per_m     per wheelset
- *   [secondary]  stiffness_kN_per_mm, damping_kNs_per_m, friction_kN
- *                                                 per bogie
- *   [contact]    hertz_GN_per_m1_5                default: Zhai's constant
- *                                                 for the wheel radius
- *   [motor]      mass_t, axle_share               a nose-suspended motor per
- *                                                 axle; [wheelset] and
- *                                                 [bogie] masses are then
- *                                                 without it
- * The coupled model needs the body and bogie masses (their pitch inertias
- * where they pitch: a body on more than one bogie, a bogie of more than
- * one axle), the wheelset mass and radius and both stiffnesses; damping and
- * friction default to 0. With masses, axle_load_kN may be left out (the
- * masses give it) and must otherwise agree with them within 1 %.
+/* railwave app: vehicles from preset or user INI files: a [vehicle], and
+ * a [formula] (with the masses and springs of the coupled model in their
+ * own sections) or a list of [wheels]. The file format, key by key, is in
+ * config/README.md; the keys themselves are vehicle_ini.c's table.
  */
 #ifndef RAILWAVE_APP_VEHICLE_INI_H
 #define RAILWAVE_APP_VEHICLE_INI_H
