@@ -1,15 +1,7 @@
-/* railwave app: tracks from preset or user INI files.
- *
- *   [track]     name, description, source, rail = R65|UIC60, ei_MNm2,
- *               rail_mass_kg_per_m, w_foot_cm3, w_head_cm3, season = summer|winter (its default
- *               modulus) or modulus_MPa (with season: inside its range),
- *               damping_kNs_per_m2, added_mass_kg_per_m, sleeper_spacing_m
- *   [segments]  X = MODULUS_MPA [: DAMPING_kNs_per_m2]   from X (m) on
- *   [joints]    spacing_m (required), offset_m, zone_m, dip, bar,
- *               bar_length_m (the others default to rw_track_default_def)
- *   [random]    lo_MPa, hi_MPa, corr_m, seed (all required)
- * Every key is optional except where marked; what a file leaves out keeps
- * the value of rw_track_default_def().
+/* railwave app: tracks from preset or user INI files: [track], and a
+ * varying track's [segments], [joints] and [random] (the file format is
+ * in config/README.md; the keys are track_ini.c's table). What a file
+ * leaves out keeps the value of rw_track_default_def().
  */
 #ifndef RAILWAVE_APP_TRACK_INI_H
 #define RAILWAVE_APP_TRACK_INI_H

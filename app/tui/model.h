@@ -1,15 +1,9 @@
 /* railwave explorer: the model, the physics the screen shows and nothing of
- * how it is drawn or of the user interface's state (tui/ui.h).
- *
- * The inputs the user changes (vehicle, axle load, speed, season and
- * modulus, damping, joints, random stiffness; the model, constant loads or
- * the coupled vehicle, its irregularities and the support's law), the live
- * finite-element solver built from them, the metrics read off it, the
- * exact steady state of the local uniform beam as a reference, and the
- * history buffers of the second view. All physics comes from the core;
- * this file only chooses inputs and keeps values. Buffers are fixed-size
- * members, so the frame loop allocates nothing (the core allocates only
- * when an input change rebuilds its window).
+ * how it is drawn or of the user interface's state (tui/ui.h): the inputs
+ * the keys change, the live solver the scenario layer builds from them,
+ * what is read off it, the exact steady state as a reference, and the
+ * second view's histories. Buffers are fixed-size members, so the frame
+ * loop allocates nothing.
  */
 #ifndef RAILWAVE_APP_TUI_MODEL_H
 #define RAILWAVE_APP_TUI_MODEL_H
