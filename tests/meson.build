@@ -37,6 +37,11 @@ if cmocka_dep.found()
   test('irregularity options', executable('test_irregularity', 'app/test_irregularity.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
   test('run plot thinning', executable('test_run_plot', 'app/test_run_plot.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
   test('readers out of memory at every allocation', executable('test_oom_readers', 'app/test_oom_readers.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 120)
+  # the explorer's model without its screen, where it is built
+  scenario_test_src = have_tui ? files('../app/tui/model.c', '../app/tui/model_vehicle.c', '../app/tui/model_history.c') : []
+  test('scenario layer', executable('test_scenario', 'app/test_scenario.c', scenario_test_src,
+      c_args : ['-DRAILWAVE_TEST_TUI=' + (have_tui ? '1' : '0')],
+      dependencies : [app_cmd_dep, cmocka_dep]), timeout : 120)
 endif
 
 if python.found()
