@@ -123,36 +123,14 @@ static int sweep_shard_option(sweep_opts *o, const char *arg, diag *d)
 	return EXIT_OK;
 }
 
-static int sweep_out_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+/* An option that says where the output goes or how it is shown (--out,
+ * --resume, --progress, --png, --stats): left out of the fingerprint,
+ * then stored as a flag or a file to write. */
+static int sweep_aside_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
+                             diag *d)
 {
-	(void)s;
-	sweep_opts *o = t;
-	sweep_skip(o, arg, w->argv);
-	return opt_out_file("--out", arg, &o->out, d);
-}
-
-static int sweep_resume_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
-                              diag *d)
-{
-	(void)s;
-	(void)arg;
-	(void)d;
-	sweep_opts *o = t;
-	sweep_skip(o, NULL, w->argv);
-	o->resume = true;
-	return EXIT_OK;
-}
-
-static int sweep_progress_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
-                                diag *d)
-{
-	(void)s;
-	(void)arg;
-	(void)d;
-	sweep_opts *o = t;
-	sweep_skip(o, NULL, w->argv);
-	o->progress = true;
-	return EXIT_OK;
+	sweep_skip(t, s->flag ? NULL : arg, w->argv);
+	return s->flag ? opt_store_flag(t, s, arg, w, d) : opt_store_out_file(t, s, arg, w, d);
 }
 
 static int sweep_shard_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
@@ -162,23 +140,6 @@ static int sweep_shard_store(void *t, const opt_spec *s, const char *arg, const 
 	sweep_opts *o = t;
 	sweep_skip(o, arg, w->argv);
 	return sweep_shard_option(o, arg, d);
-}
-
-static int sweep_png_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
-{
-	(void)s;
-	sweep_opts *o = t;
-	sweep_skip(o, arg, w->argv);
-	return opt_out_file("--png", arg, &o->png, d);
-}
-
-static int sweep_stats_store(void *t, const opt_spec *s, const char *arg, const opt_words *w,
-                             diag *d)
-{
-	(void)s;
-	sweep_opts *o = t;
-	sweep_skip(o, arg, w->argv);
-	return opt_out_file("--stats", arg, &o->stats, d);
 }
 
 /* How the work is spread, not what it computes: not fingerprinted. */
@@ -228,14 +189,14 @@ static const opt_spec SWEEP_OPTIONS[] = {
     OPT_TEXT("seasons", sweep_opts, seasons, NULL),
     OPT_TEXT("moduli", sweep_opts, moduli, NULL),
     OPT_TEXT("speeds", sweep_opts, speeds, NULL),
-    OPT_CUSTOM("png", sweep_png_store),
+    {"png", false, sweep_aside_store, offsetof(sweep_opts, png), OPT_NONE, NULL, NULL},
     OPT_NUMBER("distance", sweep_opts, distance, has_distance, &NUM_SWEEP_DISTANCE),
-    OPT_CUSTOM("out", sweep_out_store),
-    OPT_CUSTOM_FLAG("resume", sweep_resume_store),
-    OPT_CUSTOM_FLAG("progress", sweep_progress_store),
+    {"out", false, sweep_aside_store, offsetof(sweep_opts, out), OPT_NONE, NULL, NULL},
+    {"resume", true, sweep_aside_store, offsetof(sweep_opts, resume), OPT_NONE, NULL, NULL},
+    {"progress", true, sweep_aside_store, offsetof(sweep_opts, progress), OPT_NONE, NULL, NULL},
     OPT_CUSTOM("shard", sweep_shard_store),
     OPT_CUSTOM("realisations", sweep_realisations_store),
-    OPT_CUSTOM("stats", sweep_stats_store),
+    {"stats", false, sweep_aside_store, offsetof(sweep_opts, stats), OPT_NONE, NULL, NULL},
     OPT_CUSTOM("threads", sweep_threads_store),
     OPT_END,
 };

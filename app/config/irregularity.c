@@ -79,8 +79,12 @@ static int harmonic_item(irregularity_opts *o, const char *text, int index, char
 }
 
 /* --wheel-harmonics "K:AMP_MM[:PHASE_DEG],...": replaces any given before. */
-static int wheel_harmonics(irregularity_opts *o, const char *text, diag *d)
+static int wheel_harmonics(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                           diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	if (text[0] == '\0')
 		return diag_usage(d, "--wheel-harmonics '': empty value (expected %s,...)",
 		                  HARMONICS_FORM);
@@ -102,8 +106,12 @@ static int wheel_harmonics(irregularity_opts *o, const char *text, diag *d)
 
 /* --wheel-flat WHEEL:LENGTH_MM. The core carries one flat: a second one is
  * refused rather than silently replacing the first. */
-static int wheel_flat(irregularity_opts *o, const char *text, diag *d)
+static int wheel_flat(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                      diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	if (o->wheel_flat)
 		return diag_usage(d, "--wheel-flat '%s': one flat only (already '%s')", text,
 		                  o->wheel_flat);
@@ -127,8 +135,12 @@ static int wheel_flat(irregularity_opts *o, const char *text, diag *d)
 }
 
 /* --rail-harmonic WAVELENGTH_M:AMP_MM */
-static int rail_harmonic(irregularity_opts *o, const char *text, diag *d)
+static int rail_harmonic(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                         diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	char buf[128], *f[3];
 	int n = text_split(text, ':', buf, sizeof buf, f, 3);
 	if (n != 2)
@@ -144,8 +156,12 @@ static int rail_harmonic(irregularity_opts *o, const char *text, diag *d)
 }
 
 /* --track-class FRA1..FRA6 or 1..6, in any case. */
-static int track_class(irregularity_opts *o, const char *text, diag *d)
+static int track_class(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                       diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	const char *digits = strncasecmp(text, "FRA", 3) == 0 ? text + 3 : text;
 	if (digits[0] >= '1' && digits[0] <= '6' && digits[1] == '\0') {
 		o->track_class = digits[0] - '0';
@@ -155,27 +171,6 @@ static int track_class(irregularity_opts *o, const char *text, diag *d)
 }
 
 /* The rows' stores: target is the irregularity_opts. */
-static int harmonics_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
-{
-	(void)s;
-	(void)w;
-	return wheel_harmonics(t, arg, d);
-}
-
-static int flat_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
-{
-	(void)s;
-	(void)w;
-	return wheel_flat(t, arg, d);
-}
-
-static int rail_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
-{
-	(void)s;
-	(void)w;
-	return rail_harmonic(t, arg, d);
-}
-
 static int dip_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
 {
 	(void)s;
@@ -185,13 +180,6 @@ static int dip_store(void *t, const opt_spec *s, const char *arg, const opt_word
 	if (!rc)
 		o->joint_dip = arg;
 	return rc;
-}
-
-static int class_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
-{
-	(void)s;
-	(void)w;
-	return track_class(t, arg, d);
 }
 
 static int seed_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
@@ -209,11 +197,11 @@ static int seed_store(void *t, const opt_spec *s, const char *arg, const opt_wor
 
 /* In the order the help text lists them. */
 const opt_spec IRREGULARITY_OPTIONS[] = {
-    OPT_CUSTOM("wheel-harmonics", harmonics_store),
-    OPT_CUSTOM("wheel-flat", flat_store),
-    OPT_CUSTOM("rail-harmonic", rail_store),
+    OPT_CUSTOM("wheel-harmonics", wheel_harmonics),
+    OPT_CUSTOM("wheel-flat", wheel_flat),
+    OPT_CUSTOM("rail-harmonic", rail_harmonic),
     OPT_CUSTOM("joint-dip", dip_store),
-    OPT_CUSTOM("track-class", class_store),
+    OPT_CUSTOM("track-class", track_class),
     OPT_CUSTOM("seed", seed_store),
     OPT_TEXT("irregularity", irregularity_opts, profile, "a CSV file with the header x_m,z_mm"),
     OPT_END,
