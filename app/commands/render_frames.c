@@ -359,6 +359,94 @@ static int render_check_out(const void *ctx, diag *d)
 	return o->out ? render_check_dir(o->out, o->force, d) : EXIT_OK;
 }
 
+/* Once the run is known to be possible: the writers the build has, the
+ * module, the renderer and the font, then the directory made (or
+ * emptied). */
+static int render_start(render_job *j, double duration, diag *d)
+{
+	const render_opts *o = j->o;
+	char err[RENDER_ERROR_CAP] = "";
+	/* a renderer without the writer asked for: said once the input is good */
+	if (RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_GIF && o->gif)
+		return diag_fail(d, "--gif: this railwave was built without GIF output (it needs "
+		                    "giflib and libimagequant: meson setup -Dgif=enabled)");
+	if (RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_VIDEO && o->mp4)
+		return diag_fail(d, "--mp4: this railwave was built without video output (it "
+		                    "needs libavcodec, libavformat and libswscale: meson setup "
+		                    "-Dvideo=enabled)");
+	if (!(j->rm = render_loader_open("render", d)))
+		return EXIT_RUNTIME;
+	render_def def = render_make_def(o, j->s, duration);
+	render_status rs = j->rm->renderer_create(&j->r, &def, err, sizeof err);
+	/* a font the user named that FreeType cannot read is bad input; the
+	 * default one missing is the installation's failure */
+	if (rs != RENDER_OK)
+		return diag_set(d, rs == RENDER_ERR_FONT && o->font ? EXIT_USAGE : EXIT_RUNTIME,
+		                "render: %s", err[0] ? err : j->rm->status_message(rs));
+	return o->out ? render_prepare_dir(o->out, o->force, d) : EXIT_OK;
+}
+
+/* The encoder of the outputs asked for, and the rows of frames.json. */
+static int render_make_job(render_job *j, diag *d)
+{
+	const render_opts *o = j->o;
+	char err[RENDER_ERROR_CAP] = "";
+	render_encoder_def ed = {.dir = o->out,
+	                         .apng = o->apng,
+	                         .width = o->width,
+	                         .height = o->height,
+	                         .frames = j->frames,
+	                         .fps = o->fps,
+	                         .depth = 3,
+	                         .gif = o->gif,
+	                         .video = o->mp4};
+	render_status rs = j->rm->encoder_create(&j->enc, &ed, err, sizeof err);
+	j->snap = rw_alloc_array(1, sizeof *j->snap);
+	j->rows = rw_alloc_zero((size_t)j->frames, sizeof *j->rows);
+	j->vehicle0 = rw_alloc_zero(1, sizeof *j->vehicle0);
+	const rw_vehicle *veh = rw_fe_vehicle(j->fe);
+	if (veh) {
+		const rw_formula *fm = &rw_vehicle_get_def(veh)->formula;
+		render_vehicle shape = {.coupled = true,
+		                        .sections = fm->sections,
+		                        .bogies = fm->bogies,
+		                        .wheels = rw_fe_loads(j->fe)->wheel_count};
+		j->nv = vehicle_values(&shape);
+		j->veh = rw_alloc_zero((size_t)j->frames * (size_t)j->nv, sizeof *j->veh);
+	}
+	if (rs != RENDER_OK)
+		return diag_fail(d, "render: %s", err[0] ? err : j->rm->status_message(rs));
+	if (!j->snap || !j->rows || !j->vehicle0 || (j->nv > 0 && !j->veh))
+		return diag_fail(d, "out of memory");
+	return EXIT_OK;
+}
+
+/* After the frame loop (rc): what the encoder finished, the count of an
+ * interrupted render, the last progress line and frames.json. */
+static int render_finish(render_job *j, progress *p, int rc, diag *d)
+{
+	const render_opts *o = j->o;
+	char err[RENDER_ERROR_CAP] = "";
+	render_status rs = j->rm->encoder_finish(j->enc, err, sizeof err);
+	if (j->interrupted)
+		rc = render_interrupted_note(o, j->frames, j->rm->encoder_done(j->enc), d);
+	else if (!rc && rs != RENDER_OK)
+		rc = diag_fail(d, "render: %s", err);
+	if (!rc)
+		progress_show(p, j->frames);
+	if (!rc && o->out) {
+		textbuf tb;
+		textbuf_init(&tb);
+		render_sidecar(&tb, o, j->s, j->frames, j->rows, j->vehicle0,
+		               j->rm->renderer_gl_info(j->r));
+		char path[4200];
+		snprintf(path, sizeof path, "%s/frames.json", o->out);
+		rc = output_file(&tb, path, "--out", d);
+		textbuf_free(&tb);
+	}
+	return rc;
+}
+
 static int render_execute(const render_opts *o, const scenario *s, int frames, double duration,
                           diag *d)
 {
@@ -374,96 +462,25 @@ static int render_execute(const render_opts *o, const scenario *s, int frames, d
 	                            .check = render_check_out,
 	                            .ctx = o};
 	int rc = scenario_run_open(s, &span, &j.run, d);
-	if (rc && !j.run.fe)
-		return rc;
 	j.fe = j.run.fe;
-	char err[RENDER_ERROR_CAP] = "";
-	render_status rs = RENDER_OK;
-	/* a renderer without the writer asked for: said once the input is good */
-	if (!rc && RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_GIF && o->gif)
-		rc = diag_fail(d, "--gif: this railwave was built without GIF output (it needs "
-		                  "giflib and libimagequant: meson setup -Dgif=enabled)");
-	if (!rc && RAILWAVE_HAVE_RENDER && !RAILWAVE_HAVE_VIDEO && o->mp4)
-		rc = diag_fail(d, "--mp4: this railwave was built without video output (it needs "
-		                  "libavcodec, libavformat and libswscale: meson setup "
-		                  "-Dvideo=enabled)");
-	/* the module is loaded once the run is known to be possible */
-	if (!rc && !(j.rm = render_loader_open("render", d)))
-		rc = EXIT_RUNTIME;
-	if (!rc) {
-		render_def def = render_make_def(o, s, duration);
-		rs = j.rm->renderer_create(&j.r, &def, err, sizeof err);
-		/* a font the user named that FreeType cannot read is bad input;
-		 * the default one missing is the installation's failure */
-		if (rs != RENDER_OK)
-			rc = diag_set(d,
-			              rs == RENDER_ERR_FONT && o->font ? EXIT_USAGE : EXIT_RUNTIME,
-			              "render: %s", err[0] ? err : j.rm->status_message(rs));
-	}
-	/* the directory is made (or emptied) once the run is known to be
-	 * possible and OpenGL and the font are there */
-	if (!rc && o->out)
-		rc = render_prepare_dir(o->out, o->force, d);
+	if (!rc)
+		rc = render_start(&j, duration, d);
 	if (rc) {
 		if (j.rm)
 			j.rm->renderer_destroy(j.r);
-		rw_fe_destroy(j.fe);
+		scenario_run_close(&j.run);
 		return rc;
 	}
-	render_encoder_def ed = {.dir = o->out,
-	                         .apng = o->apng,
-	                         .width = o->width,
-	                         .height = o->height,
-	                         .frames = frames,
-	                         .fps = o->fps,
-	                         .depth = 3,
-	                         .gif = o->gif,
-	                         .video = o->mp4};
-	rs = j.rm->encoder_create(&j.enc, &ed, err, sizeof err);
-	j.snap = rw_alloc_array(1, sizeof *j.snap);
-	j.rows = rw_alloc_zero((size_t)frames, sizeof *j.rows);
-	j.vehicle0 = rw_alloc_zero(1, sizeof *j.vehicle0);
-	const rw_vehicle *veh = rw_fe_vehicle(j.fe);
-	if (veh) {
-		const rw_formula *fm = &rw_vehicle_get_def(veh)->formula;
-		render_vehicle shape = {.coupled = true,
-		                        .sections = fm->sections,
-		                        .bogies = fm->bogies,
-		                        .wheels = rw_fe_loads(j.fe)->wheel_count};
-		j.nv = vehicle_values(&shape);
-		j.veh = rw_alloc_zero((size_t)frames * (size_t)j.nv, sizeof *j.veh);
+	rc = render_make_job(&j, d);
+	if (!rc) {
+		progress p;
+		memset(&p, 0, sizeof p);
+		rc = render_loop(&j, &j.run.beam, &p, d);
+		rc = render_finish(&j, &p, rc, d);
 	}
-	if (rs != RENDER_OK) {
-		rc = diag_fail(d, "render: %s", err[0] ? err : j.rm->status_message(rs));
-		goto done;
-	}
-	if (!j.snap || !j.rows || !j.vehicle0 || (j.nv > 0 && !j.veh)) {
-		rc = diag_fail(d, "out of memory");
-		goto done;
-	}
-	progress p;
-	memset(&p, 0, sizeof p);
-	rc = render_loop(&j, &j.run.beam, &p, d);
-	rs = j.rm->encoder_finish(j.enc, err, sizeof err);
-	if (j.interrupted)
-		rc = render_interrupted_note(o, frames, j.rm->encoder_done(j.enc), d);
-	else if (!rc && rs != RENDER_OK)
-		rc = diag_fail(d, "render: %s", err);
-	if (!rc)
-		progress_show(&p, frames);
-	if (!rc && o->out) {
-		textbuf tb;
-		textbuf_init(&tb);
-		render_sidecar(&tb, o, s, frames, j.rows, j.vehicle0, j.rm->renderer_gl_info(j.r));
-		char path[4200];
-		snprintf(path, sizeof path, "%s/frames.json", o->out);
-		rc = output_file(&tb, path, "--out", d);
-		textbuf_free(&tb);
-	}
-done:
 	j.rm->encoder_destroy(j.enc);
 	j.rm->renderer_destroy(j.r);
-	rw_fe_destroy(j.fe);
+	scenario_run_close(&j.run);
 	rw_free(j.snap);
 	rw_free(j.rows);
 	rw_free(j.veh);

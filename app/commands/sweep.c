@@ -69,6 +69,98 @@ static int sweep_start_journal(const sweep_opts *o, sweep_grid *g, journal *j, b
 	return rc;
 }
 
+/* Every rank must run this very sweep (an MPMD launch, or another
+ * railwave on some node, would mix sweeps), and none may be left waiting
+ * for one that could not start: the ranks agree on the fingerprint and on
+ * rc, the status each prepared its sweep with. Returns the job's. */
+static int sweep_agree(const sweep_parallel *par, const sweep_opts *o, sweep_result *res, int rc,
+                       bool help, int rank, int ranks, bool journal_new, diag *d)
+{
+	char fp[17] = "help", why[DIAG_CAP] = "";
+	if (!rc && !help)
+		sweep_fingerprint(o, fp);
+	int root_rc = 0;
+	int job = par->agree(fp, rc, rank, why, sizeof why, &root_rc);
+	/* a worker's own failure, unless rank 0 failed too and says it */
+	if (rc && rank > 0 && !root_rc) {
+		fprintf(stderr, "railwave: rank %d: %s\n", rank, d->msg);
+		fflush(stderr);
+	}
+	if (job && !rc)
+		rc = diag_set(d, job, "%s", why);
+	if (res->grid) {
+		res->grid->ranks = ranks;
+		res->grid->parallel = par;
+	}
+	if (rc && res->grid && res->grid->journal)
+		journal_close(res->grid->journal, journal_new); /* refused: as it was */
+	return rc;
+}
+
+/* After a stop signal: what was kept, and where. */
+static int sweep_interrupted(sweep_grid *g, diag *d)
+{
+	long kept = 0;
+	for (long u = g->shard; u < g->unit_count; u += g->shards)
+		kept += g->row[u] != NULL;
+	if (!g->journal)
+		return diag_fail(d, "interrupted; nothing was written");
+	const char *path = g->journal->path;
+	int e = journal_close(g->journal, false);
+	if (e)
+		return diag_fail(d,
+		                 "interrupted; the journal '%s' could not be written whole (%s): "
+		                 "its whole lines still count for --resume",
+		                 path, strerror(e));
+	return diag_fail(d,
+	                 "interrupted: %ld of %ld units are done and kept in '%s'; the same "
+	                 "command with --resume goes on from there",
+	                 kept, (g->unit_count - g->shard + g->shards - 1) / g->shards, path);
+}
+
+/* The solved grid written: the plot, the statistics, the CSV; the journal
+ * kept when the output failed (its units are still good), removed once the
+ * output is in place (its errors then no longer matter). */
+static int sweep_finish(const sweep_opts *o, sweep_grid *g, int rc, diag *d)
+{
+	/* the plot from the rows, as printed: an interrupted, resumed or MPI
+	 * sweep draws the very numbers an uninterrupted one does */
+	for (long u = 0; !rc && o->png && u < g->unit_count; u++)
+		if (g->row[u])
+			sweep_case_from_row(g, u);
+	if (!rc && o->png)
+		rc = sweep_plot(o->png, g, d);
+	if (!rc && o->stats)
+		rc = sweep_stats(g, o->stats, d);
+	if (!rc)
+		rc = sweep_write(o, g, d);
+	if (g->journal)
+		(void)journal_close(g->journal, rc == EXIT_OK);
+	return rc;
+}
+
+/* The units of this process's shard computed on its threads, with the
+ * progress and the stop signals; rank 0 of several farms them out. */
+static int sweep_compute_all(const sweep_opts *o, sweep_result *res, diag *d)
+{
+	sweep_grid *g = res->grid;
+	sweep_progress prog = {isatty(STDERR_FILENO) != 0, 0,   0,
+	                       monotonic_seconds(),        0.0, PTHREAD_MUTEX_INITIALIZER};
+	for (long u = g->shard; u < g->unit_count; u += g->shards)
+		prog.total += g->row[u] == NULL;
+	/* a sweep of a few seconds says nothing, unless asked */
+	if (o->progress || (prog.tty && prog.total > 1))
+		g->progress = &prog;
+	stop_signals saved;
+	stop_signals_catch(sweep_on_signal, &saved);
+	int rc = sweep_solve(res, d);
+	if (g->progress && prog.done > 0)
+		sweep_progress_show(&prog, true);
+	g->progress = NULL;
+	stop_signals_restore(&saved);
+	return rc;
+}
+
 static int sweep_main(const sweep_parallel *par, int argc, char **argv, int rank, int ranks,
                       diag *d)
 {
@@ -90,29 +182,8 @@ static int sweep_main(const sweep_parallel *par, int argc, char **argv, int rank
 		rc = EXIT_RUNTIME;
 	if (!rc && !help && rank == 0)
 		rc = sweep_start_journal(&o, res.grid, &j, &journal_new, d);
-	if (ranks > 1) {
-		/* every rank must run this very sweep (an MPMD launch, or another
-		 * railwave on some node, would mix sweeps), and none may be left
-		 * waiting for one that could not start */
-		char fp[17] = "help", why[DIAG_CAP] = "";
-		if (!rc && !help)
-			sweep_fingerprint(&o, fp);
-		int root_rc = 0;
-		int job = par->agree(fp, rc, rank, why, sizeof why, &root_rc);
-		/* a worker's own failure, unless rank 0 failed too and says it */
-		if (rc && rank > 0 && !root_rc) {
-			fprintf(stderr, "railwave: rank %d: %s\n", rank, d->msg);
-			fflush(stderr);
-		}
-		if (job && !rc)
-			rc = diag_set(d, job, "%s", why);
-		if (res.grid) {
-			res.grid->ranks = ranks;
-			res.grid->parallel = par;
-		}
-		if (rc && res.grid && res.grid->journal)
-			journal_close(res.grid->journal, journal_new); /* refused: as it was */
-	}
+	if (ranks > 1)
+		rc = sweep_agree(par, &o, &res, rc, help, rank, ranks, journal_new, d);
 	if (rc || help || rank > 0) {
 		/* a worker computes the units rank 0 hands out, and says nothing:
 		 * rank 0 speaks for the job */
@@ -123,59 +194,8 @@ static int sweep_main(const sweep_parallel *par, int argc, char **argv, int rank
 			d->msg[0] = '\0';
 		return rc;
 	}
-	sweep_grid *g = res.grid;
-	sweep_progress prog = {isatty(STDERR_FILENO) != 0, 0,   0,
-	                       monotonic_seconds(),        0.0, PTHREAD_MUTEX_INITIALIZER};
-	for (long u = g->shard; u < g->unit_count; u += g->shards)
-		prog.total += g->row[u] == NULL;
-	/* a sweep of a few seconds says nothing, unless asked */
-	if (o.progress || (prog.tty && prog.total > 1))
-		g->progress = &prog;
-	stop_signals saved;
-	stop_signals_catch(sweep_on_signal, &saved);
-	rc = sweep_solve(&res, d);
-	if (g->progress && prog.done > 0)
-		sweep_progress_show(&prog, true);
-	stop_signals_restore(&saved);
-	if (sweep_stopping()) {
-		long kept = 0;
-		for (long u = g->shard; u < g->unit_count; u += g->shards)
-			kept += g->row[u] != NULL;
-		int e = g->journal ? journal_close(g->journal, false) : 0;
-		if (e)
-			rc = diag_fail(
-			    d,
-			    "interrupted; the journal '%s' could not be written whole (%s): "
-			    "its whole lines still count for --resume",
-			    j.path, strerror(e));
-		else
-			rc = g->journal
-			         ? diag_fail(
-			               d,
-			               "interrupted: %ld of %ld units are done and kept in '%s'; "
-			               "the same command with --resume goes on from there",
-			               kept, (g->unit_count - g->shard + g->shards - 1) / g->shards,
-			               j.path)
-			         : diag_fail(d, "interrupted; nothing was written");
-		sweep_result_free(&res);
-		return rc;
-	}
-	/* the plot from the rows, as printed: an interrupted, resumed or MPI
-	 * sweep draws the very numbers an uninterrupted one does */
-	for (long u = 0; !rc && o.png && u < g->unit_count; u++)
-		if (g->row[u])
-			sweep_case_from_row(g, u);
-	if (!rc && o.png)
-		rc = sweep_plot(o.png, g, d);
-	if (!rc && o.stats)
-		rc = sweep_stats(g, o.stats, d);
-	if (!rc)
-		rc = sweep_write(&o, g, d);
-	if (g->journal) {
-		/* kept when the output failed: its units are still good; once the
-		 * output is in place its errors no longer matter */
-		(void)journal_close(g->journal, rc == EXIT_OK);
-	}
+	rc = sweep_compute_all(&o, &res, d);
+	rc = sweep_stopping() ? sweep_interrupted(res.grid, d) : sweep_finish(&o, res.grid, rc, d);
 	sweep_result_free(&res);
 	return rc;
 }
