@@ -121,81 +121,92 @@ static double res_vmax(const tui_model *m)
 	return fmin(rw_kmh_to_ms(kmh), tui_model_vmax(m));
 }
 
-/* The `modes` table as a picture: excitation frequency against speed (one
- * line per excitation, f = v / wavelength), the modes as bands of their
- * half-power width f (1 -/+ zeta) and P2 as a line, the current speed as a
- * cursor, the coincidences marked and the nearest ones listed. */
-static void plot_modes(tui_view *v, const tui_model *m)
-{
-	const tui_layout *l = &v->lay;
-	const int pw = 2 * l->plot_w, ph = 4 * l->res_h;
-	const double vmax = res_vmax(m);
+/* What the chart draws, worked out once a frame. */
+typedef struct res_chart {
 	res_line lines[RESONANCE_MAX_EXCITATIONS];
-	const int nl = res_lines(m, lines);
+	int nl;
 	res_target tg[RW_MAX_VEHICLE_DOFS + 1];
-	const int nt = res_targets(m, tg, RW_MAX_VEHICLE_DOFS + 1);
-	tui_canvas *c = &v->canvas;
-	tui_canvas_clear(c, l->plot_w, l->res_h);
-	for (int i = 0; i < nt; i++) {
-		int y = map_log(tg[i].f, ph);
-		if (tg[i].zeta > 0.0) {
-			int y1 = map_log(tg[i].f * (1.0 + tg[i].zeta), ph);
-			int y2 = map_log(fmax(tg[i].f * (1.0 - tg[i].zeta), RES_F_LO), ph);
+	int nt;
+	double vmax, vnow; /* m/s: the speed axis' end, the current speed */
+	int pw, ph;        /* the canvas, in dots */
+	int best[3];       /* the nearest coincidences, e * (RW_MAX_VEHICLE_DOFS + 1) + i */
+} res_chart;
+
+/* The modes as bands of their half-power width f (1 -/+ zeta) and P2 as a
+ * line. */
+static void res_draw_targets(tui_canvas *c, const res_chart *r)
+{
+	for (int i = 0; i < r->nt; i++) {
+		const res_target *t = &r->tg[i];
+		int y = map_log(t->f, r->ph);
+		if (t->zeta > 0.0) {
+			int y1 = map_log(t->f * (1.0 + t->zeta), r->ph);
+			int y2 = map_log(fmax(t->f * (1.0 - t->zeta), RES_F_LO), r->ph);
 			for (int yy = y1; yy <= y2; yy += 2)
-				for (int px = yy % 4 * 2; px < pw; px += 16)
+				for (int px = yy % 4 * 2; px < r->pw; px += 16)
 					tui_canvas_dot(c, px, yy, TUI_LAYER_GRID);
 		}
-		tui_canvas_dotted_row(c, y, tg[i].zeta > 0.0 ? TUI_LAYER_REF : TUI_LAYER_MARK);
+		tui_canvas_dotted_row(c, y, t->zeta > 0.0 ? TUI_LAYER_REF : TUI_LAYER_MARK);
 	}
-	for (int e = 0; e < nl; e++) {
+}
+
+/* One line per excitation, f = v / wavelength. */
+static void res_draw_lines(tui_canvas *c, const res_chart *r)
+{
+	for (int e = 0; e < r->nl; e++) {
 		int prev = 0;
-		for (int px = 0; px < pw; px++) {
-			double sp = vmax * px / (pw - 1);
-			double f = fmax(sp / lines[e].wavelength, RES_F_LO * 0.5);
-			int py = map_log(f, ph);
+		for (int px = 0; px < r->pw; px++) {
+			double sp = r->vmax * px / (r->pw - 1);
+			double f = fmax(sp / r->lines[e].wavelength, RES_F_LO * 0.5);
+			int py = map_log(f, r->ph);
 			if (px > 0)
 				tui_canvas_line(c, px - 1, prev, px, py,
-				                lines[e].live ? TUI_LAYER_MAIN : TUI_LAYER_ALT);
+				                r->lines[e].live ? TUI_LAYER_MAIN : TUI_LAYER_ALT);
 			prev = py;
 		}
 	}
-	/* the coincidences: a small cross where a line meets a mode or P2 */
-	const double vnow = rw_fe_speed(m->fe);
-	int best[3] = {-1, -1, -1};
+}
+
+/* The coincidences: a small cross where a line meets a mode or P2, and the
+ * three nearest the current speed kept. */
+static void res_draw_hits(tui_canvas *c, res_chart *r)
+{
 	double best_d[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
-	for (int e = 0; e < nl; e++)
-		for (int i = 0; i < nt; i++) {
-			double sp = tg[i].f * lines[e].wavelength;
-			if (!(sp > 0.0 && sp <= vmax))
+	for (int b = 0; b < 3; b++)
+		r->best[b] = -1;
+	for (int e = 0; e < r->nl; e++)
+		for (int i = 0; i < r->nt; i++) {
+			double sp = r->tg[i].f * r->lines[e].wavelength;
+			if (!(sp > 0.0 && sp <= r->vmax))
 				continue;
-			int px = tui_map_x(sp, 0.0, vmax, pw), py = map_log(tg[i].f, ph);
+			int px = tui_map_x(sp, 0.0, r->vmax, r->pw),
+			    py = map_log(r->tg[i].f, r->ph);
 			tui_canvas_line(c, px - 1, py - 1, px + 1, py + 1, TUI_LAYER_MARK);
 			tui_canvas_line(c, px - 1, py + 1, px + 1, py - 1, TUI_LAYER_MARK);
-			double d = fabs(sp - vnow);
+			double d = fabs(sp - r->vnow);
 			for (int b = 0; b < 3; b++)
 				if (d < best_d[b]) {
 					for (int k = 2; k > b; k--) {
 						best_d[k] = best_d[k - 1];
-						best[k] = best[k - 1];
+						r->best[k] = r->best[k - 1];
 					}
 					best_d[b] = d;
-					best[b] = e * (RW_MAX_VEHICLE_DOFS + 1) + i;
+					r->best[b] = e * (RW_MAX_VEHICLE_DOFS + 1) + i;
 					break;
 				}
 		}
-	/* the cursor: the current speed */
-	const int cur = tui_map_x(vnow, 0.0, vmax, pw);
-	for (int y = 0; y < ph; y += 2)
-		tui_canvas_dot(c, cur, y, TUI_LAYER_MARK);
-	tui_blit(v, l->res_y, false);
-	log_axis(v, l->res_y, l->res_h);
+}
+
+/* The cursor's label above the chart, its glyph in the cursor's column
+ * (cur, in dots). */
+static void res_label_cursor(tui_view *v, const res_chart *r, int cur)
+{
+	const tui_layout *l = &v->lay;
 	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
-	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
-	/* the cursor's label above the chart, its glyph in the cursor's column */
 	tui_put(v, l->res_y - 1, l->plot_x - l->axis_w, l->axis_w + l->plot_w + 1, A_NORMAL, "%s",
 	        "");
 	char s[160];
-	snprintf(s, sizeof s, "%.0f km/h", rw_ms_to_kmh(vnow));
+	snprintf(s, sizeof s, "%.0f km/h", rw_ms_to_kmh(r->vnow));
 	const int col = cur / 2, n = tui_text_width(s);
 	if (col >= 0 && col < l->plot_w) {
 		tui_put(v, l->res_y - 1, l->plot_x + col, 1, mark, "%s", v->g.down);
@@ -204,47 +215,63 @@ static void plot_modes(tui_view *v, const tui_model *m)
 		else if (col - 1 - n >= 0)
 			tui_put(v, l->res_y - 1, l->plot_x + col - 1 - n, n, mark, "%s", s);
 	}
-	/* the modes' names at the left (one a row), the lines' at their top end */
+}
+
+/* The modes' names at the left (one a row), the lines' at their top end. */
+static void res_label_names(tui_view *v, const res_chart *r)
+{
+	const tui_layout *l = &v->lay;
+	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
+	const int label = tui_attr(v->term, TUI_PAIR_LABEL);
+	char s[160];
 	int used_row = -1;
-	for (int i = nt - 1; i >= 0; i--) { /* P2 first */
-		int r = map_log(tg[i].f, ph) / 4;
-		if (r < 0 || r >= l->res_h || r == used_row)
+	for (int i = r->nt - 1; i >= 0; i--) { /* P2 first */
+		const res_target *t = &r->tg[i];
+		int row = map_log(t->f, r->ph) / 4;
+		if (row < 0 || row >= l->res_h || row == used_row)
 			continue;
-		used_row = r;
-		if (tg[i].count > 1)
-			snprintf(s, sizeof s, " %s (x%d) %.1f Hz ", tg[i].name, tg[i].count,
-			         tg[i].f);
+		used_row = row;
+		if (t->count > 1)
+			snprintf(s, sizeof s, " %s (x%d) %.1f Hz ", t->name, t->count, t->f);
 		else
-			snprintf(s, sizeof s, " %s %.1f Hz ", tg[i].name, tg[i].f);
-		tui_plot_label(v, l->res_y + r, 0, tg[i].zeta > 0.0 ? label : mark, s);
+			snprintf(s, sizeof s, " %s %.1f Hz ", t->name, t->f);
+		tui_plot_label(v, l->res_y + row, 0, t->zeta > 0.0 ? label : mark, s);
 	}
-	for (int e = 0; e < nl; e++) {
-		if (e >= 3 && e < TUI_MODES_HARMONICS - 1 && !lines[e].live)
+	for (int e = 0; e < r->nl; e++) {
+		const res_line *x = &r->lines[e];
+		if (e >= 3 && e < TUI_MODES_HARMONICS - 1 && !x->live)
 			continue; /* k1-k3, k10 and the live ones: enough to read the fan */
-		double ftop = vmax / lines[e].wavelength; /* at the right edge */
-		int r, colx;
+		double ftop = r->vmax / x->wavelength; /* at the right edge */
+		int row, colx;
 		if (ftop > RES_F_HI) { /* leaves through the top */
-			r = 0;
-			colx = tui_map_x(RES_F_HI * lines[e].wavelength, 0.0, vmax, pw) / 2;
+			row = 0;
+			colx = tui_map_x(RES_F_HI * x->wavelength, 0.0, r->vmax, r->pw) / 2;
 		} else {
-			r = map_log(ftop, ph) / 4;
+			row = map_log(ftop, r->ph) / 4;
 			colx = l->plot_w - 1;
 		}
-		tui_plot_label(v, l->res_y + r, colx,
-		               tui_attr(v->term, lines[e].live ? TUI_PAIR_FE : TUI_PAIR_ALT),
-		               lines[e].name);
+		tui_plot_label(v, l->res_y + row, colx,
+		               tui_attr(v->term, x->live ? TUI_PAIR_FE : TUI_PAIR_ALT), x->name);
 	}
-	/* the nearest coincidences, in the bottom row */
+}
+
+/* The nearest coincidences in the bottom row, why there are no modes, the
+ * title and the speed axis. */
+static void res_label_rest(tui_view *v, const tui_model *m, const res_chart *r)
+{
+	const tui_layout *l = &v->lay;
+	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
+	char s[160];
 	int len = snprintf(s, sizeof s, " nearest coincidences:");
-	for (int b = 0; b < 3 && best[b] >= 0 && len > 0 && (size_t)len < sizeof s; b++) {
-		int e = best[b] / (RW_MAX_VEHICLE_DOFS + 1),
-		    i = best[b] % (RW_MAX_VEHICLE_DOFS + 1);
+	for (int b = 0; b < 3 && r->best[b] >= 0 && len > 0 && (size_t)len < sizeof s; b++) {
+		int e = r->best[b] / (RW_MAX_VEHICLE_DOFS + 1),
+		    i = r->best[b] % (RW_MAX_VEHICLE_DOFS + 1);
 		len += snprintf(s + len, sizeof s - (size_t)len, "%s %s %s %s at %.0f km/h",
-		                b ? "," : "", lines[e].name, v->g.times, tg[i].name,
-		                rw_ms_to_kmh(tg[i].f * lines[e].wavelength));
+		                b ? "," : "", r->lines[e].name, v->g.times, r->tg[i].name,
+		                rw_ms_to_kmh(r->tg[i].f * r->lines[e].wavelength));
 	}
-	if (best[0] < 0)
-		snprintf(s, sizeof s, " no coincidence below %.0f km/h", rw_ms_to_kmh(vmax));
+	if (r->best[0] < 0)
+		snprintf(s, sizeof s, " no coincidence below %.0f km/h", rw_ms_to_kmh(r->vmax));
 	tui_plot_label(v, l->res_y + l->res_h - 1, 0, mark, s);
 	if (!m->modes.ok) {
 		snprintf(s, sizeof s, " no modes: %.120s ", m->modes.why);
@@ -255,7 +282,37 @@ static void plot_modes(tui_view *v, const tui_model *m)
 	         "%s%s modes (rigid track), P2",
 	         v->g.hline, v->g.hline, v->term->utf8 ? "π" : "pi", v->g.dot, v->g.dot);
 	tui_chart_title(v, l->res_y - 2, s);
-	tui_x_axis(v, l->res_y + l->res_h, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
+	tui_x_axis(v, l->res_y + l->res_h, 0.0, r->vmax, rw_ms_to_kmh(1.0), "km/h");
+}
+
+/* The `modes` table as a picture: excitation frequency against speed (one
+ * line per excitation, f = v / wavelength), the modes as bands and P2 as
+ * a line, the current speed as a cursor, the coincidences marked and the
+ * nearest ones listed. */
+static void plot_modes(tui_view *v, const tui_model *m)
+{
+	const tui_layout *l = &v->lay;
+	res_chart r;
+	r.pw = 2 * l->plot_w;
+	r.ph = 4 * l->res_h;
+	r.vmax = res_vmax(m);
+	r.vnow = rw_fe_speed(m->fe);
+	r.nl = res_lines(m, r.lines);
+	r.nt = res_targets(m, r.tg, RW_MAX_VEHICLE_DOFS + 1);
+	tui_canvas *c = &v->canvas;
+	tui_canvas_clear(c, l->plot_w, l->res_h);
+	res_draw_targets(c, &r);
+	res_draw_lines(c, &r);
+	res_draw_hits(c, &r);
+	/* the cursor: the current speed */
+	const int cur = tui_map_x(r.vnow, 0.0, r.vmax, r.pw);
+	for (int y = 0; y < r.ph; y += 2)
+		tui_canvas_dot(c, cur, y, TUI_LAYER_MARK);
+	tui_blit(v, l->res_y, false);
+	log_axis(v, l->res_y, l->res_h);
+	res_label_cursor(v, &r, cur);
+	res_label_names(v, &r);
+	res_label_rest(v, m, &r);
 }
 
 void tui_plot_resonance(tui_view *v, const tui_model *m, double wall)
