@@ -210,7 +210,7 @@ static void modes_p2_all(modes_result *r, const rw_vehicle *veh, const rw_vehicl
 	rw_loads loads;
 	rw_vehicle_static_loads(veh, &loads);
 	r->p2_count = resonance_p2s(&r->beam, def, &loads, r->p2);
-	if (!r->support_varies)
+	if (!r->modulus_varies)
 		return;
 	/* P2 rises with the modulus: its range over the track's moduli */
 	const rw_track_def *t = &r->scn->track;
@@ -328,7 +328,7 @@ int modes_compute(const modes_opts *o, modes_result *res, diag *d)
 		return rc;
 	const rw_track_def *t = &s->track;
 	res->beam = (rw_beam){t->rail.ei, t->rail.mass + t->added_mass, t->modulus, t->damping};
-	res->support_varies = t->segment_count > 0 || t->random.enabled;
+	res->modulus_varies = t->segment_count > 0 || t->random.enabled;
 	res->joint_spacing = o->has_joints ? o->joints : t->joints.spacing;
 	res->vmin = rw_kmh_to_ms(o->vmin);
 	res->vmax = rw_kmh_to_ms(o->vmax);

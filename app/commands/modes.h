@@ -60,8 +60,8 @@ typedef struct modes_result {
 	scenario *scn;          /* what was computed */
 	rw_vehicle_def vehicle; /* the vehicle's masses, --axle-load applied */
 	rw_beam beam;           /* the track's beam at its modulus */
-	bool support_varies;    /* segments or a random field: P2 is at the modulus alone */
-	double p2_lo, p2_hi;    /* Hz, P2 over the track's moduli when support_varies */
+	bool modulus_varies;    /* segments or a random field: P2 is at the modulus alone */
+	double p2_lo, p2_hi;    /* Hz, P2 over the track's moduli when modulus_varies */
 	double k_lo, k_hi;      /* N/m^2, those moduli */
 	double joint_spacing;   /* m; 0: no joints */
 	double vmin, vmax;      /* m/s */

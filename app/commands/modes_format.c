@@ -43,7 +43,7 @@ static void modes_text_p2(textbuf *tb, const modes_result *r)
 		               rw_n_to_kn(r->p2[g].load), r->p2[g].k_contact * 1e-6,
 		               r->p2[g].frequency);
 	}
-	if (r->support_varies)
+	if (r->modulus_varies)
 		textbuf_printf(
 		    tb,
 		    "  the track's modulus varies from %g to %g MPa: P2 from %.4g to %.4g "
@@ -174,7 +174,7 @@ static void modes_json_inputs(textbuf *tb, const modes_result *r)
 	modes_json_key(tb, "    ", "ei_MNm2", rw_nm2_to_mnm2(r->beam.ei), ",\n");
 	modes_json_key(tb, "    ", "mass_kg_per_m", r->beam.mass, ",\n");
 	modes_json_key(tb, "    ", "modulus_MPa", rw_pa_to_mpa(r->beam.modulus), ",\n");
-	textbuf_printf(tb, "    \"modulus_varies\": %s,\n", r->support_varies ? "true" : "false");
+	textbuf_printf(tb, "    \"modulus_varies\": %s,\n", r->modulus_varies ? "true" : "false");
 	modes_json_key(tb, "    ", "sleeper_spacing_m", s->track.sleeper_spacing, ",\n");
 	if (r->joint_spacing > 0.0)
 		modes_json_key(tb, "    ", "joint_spacing_m", r->joint_spacing, "\n");
@@ -205,7 +205,7 @@ static void modes_json_p2(textbuf *tb, const modes_result *r)
 		textbuf_printf(tb, "}%s\n", g + 1 < r->p2_count ? "," : "");
 	}
 	textbuf_printf(tb, "  ],\n");
-	if (r->support_varies) {
+	if (r->modulus_varies) {
 		textbuf_printf(tb, "  \"p2_range_Hz\": [");
 		report_number(tb, r->p2_lo);
 		textbuf_printf(tb, ", ");

@@ -102,7 +102,7 @@ static void model_compose_track(tui_model *m)
 		d->random.corr = TUI_RANDOM_CORR;
 	}
 	d->random.enabled = m->random;
-	tui_coupled_support(m, d);
+	tui_model_law(m, d);
 }
 
 /* The maxima "since the last change" start again. */

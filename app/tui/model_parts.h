@@ -31,8 +31,8 @@ void tui_model_series_exact(tui_model *m, tui_series *s, double deadline, double
 /* model_vehicle.c */
 /* The irregularities' starting values (all off). */
 void tui_coupled_defaults(tui_model *m);
-/* The support's law of the inputs into d (k0 of hardening from its moduli). */
-void tui_coupled_support(const tui_model *m, rw_track_def *d);
+/* The foundation's law of the inputs into d (hardening's k0 from its moduli). */
+void tui_model_law(const tui_model *m, rw_track_def *d);
 /* Asks for the current inputs of the coupled vehicle (m->coupled, irr,
  * vehicle, axle load) to be put on the solver at the next commit. */
 void tui_coupled_request(tui_model *m);

@@ -50,7 +50,7 @@ void tui_coupled_defaults(tui_model *m)
 	applied_record(m); /* the constant loads the model is built with */
 }
 
-void tui_coupled_support(const tui_model *m, rw_track_def *d)
+void tui_model_law(const tui_model *m, rw_track_def *d)
 {
 	d->support = m->base_track.support;
 	d->support.law = m->support;
