@@ -9,8 +9,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The command's own options beside the physical ones: rows, or a getopt
+ * table with its handler (the form tui/main.c still has). */
 typedef struct scenario_read {
-	const struct option *extra;
+	const opt_group *groups;
+	int count;
+	const opt_legacy *legacy;
 	scenario_words *words;
 } scenario_read;
 
@@ -24,6 +28,18 @@ static bool scenario_in_table(const struct option *table, const char *name)
 	return false;
 }
 
+/* True when name is the whole name of one of the command's options that
+ * takes a value. */
+static bool scenario_takes(const scenario_read *r, const char *name)
+{
+	if (opt_table_has_value(PHYS_OPTIONS, name))
+		return true;
+	for (int i = 0; i < r->count; i++)
+		if (opt_table_has_value(r->groups[i].specs, name))
+			return true;
+	return r->legacy && scenario_in_table(r->legacy->table, name);
+}
+
 /* One "key = value" of a scenario file: the option --key=value. */
 static bool scenario_entry(ini_doc *doc, void *user, const char *section, const char *name,
                            const char *value)
@@ -34,7 +50,7 @@ static bool scenario_entry(ini_doc *doc, void *user, const char *section, const 
 		return ini_doc_error(doc, "[%s]: expected the section [scenario]", section);
 	if (strcmp(name, "scenario") == 0)
 		return ini_doc_error(doc, "scenario: a scenario file cannot name another");
-	if (!opt_table_has_value(PHYS_OPTIONS, name) && !scenario_in_table(r->extra, name))
+	if (!scenario_takes(r, name))
 		return ini_doc_error(
 		    doc,
 		    "'%s': not an option of the explorer (expected an option's whole "
@@ -49,13 +65,13 @@ static bool scenario_entry(ini_doc *doc, void *user, const char *section, const 
 	return true;
 }
 
-int scenario_file_read(const char *path, const char *command, const struct option *extra,
-                       option_fn fn, void *ctx, scenario_words *w, diag *d)
+static int scenario_file_words(const char *path, const char *command, const scenario_read *r,
+                               diag *d)
 {
 	char err[320];
+	scenario_words *w = r->words;
 	w->count = 0;
-	scenario_read r = {extra, w};
-	config_status st = ini_read_file(path, scenario_entry, &r, err, sizeof err);
+	config_status st = ini_read_file(path, scenario_entry, (void *)r, err, sizeof err);
 	if (st != CONFIG_OK)
 		return diag_set(d, config_exit(st), "--scenario '%s': %s", path, err);
 	/* each value on its own, so a refusal can name its line: read as an
@@ -65,10 +81,15 @@ int scenario_file_read(const char *path, const char *command, const struct optio
 	for (int i = 0; i < w->count; i++) {
 		char *one[] = {(char *)command, w->word[i], NULL};
 		phys_opts phys;
+		phys_opts_init(&phys);
+		opt_group groups[8] = {{PHYS_OPTIONS, &phys, NULL}};
+		for (int g = 0; g < r->count && g + 1 < 8; g++)
+			groups[g + 1] = r->groups[g];
 		bool help = false;
 		diag e;
 		diag_init(&e);
-		int rc = options_parse(command, 2, one, &phys, extra, fn, ctx, &help, &e);
+		int rc = opt_parse_legacy(command, 2, one, groups,
+		                          1 + (r->count < 7 ? r->count : 7), r->legacy, &help, &e);
 		if (!rc) {
 			scenario alone;
 			rc = scenario_resolve(&phys, &alone, &e);
@@ -81,6 +102,21 @@ int scenario_file_read(const char *path, const char *command, const struct optio
 		}
 	}
 	return EXIT_OK;
+}
+
+int scenario_file_read(const char *path, const char *command, const struct option *extra,
+                       option_fn fn, void *ctx, scenario_words *w, diag *d)
+{
+	const opt_legacy legacy = {extra, fn, ctx};
+	const scenario_read r = {NULL, 0, &legacy, w};
+	return scenario_file_words(path, command, &r, d);
+}
+
+int scenario_file_read_groups(const char *path, const char *command, const opt_group *groups,
+                              int count, scenario_words *w, diag *d)
+{
+	const scenario_read r = {groups, count, NULL, w};
+	return scenario_file_words(path, command, &r, d);
 }
 
 char **scenario_file_argv(int argc, char **argv, scenario_words *w)

@@ -32,6 +32,12 @@ typedef struct scenario_words {
  * speed '1e9': ..."). */
 int scenario_file_read(const char *path, const char *command, const struct option *extra,
                        option_fn fn, void *ctx, scenario_words *w, diag *d);
+/* The same with the command's own options as rows (cli/options.h): the
+ * groups beside the physical options, each option stored into its
+ * group's target. The getopt form above is the explorer's until it takes
+ * rows. */
+int scenario_file_read_groups(const char *path, const char *command, const opt_group *groups,
+                              int count, scenario_words *w, diag *d);
 
 /* argv[0], the words of w, then argv[1..argc-1], and a NULL: the argument
  * vector of argc + w->count words to parse; free it (not the words) with

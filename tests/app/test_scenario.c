@@ -18,6 +18,7 @@
 #include "commands/sweep.h"
 #include "commands/sweep_internal.h"
 #include "config/scenario.h"
+#include "config/scenario_file.h"
 #include "config/scenario_run.h"
 #if RAILWAVE_TEST_TUI
 #include "tui/model.h"
@@ -358,6 +359,43 @@ static void the_scenario_owns_its_measured_profile(void **state)
 	assert_int_equal(s.coupling.irregularity.profile_count, 0);
 }
 
+/* A scenario file's keys are the options' whole names, read through the
+ * command's rows as through its getopt table: the value stored, a bad
+ * one refused naming its line. */
+typedef struct accel_opts {
+	double accel;
+	bool has_accel;
+} accel_opts;
+
+static void a_scenario_file_goes_through_the_commands_rows(void **state)
+{
+	(void)state;
+	static const num_spec accel = {"m/s^2", 0.0, 100.0, false};
+	const opt_spec rows[] = {OPT_NUMBER("accel", accel_opts, accel, has_accel, &accel),
+	                         OPT_END};
+	accel_opts a = {0};
+	const opt_group own = {rows, &a, NULL};
+	static scenario_words w;
+	diag d;
+	diag_init(&d);
+	const char *ok = file_with("s.ini", "[scenario]\nspeed = 180\naccel = 0.5\ntrack = soft\n");
+	assert_int_equal(scenario_file_read_groups(ok, "tui", &own, 1, &w, &d), EXIT_OK);
+	assert_int_equal(w.count, 3);
+	assert_string_equal(w.word[1], "--accel=0.5");
+	assert_true(a.has_accel && a.accel == 0.5);
+	const char *bad = file_with("b.ini", "[scenario]\nspeed = 180\naccel = 500\n");
+	assert_int_equal(scenario_file_read_groups(bad, "tui", &own, 1, &w, &d), EXIT_USAGE);
+	char want[256];
+	snprintf(want, sizeof want,
+	         "--scenario '%s': line 3: accel '500': out of range (expected m/s^2, 0 to 100)",
+	         bad);
+	assert_string_equal(d.msg, want);
+	const char *unknown = file_with("u.ini", "[scenario]\naccelerate = 1\n");
+	diag_init(&d);
+	assert_int_equal(scenario_file_read_groups(unknown, "tui", &own, 1, &w, &d), EXIT_USAGE);
+	assert_non_null(strstr(d.msg, "line 2: 'accelerate': not an option of the explorer"));
+}
+
 #if RAILWAVE_TEST_TUI
 /* The explorer's keys give the irregularities the command line's options
  * give: j, m, e, i and c (joints, the coupled vehicle, a wheel harmonic, a
@@ -425,6 +463,7 @@ int main(void)
 		cmocka_unit_test(every_refusal_names_its_option),
 		cmocka_unit_test(each_command_takes_the_options_its_help_lists),
 		cmocka_unit_test(the_scenario_owns_its_measured_profile),
+		cmocka_unit_test(a_scenario_file_goes_through_the_commands_rows),
 #if RAILWAVE_TEST_TUI
 		cmocka_unit_test(the_explorers_irregularities_are_the_command_lines),
 #endif
