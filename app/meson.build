@@ -26,7 +26,7 @@ assets_c = custom_target('assets_data.c',
   command : [embed_exe, '@OUTPUT@', '@INPUT@'])
 
 # What the build chose, for the code: which features there are and where
-# the renderer module is installed (see cli/renderer.c).
+# the renderer module is installed (see cli/render_loader.c).
 bindir_up = []
 foreach part : get_option('bindir').split('/')
   bindir_up += '..'
@@ -60,23 +60,35 @@ app_presets_src = files(
 app_cmd_src = app_presets_src + files(
   'cli/options.c',
   'cli/output.c',
+  'cli/frames_dir.c',
   'cli/signals.c',
-  'cli/renderer.c',
-  'cli/report.c',
+  'cli/render_loader.c',
   'config/scenario.c',
+  'config/scenario_options.c',
+  'config/scenario_run.c',
   'config/scenario_file.c',
   'config/irregularity.c',
-  'config/model.c',
-  'commands/common.c',
+  'config/rail_profile.c',
+  'config/model_options.c',
+  'commands/commands.c',
+  'commands/report.c',
   'commands/extremes.c',
   'commands/profile.c',
   'commands/run.c',
   'commands/sweep.c',
+  'commands/sweep_options.c',
+  'commands/sweep_grid.c',
+  'commands/sweep_units.c',
+  'commands/sweep_csv.c',
+  'commands/sweep_plot.c',
   'commands/journal.c',
   'commands/merge.c',
   'commands/presets.c',
   'commands/modes.c',
-  'commands/render.c',
+  'commands/modes_format.c',
+  'analysis/resonance.c',
+  'commands/render_options.c',
+  'commands/render_frames.c',
   # the snapshot of the solver a frame is drawn from, taken in the program
   # so that only plain data crosses into the renderer module
   '../render/api/snapshot.c',
@@ -97,7 +109,8 @@ if have_tui
   tui_src = files(
     'tui/main.c',
     'tui/model.c',
-    'tui/coupled.c',
+    'tui/model_vehicle.c',
+    'tui/model_history.c',
     'tui/keys.c',
     'tui/view.c',
     'tui/plot.c',

@@ -20,6 +20,14 @@ typedef struct num_spec {
 	bool lo_open; /* lo itself is not allowed ("greater than 0") */
 } num_spec;
 
+/* The user's units per SI unit, for ranges written as constants from the
+ * limits of railwave/limits.h (railwave/units.h converts values; these
+ * are its factors, which a static initialiser cannot call). */
+#define NUM_KMH_PER_MS   3.6
+#define NUM_KN_PER_N     1e-3
+#define NUM_MM_PER_M     1e3
+#define NUM_MRAD_PER_RAD 1e3
+
 /* Ranges shared by options and files, so both accept the same values. */
 extern const num_spec NUM_EI, NUM_RAIL_MASS, NUM_SECTION_MODULUS, NUM_ADDED_MASS, NUM_MODULUS,
     NUM_DAMPING, NUM_SLEEPER, NUM_AXLE_LOAD, NUM_WHEEL_LOAD, NUM_OFFSET, NUM_SPEED, NUM_ELEMENT,
@@ -45,5 +53,11 @@ void num_explain(num_result r, const num_spec *spec, char *buf, size_t cap);
  * text is longer than the buffer. Empty fields are kept (and rejected by
  * whoever parses them). */
 int text_split(const char *text, char sep, char *buf, size_t buf_cap, char **fields, int cap);
+/* s without the blanks (spaces, tabs) around it, in place: users put them
+ * after commas and around colons ("1:0.1, 3:0.05"). */
+char *text_trim(char *s);
+/* The first n bytes of s as a string of its own (strndup through the
+ * allocation hook: free it with rw_free); NULL when out of memory. */
+char *text_dup(const char *s, size_t n);
 
 #endif

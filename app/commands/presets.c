@@ -11,10 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const struct option presets_options[] = {
-    {NULL, 0, NULL, 0},
-};
-
 static void presets_help(FILE *f)
 {
 	fputs("Usage: railwave presets\n"
@@ -65,13 +61,12 @@ static int presets_tracks(textbuf *tb, diag *d)
 			continue;
 		track_desc t;
 		char err[320];
-		if (!track_load(a->name, &t, err, sizeof err))
+		if (track_load(a->name, &t, err, sizeof err) != CONFIG_OK)
 			return diag_fail(d, "built-in track '%s': %s", a->name, err);
 		rw_track track;
 		rw_status st = rw_track_init(&track, &t.def);
 		if (st != RW_OK)
-			return diag_fail(d, "built-in track '%s': %s", a->name,
-			                 rw_status_why(st));
+			return diag_fail(d, "built-in track '%s': %s", a->name, rw_status_why(st));
 		rw_beam beam = rw_track_beam_at(&track, 0.0);
 		textbuf_printf(tb, "  %-11s %-6s %8g %10g %10g %9.1f %8s  %s\n", a->name,
 		               t.def.rail.name, rw_pa_to_mpa(t.def.modulus),
@@ -147,31 +142,48 @@ static int presets_vehicles(textbuf *tb, diag *d)
 			continue;
 		vehicle_desc v;
 		char err[320];
-		if (!vehicle_load(a->name, &v, err, sizeof err))
+		if (vehicle_load(a->name, &v, err, sizeof err) != CONFIG_OK)
 			return diag_fail(d, "built-in vehicle '%s': %s", a->name, err);
 		presets_vehicle(tb, a->name, &v);
 	}
 	return EXIT_OK;
 }
 
-int cmd_presets(int argc, char **argv, diag *d)
+/* The command's steps (commands/commands.h): no options; the result is
+ * the text. */
+static int presets_parse(int argc, char **argv, void *o, bool *help, diag *d)
 {
-	bool help = false;
-	int rc = options_parse("presets", argc, argv, NULL, presets_options, NULL, NULL, &help, d);
-	if (rc || help) {
-		if (help)
-			presets_help(stdout);
-		return rc;
-	}
-	textbuf tb;
-	textbuf_init(&tb);
-	presets_rails(&tb);
-	presets_seasons(&tb);
-	rc = presets_tracks(&tb, d);
+	(void)o;
+	return opt_parse("presets", argc, argv, NULL, 0, help, d);
+}
+
+static int presets_compute(const command_env *env, const void *o, void *result, diag *d)
+{
+	(void)env;
+	(void)o;
+	textbuf *tb = result;
+	textbuf_init(tb);
+	presets_rails(tb);
+	presets_seasons(tb);
+	int rc = presets_tracks(tb, d);
 	if (!rc)
-		rc = presets_vehicles(&tb, d);
-	if (!rc)
-		rc = output_stdout(&tb, d);
-	textbuf_free(&tb);
+		rc = presets_vehicles(tb, d);
 	return rc;
 }
+
+static int presets_write(const void *o, const void *result, diag *d)
+{
+	(void)o;
+	return output_stdout(result, d);
+}
+
+static void presets_free(void *result) { textbuf_free(result); }
+
+const command_steps presets_command = {
+    .result_size = sizeof(textbuf),
+    .parse = presets_parse,
+    .help = presets_help,
+    .compute = presets_compute,
+    .write = presets_write,
+    .free = presets_free,
+};

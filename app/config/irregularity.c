@@ -1,10 +1,11 @@
-/* railwave app: the irregularity options, the measured profile's file, and
- * the core's definition built from them. */
+/* railwave app: the irregularity options and the core's definition built
+ * from them. */
 #include "config/irregularity.h"
 
 #include "cli/numbers.h"
-#include "config/ini_read.h"
+#include "config/rail_profile.h"
 #include "railwave/alloc.h"
+#include "railwave/limits.h"
 #include "railwave/units.h"
 
 #include <errno.h>
@@ -13,28 +14,15 @@
 #include <string.h>
 #include <strings.h>
 
-/* The order the help text lists them in. */
-static const struct option irregularity_options[] = {
-    {"wheel-harmonics", required_argument, NULL, OPT_IRR_WHEEL_HARMONICS},
-    {"wheel-flat", required_argument, NULL, OPT_IRR_WHEEL_FLAT},
-    {"rail-harmonic", required_argument, NULL, OPT_IRR_RAIL_HARMONIC},
-    {"joint-dip", required_argument, NULL, OPT_IRR_JOINT_DIP},
-    {"track-class", required_argument, NULL, OPT_IRR_TRACK_CLASS},
-    {"seed", required_argument, NULL, OPT_IRR_SEED},
-    {"irregularity", required_argument, NULL, OPT_IRR_PROFILE},
-    {NULL, 0, NULL, 0},
-};
-
 /* The ranges, in the units typed. Out-of-round wheels measure tenths of a
  * millimetre, flats tens of millimetres, dipped joints a few mrad: the
  * bounds only keep out what no wheel or rail in service has. */
 static const num_spec irr_harmonic_amplitude = {"mm", 0.0, 10.0, false};
 static const num_spec irr_phase = {"degrees", -360.0, 360.0, false};
-static const num_spec irr_flat_length = {"mm", 0.0, 500.0, true};
+static const num_spec irr_flat_length = {"mm", 0.0, (RW_FLAT_LENGTH_MAX * NUM_MM_PER_M), true};
 static const num_spec irr_rail_wavelength = {"m", 0.0, 1000.0, true};
 static const num_spec irr_rail_amplitude = {"mm", 0.0, 50.0, false};
-static const num_spec irr_joint_dip = {"mrad", 0.0, 50.0, true};
-static const num_spec irr_profile_z = {"mm", -1000.0, 1000.0, false};
+static const num_spec irr_joint_dip = {"mrad", 0.0, (RW_JOINT_DIP_MAX * NUM_MRAD_PER_RAD), true};
 
 #define HARMONICS_FORM "K:AMP_MM[:PHASE_DEG]"
 
@@ -47,19 +35,6 @@ void irregularity_opts_init(irregularity_opts *o)
 {
 	memset(o, 0, sizeof *o);
 	o->seed = 1;
-}
-
-const struct option *irregularity_option_table(void) { return irregularity_options; }
-
-/* Blanks around a list's items and fields are allowed ("1:0.1, 3:0.05"). */
-static char *trim(char *s)
-{
-	while (*s == ' ' || *s == '\t')
-		s++;
-	size_t n = strlen(s);
-	while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t'))
-		s[--n] = '\0';
-	return s;
 }
 
 /* A whole number written with digits only, at most hi. */
@@ -85,27 +60,31 @@ static int harmonic_item(irregularity_opts *o, const char *text, int index, char
 		return diag_usage(d, "--wheel-harmonics '%s': item %d '%s': expected %s", text,
 		                  index + 1, item, HARMONICS_FORM);
 	unsigned long long k;
-	char *ks = trim(f[0]);
-	if (!whole_number(ks, IRR_MAX_ORDER, &k) || k < 1)
+	char *ks = text_trim(f[0]);
+	if (!whole_number(ks, RW_HARMONIC_ORDER_MAX, &k) || k < 1)
 		return diag_usage(
 		    d, "--wheel-harmonics '%s': K '%s': expected a whole number, 1 to %d", text, ks,
-		    IRR_MAX_ORDER);
+		    RW_HARMONIC_ORDER_MAX);
 	for (int i = 0; i < index; i++)
 		if (o->order[i] == (int)k)
 			return diag_usage(d, "--wheel-harmonics '%s': K %llu given twice", text, k);
 	o->order[index] = (int)k;
-	int rc = opt_item_number(d, trim(f[1]), &irr_harmonic_amplitude, &o->amplitude_mm[index],
-	                         "--wheel-harmonics '%s': AMP_MM", text);
+	int rc = opt_item_number(d, text_trim(f[1]), &irr_harmonic_amplitude,
+	                         &o->amplitude_mm[index], "--wheel-harmonics '%s': AMP_MM", text);
 	o->phase_deg[index] = 0.0;
 	if (!rc && n == 3)
-		rc = opt_item_number(d, trim(f[2]), &irr_phase, &o->phase_deg[index],
+		rc = opt_item_number(d, text_trim(f[2]), &irr_phase, &o->phase_deg[index],
 		                     "--wheel-harmonics '%s': PHASE_DEG", text);
 	return rc;
 }
 
 /* --wheel-harmonics "K:AMP_MM[:PHASE_DEG],...": replaces any given before. */
-static int wheel_harmonics(irregularity_opts *o, const char *text, diag *d)
+static int wheel_harmonics(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                           diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	if (text[0] == '\0')
 		return diag_usage(d, "--wheel-harmonics '': empty value (expected %s,...)",
 		                  HARMONICS_FORM);
@@ -117,7 +96,7 @@ static int wheel_harmonics(irregularity_opts *o, const char *text, diag *d)
 	o->wheel_harmonics = text;
 	o->harmonic_count = 0;
 	for (int i = 0; i < n; i++) {
-		int rc = harmonic_item(o, text, i, trim(items[i]), d);
+		int rc = harmonic_item(o, text, i, text_trim(items[i]), d);
 		if (rc)
 			return rc;
 	}
@@ -127,8 +106,12 @@ static int wheel_harmonics(irregularity_opts *o, const char *text, diag *d)
 
 /* --wheel-flat WHEEL:LENGTH_MM. The core carries one flat: a second one is
  * refused rather than silently replacing the first. */
-static int wheel_flat(irregularity_opts *o, const char *text, diag *d)
+static int wheel_flat(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                      diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	if (o->wheel_flat)
 		return diag_usage(d, "--wheel-flat '%s': one flat only (already '%s')", text,
 		                  o->wheel_flat);
@@ -137,12 +120,12 @@ static int wheel_flat(irregularity_opts *o, const char *text, diag *d)
 	if (n != 2)
 		return diag_usage(d, "--wheel-flat '%s': expected WHEEL:LENGTH_MM", text);
 	unsigned long long wheel;
-	char *ws = trim(f[0]);
+	char *ws = text_trim(f[0]);
 	if (!whole_number(ws, RW_MAX_WHEELS, &wheel) || wheel < 1)
 		return diag_usage(d,
 		                  "--wheel-flat '%s': WHEEL '%s': expected a whole number, 1 to %d",
 		                  text, ws, RW_MAX_WHEELS);
-	int rc = opt_item_number(d, trim(f[1]), &irr_flat_length, &o->flat_length_mm,
+	int rc = opt_item_number(d, text_trim(f[1]), &irr_flat_length, &o->flat_length_mm,
 	                         "--wheel-flat '%s': LENGTH_MM", text);
 	if (rc)
 		return rc;
@@ -152,16 +135,20 @@ static int wheel_flat(irregularity_opts *o, const char *text, diag *d)
 }
 
 /* --rail-harmonic WAVELENGTH_M:AMP_MM */
-static int rail_harmonic(irregularity_opts *o, const char *text, diag *d)
+static int rail_harmonic(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                         diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	char buf[128], *f[3];
 	int n = text_split(text, ':', buf, sizeof buf, f, 3);
 	if (n != 2)
 		return diag_usage(d, "--rail-harmonic '%s': expected WAVELENGTH_M:AMP_MM", text);
-	int rc = opt_item_number(d, trim(f[0]), &irr_rail_wavelength, &o->rail_wavelength_m,
+	int rc = opt_item_number(d, text_trim(f[0]), &irr_rail_wavelength, &o->rail_wavelength_m,
 	                         "--rail-harmonic '%s': WAVELENGTH_M", text);
 	if (!rc)
-		rc = opt_item_number(d, trim(f[1]), &irr_rail_amplitude, &o->rail_amplitude_mm,
+		rc = opt_item_number(d, text_trim(f[1]), &irr_rail_amplitude, &o->rail_amplitude_mm,
 		                     "--rail-harmonic '%s': AMP_MM", text);
 	if (!rc)
 		o->rail_harmonic = text;
@@ -169,8 +156,12 @@ static int rail_harmonic(irregularity_opts *o, const char *text, diag *d)
 }
 
 /* --track-class FRA1..FRA6 or 1..6, in any case. */
-static int track_class(irregularity_opts *o, const char *text, diag *d)
+static int track_class(void *target, const opt_spec *s, const char *text, const opt_words *w,
+                       diag *d)
 {
+	(void)s;
+	(void)w;
+	irregularity_opts *o = target;
 	const char *digits = strncasecmp(text, "FRA", 3) == 0 ? text + 3 : text;
 	if (digits[0] >= '1' && digits[0] <= '6' && digits[1] == '\0') {
 		o->track_class = digits[0] - '0';
@@ -179,54 +170,56 @@ static int track_class(irregularity_opts *o, const char *text, diag *d)
 	return diag_usage(d, "--track-class '%s': expected FRA1 to FRA6 (or 1 to 6)", text);
 }
 
-int irregularity_option(irregularity_opts *o, int code, const char *arg, diag *d)
+/* The rows' stores: target is the irregularity_opts. */
+static int dip_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
 {
-	switch (code) {
-	case OPT_IRR_WHEEL_HARMONICS:
-		return wheel_harmonics(o, arg, d);
-	case OPT_IRR_WHEEL_FLAT:
-		return wheel_flat(o, arg, d);
-	case OPT_IRR_RAIL_HARMONIC:
-		return rail_harmonic(o, arg, d);
-	case OPT_IRR_JOINT_DIP: {
-		int rc = opt_number("--joint-dip", arg, &irr_joint_dip, &o->joint_dip_mrad, d);
-		if (!rc)
-			o->joint_dip = arg;
-		return rc;
-	}
-	case OPT_IRR_TRACK_CLASS:
-		return track_class(o, arg, d);
-	case OPT_IRR_SEED: {
-		unsigned long long seed;
-		if (!whole_number(arg, UINT64_MAX, &seed))
-			return diag_usage(d, "--seed '%s': expected a whole number, 0 or more",
-			                  arg);
-		o->seed = (uint64_t)seed;
-		o->seed_text = arg;
-		return EXIT_OK;
-	}
-	case OPT_IRR_PROFILE:
-		if (arg[0] == '\0')
-			return diag_usage(d, "--irregularity '': empty value (expected a CSV file "
-			                     "with the header x_m,z_mm)");
-		o->profile = arg;
-		return EXIT_OK;
-	default:
-		return diag_usage(d, "internal error: unknown irregularity option %d", code);
-	}
+	(void)s;
+	(void)w;
+	irregularity_opts *o = t;
+	int rc = opt_number("--joint-dip", arg, &irr_joint_dip, &o->joint_dip_mrad, d);
+	if (!rc)
+		o->joint_dip = arg;
+	return rc;
 }
+
+static int seed_store(void *t, const opt_spec *s, const char *arg, const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	irregularity_opts *o = t;
+	unsigned long long seed;
+	if (!whole_number(arg, UINT64_MAX, &seed))
+		return diag_usage(d, "--seed '%s': expected a whole number, 0 or more", arg);
+	o->seed = (uint64_t)seed;
+	o->seed_text = arg;
+	return EXIT_OK;
+}
+
+/* In the order the help text lists them. */
+const opt_spec IRREGULARITY_OPTIONS[] = {
+    OPT_CUSTOM("wheel-harmonics", wheel_harmonics),
+    OPT_CUSTOM("wheel-flat", wheel_flat),
+    OPT_CUSTOM("rail-harmonic", rail_harmonic),
+    OPT_CUSTOM("joint-dip", dip_store),
+    OPT_CUSTOM("track-class", track_class),
+    OPT_CUSTOM("seed", seed_store),
+    OPT_TEXT("irregularity", irregularity_opts, profile, "a CSV file with the header x_m,z_mm"),
+    OPT_END,
+};
 
 void irregularity_help(FILE *f)
 {
-	fputs("Irregularities (the coupled vehicle model). Each is positive where it presses\n"
-	      "wheel and rail together (a higher rail top, more wheel material); rail ones\n"
-	      "are at track positions x (as --start and x_m), wheel ones at the distance the\n"
-	      "wheel has rolled since t = 0:\n"
-	      "  --wheel-harmonics \"K:AMP_MM[:PHASE_DEG],...\"\n"
-	      "                         out-of-round wheels, on every wheel: harmonic K (1 to\n"
-	      "                         50) of the circumference, amplitude in mm, phase in\n"
-	      "                         degrees (default 0)\n"
-	      "  --wheel-flat WHEEL:LENGTH_MM\n"
+	fprintf(f,
+	        "Irregularities (the coupled vehicle model). Each is positive where it presses\n"
+	        "wheel and rail together (a higher rail top, more wheel material); rail ones\n"
+	        "are at track positions x (as --start and x_m), wheel ones at the distance the\n"
+	        "wheel has rolled since t = 0:\n"
+	        "  --wheel-harmonics \"K:AMP_MM[:PHASE_DEG],...\"\n"
+	        "                         out-of-round wheels, on every wheel: harmonic K (1 to\n"
+	        "                         %d) of the circumference, amplitude in mm, phase in\n"
+	        "                         degrees (default 0)\n",
+	        RW_HARMONIC_ORDER_MAX);
+	fputs("  --wheel-flat WHEEL:LENGTH_MM\n"
 	      "                         a flat on wheel WHEEL (1: leading), LENGTH^2/(16 R)\n"
 	      "                         deep; it first meets the rail half a turn after t = 0\n"
 	      "  --rail-harmonic WAVELENGTH_M:AMP_MM\n"
@@ -237,207 +230,17 @@ void irregularity_help(FILE *f)
 	      "                         a random vertical profile of that FRA track class\n"
 	      "                         (6: the best), wavelengths 1 to 80 m\n"
 	      "  --seed N               draws the random profile (0 or more); default 1\n"
-	      "  --irregularity FILE    a measured rail profile: CSV with the header x_m,z_mm,\n"
-	      "                         rows sorted by x at most 1 m apart; the run must stay\n"
-	      "                         within it\n",
+	      "  --irregularity FILE    a measured rail profile: CSV with the header x_m,z_mm,\n",
 	      f);
+	fprintf(f,
+	        "                         rows sorted by x at most %g m apart; the run must stay\n"
+	        "                         within it\n",
+	        RW_PROFILE_GAP_MAX);
 }
 
-/* The profile read so far. */
-typedef struct profile_rows {
-	double *x, *z; /* m */
-	size_t count, cap;
-	int last_line; /* of the last row */
-	bool nomem;
-} profile_rows;
-
-static bool rows_push(profile_rows *r, double x, double z)
+void irregularity_to_def(const irregularity_opts *o, rw_irregularity_def *def)
 {
-	if (r->count == r->cap) {
-		size_t cap = r->cap ? 2 * r->cap : 1024;
-		double *nx = rw_realloc_array(r->x, cap, sizeof *nx);
-		if (nx)
-			r->x = nx;
-		double *nz = nx ? rw_realloc_array(r->z, cap, sizeof *nz) : NULL;
-		if (!nz)
-			return false;
-		r->z = nz;
-		r->cap = cap;
-	}
-	r->x[r->count] = x;
-	r->z[r->count] = z;
-	r->count++;
-	return true;
-}
-
-/* One data row "X_M,Z_MM" of line `line`; false with err set. */
-static bool profile_row(profile_rows *r, char *text, int line, char *err, size_t cap)
-{
-	char *comma = strchr(text, ',');
-	if (!comma || strchr(comma + 1, ',')) {
-		snprintf(err, cap, "line %d: '%.60s': expected X_M,Z_MM", line, text);
-		return false;
-	}
-	*comma = '\0';
-	const char *names[2] = {"x_m", "z_mm"};
-	const num_spec *specs[2] = {&NUM_POSITION, &irr_profile_z};
-	char *fields[2] = {trim(text), trim(comma + 1)};
-	double v[2];
-	for (int i = 0; i < 2; i++) {
-		num_result res = num_parse(fields[i], specs[i], &v[i]);
-		if (res != NUM_OK) {
-			char why[160];
-			num_explain(res, specs[i], why, sizeof why);
-			snprintf(err, cap, "line %d: %s '%.60s': %s", line, names[i], fields[i],
-			         why);
-			return false;
-		}
-	}
-	if (r->count > 0) {
-		double prev = r->x[r->count - 1];
-		if (!(v[0] > prev)) {
-			snprintf(
-			    err, cap,
-			    "line %d: x_m %g is not after %g on line %d (expected rows sorted by "
-			    "x, each further along)",
-			    line, v[0], prev, r->last_line);
-			return false;
-		}
-		if (v[0] - prev > IRR_PROFILE_GAP) {
-			snprintf(
-			    err, cap,
-			    "line %d: x_m %g is %g m after %g on line %d (expected at most %g m "
-			    "between rows)",
-			    line, v[0], v[0] - prev, prev, r->last_line, IRR_PROFILE_GAP);
-			return false;
-		}
-	}
-	if (!rows_push(r, v[0], rw_mm_to_m(v[1]))) {
-		snprintf(err, cap, "%s", CONFIG_NOMEM);
-		r->nomem = true;
-		return false;
-	}
-	r->last_line = line;
-	return true;
-}
-
-/* The header: "x_m,z_mm" (blanks around the names, a UTF-8 byte order
- * mark before them allowed). */
-static bool profile_header(char *text, char *err, size_t cap)
-{
-	char *s = strncmp(text, "\xEF\xBB\xBF", 3) == 0 ? text + 3 : text;
-	char copy[128], *f[3];
-	int n = text_split(s, ',', copy, sizeof copy, f, 3);
-	if (n == 2 && strcmp(trim(f[0]), "x_m") == 0 && strcmp(trim(f[1]), "z_mm") == 0)
-		return true;
-	snprintf(err, cap, "line 1: expected the header 'x_m,z_mm', got '%.60s'", text);
-	return false;
-}
-
-/* getline through the allocation hook (so that running out of memory is
- * told from the end of the file, which getline's -1 does not say): the
- * line with its '\n' in *buf, its length counting any NUL bytes; -1 at the
- * end of the file or on a read error, -2 when out of memory. */
-static ssize_t profile_getline(char **buf, size_t *cap, FILE *f)
-{
-	size_t len = 0;
-	int c;
-	while ((c = getc_unlocked(f)) != EOF) {
-		if (len + 2 > *cap) {
-			size_t grown = *cap ? 2 * *cap : 256;
-			char *p = rw_realloc_array(*buf, grown, 1);
-			if (!p)
-				return -2;
-			*buf = p;
-			*cap = grown;
-		}
-		(*buf)[len++] = (char)c;
-		if (c == '\n')
-			break;
-	}
-	if (len == 0)
-		return -1;
-	(*buf)[len] = '\0';
-	return (ssize_t)len;
-}
-
-/* Reads the CSV at path into r; false with err ("line 7: ...") set. */
-static bool profile_read(const char *path, profile_rows *r, char *err, size_t cap)
-{
-	FILE *f = config_open_regular(path, IRR_PROFILE_MAX_BYTES,
-	                              "larger than 64 MiB, too large for a profile", err, cap);
-	if (!f) {
-		r->nomem = config_is_nomem(err);
-		return false;
-	}
-	char *text = NULL;
-	size_t text_cap = 0;
-	long bytes = 0;
-	bool ok = true;
-	int line = 0;
-	ssize_t len = 0;
-	while (ok && (len = profile_getline(&text, &text_cap, f)) >= 0) {
-		line++;
-		bytes += (long)len;
-		if (bytes > IRR_PROFILE_MAX_BYTES) {
-			snprintf(err, cap,
-			         "cannot read: larger than 64 MiB, too large for a profile");
-			ok = false;
-			break;
-		}
-		while (len > 0 && (text[len - 1] == '\n' || text[len - 1] == '\r'))
-			text[--len] = '\0';
-		if ((size_t)len != strlen(text)) {
-			snprintf(err, cap, "line %d: a NUL byte (expected text)", line);
-			ok = false;
-		} else if (line == 1) {
-			ok = profile_header(text, err, cap);
-		} else if (trim(text)[0] != '\0') { /* blank lines are skipped */
-			ok = profile_row(r, text, line, err, cap);
-		}
-	}
-	if (ok && len == -2) {
-		snprintf(err, cap, "%s", CONFIG_NOMEM);
-		r->nomem = true;
-		ok = false;
-	}
-	int read_errno = ferror(f) ? errno : 0;
-	rw_free(text);
-	fclose(f);
-	if (ok && read_errno) {
-		snprintf(err, cap, "cannot read: %s", strerror(read_errno));
-		ok = false;
-	}
-	if (ok && line == 0) {
-		snprintf(err, cap, "empty (expected the header 'x_m,z_mm' and rows)");
-		ok = false;
-	}
-	if (ok && r->count < 2) {
-		snprintf(err, cap, "%zu row%s (a profile needs two or more)", r->count,
-		         r->count == 1 ? "" : "s");
-		ok = false;
-	}
-	return ok;
-}
-
-void irregularity_def_free(irregularity_def *def)
-{
-	rw_free(def->profile_x);
-	rw_free(def->profile_z);
-	memset(def, 0, sizeof *def);
-	def->def = rw_irregularity_default_def();
-}
-
-int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *d)
-{
-	memset(out, 0, sizeof *out);
-	rw_irregularity_def *def = &out->def;
 	*def = rw_irregularity_default_def();
-	if (o->seed_text && !o->track_class)
-		return diag_usage(d,
-		                  "--seed '%s' without --track-class: the seed draws the random "
-		                  "profile of a track class",
-		                  o->seed_text);
 	def->harmonic_count = o->harmonic_count;
 	for (int i = 0; i < o->harmonic_count; i++)
 		def->harmonics[i] = (rw_harmonic){o->order[i], rw_mm_to_m(o->amplitude_mm[i]),
@@ -454,20 +257,28 @@ int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *
 		def->joint_dip = mrad_to_rad(o->joint_dip_mrad);
 	def->track_class = o->track_class;
 	def->seed = o->seed;
+}
+
+int irregularity_build(const irregularity_opts *o, rw_irregularity_def *def, rail_profile *profile,
+                       diag *d)
+{
+	memset(profile, 0, sizeof *profile);
+	*def = rw_irregularity_default_def();
+	if (o->seed_text && !o->track_class)
+		return diag_usage(d,
+		                  "--seed '%s' without --track-class: the seed draws the random "
+		                  "profile of a track class",
+		                  o->seed_text);
+	irregularity_to_def(o, def);
 	if (o->profile) {
-		profile_rows rows = {0};
 		char err[512];
-		if (!profile_read(o->profile, &rows, err, sizeof err)) {
-			rw_free(rows.x);
-			rw_free(rows.z);
-			return diag_set(d, rows.nomem ? EXIT_RUNTIME : EXIT_USAGE,
-			                "--irregularity '%s': %s", o->profile, err);
-		}
-		out->profile_x = rows.x;
-		out->profile_z = rows.z;
-		def->profile_count = (int)rows.count;
-		def->profile_x = rows.x;
-		def->profile_z = rows.z;
+		config_status st = rail_profile_read(o->profile, profile, err, sizeof err);
+		if (st != CONFIG_OK)
+			return diag_set(d, config_exit(st), "--irregularity '%s': %s", o->profile,
+			                err);
+		def->profile_count = profile->count;
+		def->profile_x = profile->x;
+		def->profile_z = profile->z;
 	}
 	/* what the options allow, the core accepts (the joints are checked
 	 * with the track, irregularity_check_joints) */
@@ -475,7 +286,8 @@ int irregularity_build(const irregularity_opts *o, irregularity_def *out, diag *
 	rw_status st = rw_irregularity_create(&ir, def, NULL);
 	rw_irregularity_destroy(ir);
 	if (st != RW_OK) {
-		irregularity_def_free(out);
+		rail_profile_free(profile);
+		*def = rw_irregularity_default_def();
 		return diag_set(d, st == RW_ERR_NOMEM ? EXIT_RUNTIME : EXIT_USAGE,
 		                "irregularities: %s", rw_status_why(st));
 	}
@@ -524,17 +336,17 @@ int irregularity_check_joints(const irregularity_opts *o, double joint_spacing, 
 	return EXIT_OK;
 }
 
-int irregularity_check_range(const irregularity_opts *o, const irregularity_def *def, double from,
-                             double to, diag *d)
+int irregularity_check_range(const char *file, const rail_profile *profile, double from, double to,
+                             diag *d)
 {
-	if (!o->profile || def->def.profile_count < 2)
+	if (!file || profile->count < 2)
 		return EXIT_OK;
-	double lo = def->profile_x[0], hi = def->profile_x[def->def.profile_count - 1];
+	double lo = profile->x[0], hi = profile->x[profile->count - 1];
 	if (from < lo || to > hi)
 		return diag_usage(
 		    d,
 		    "--irregularity '%s': the profile covers x = %g to %g m, the wheels "
 		    "pass x = %g to %g m (expected a profile over the whole run)",
-		    o->profile, lo, hi, from, to);
+		    file, lo, hi, from, to);
 	return EXIT_OK;
 }

@@ -1,20 +1,15 @@
 /* railwave explorer: the model, the physics the screen shows and nothing of
- * how it is drawn or of the user interface's state (tui/ui.h).
- *
- * The inputs the user changes (vehicle, axle load, speed, season and
- * modulus, damping, joints, random stiffness; the model, constant loads or
- * the coupled vehicle, its irregularities and the support's law), the live
- * finite-element solver built from them, the metrics read off it, the
- * exact steady state of the local uniform beam as a reference, and the
- * history buffers of the second view. All physics comes from the core;
- * this file only chooses inputs and keeps values. Buffers are fixed-size
- * members, so the frame loop allocates nothing (the core allocates only
- * when an input change rebuilds its window).
+ * how it is drawn or of the user interface's state (tui/ui.h): the inputs
+ * the keys change, the live solver the scenario layer builds from them,
+ * what is read off it, the exact steady state as a reference, and the
+ * second view's histories. Buffers are fixed-size members, so the frame
+ * loop allocates nothing.
  */
 #ifndef RAILWAVE_APP_TUI_MODEL_H
 #define RAILWAVE_APP_TUI_MODEL_H
 
 #include "cli/diag.h"
+#include "railwave/limits.h"
 #include "railwave/railwave.h"
 #include "config/scenario.h"
 #include "config/vehicle_ini.h"
@@ -22,11 +17,11 @@
 #include <stdbool.h>
 
 /* The documented steps and ranges of the inputs (user units). */
-#define TUI_AXLE_LOAD_MIN_KN 20.0  /* lighter than any locomotive axle */
-#define TUI_AXLE_LOAD_MAX_KN 350.0 /* heaviest freight axles, about 35 t */
-#define TUI_AXLE_LOAD_STEP   5.0   /* kN per a/A */
-#define TUI_SPEED_MAX_RATIO  1.5   /* top speed / critical speed */
-#define TUI_CUSTOM_MIN_MPA   2.0   /* custom season: modulus range */
+#define TUI_AXLE_LOAD_MIN_KN (RW_AXLE_LOAD_TYPICAL_MIN / 1e3) /* railwave/limits.h, kN */
+#define TUI_AXLE_LOAD_MAX_KN (RW_AXLE_LOAD_TYPICAL_MAX / 1e3)
+#define TUI_AXLE_LOAD_STEP   5.0 /* kN per a/A */
+#define TUI_SPEED_MAX_RATIO  1.5 /* top speed / critical speed */
+#define TUI_CUSTOM_MIN_MPA   2.0 /* custom season: modulus range */
 #define TUI_CUSTOM_MAX_MPA   300.0
 #define TUI_JOINT_SPACING    25.0 /* m: a standard R65 rail length */
 #define TUI_RANDOM_SPREAD    0.4  /* random k within (1 -/+ 0.4) x modulus */
@@ -44,14 +39,14 @@
 #define TUI_CHUNK_MAX    256  /* steps between two looks at the clock, at most */
 #define TUI_SETTLE_S     1.0  /* s after a change before the speed curve records */
 
-/* The coupled vehicle's inputs (tui/coupled.c): steps and ranges, user
- * units, as the command line's (config/irregularity.c) where it has them. */
-#define TUI_HARMONIC_MAX_ORDER 50    /* the core's and the option's bound */
-#define TUI_FLAT_MIN_MM        10.0  /* a flat's length: 10 mm steps up to */
-#define TUI_FLAT_MAX_MM        500.0 /* the option's bound */
+/* The coupled vehicle's inputs (tui/model_vehicle.c): steps and ranges, user
+ * units; the bounds are the command line's, railwave/limits.h. */
+#define TUI_HARMONIC_MAX_ORDER RW_HARMONIC_ORDER_MAX
+#define TUI_FLAT_MIN_MM        10.0 /* a flat's length: 10 mm steps up to */
+#define TUI_FLAT_MAX_MM        (RW_FLAT_LENGTH_MAX * 1e3)
 #define TUI_FLAT_STEP_MM       10.0
-#define TUI_FLAT_DEFAULT_MM    60.0        /* a flat that lifts the wheel at 100 km/h */
-#define TUI_DIP_MAX_MRAD       50.0        /* the option's bound */
+#define TUI_FLAT_DEFAULT_MM    60.0 /* a flat that lifts the wheel at 100 km/h */
+#define TUI_DIP_MAX_MRAD       (RW_JOINT_DIP_MAX * 1e3)
 #define TUI_HARDEN_K0_SHARE    (1.0 / 3.0) /* hardening: k0 of the track's lowest k */
 #define TUI_HARDEN_W0_MM       1.0         /* ... reaching the modulus from 1 mm */
 #define TUI_FRA_SEED           1           /* the random profile's seed (the option's default) */
@@ -222,7 +217,7 @@ bool tui_model_random_toggle(tui_model *m, tui_note *note);
 bool tui_model_wheel_next(tui_model *m, int dir, tui_note *note);
 bool tui_model_reset(tui_model *m, tui_note *note);
 
-/* The coupled vehicle's keys (tui/coupled.c). Each switches live: a
+/* The coupled vehicle's keys (tui/model_vehicle.c). Each switches live: a
  * refusal from the core is told in the note and the previous model keeps
  * running. */
 bool tui_model_coupled_toggle(tui_model *m, tui_note *note);

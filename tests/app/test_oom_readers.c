@@ -56,12 +56,14 @@ static const char *exit_text(int code)
 	return t;
 }
 
-/* A reader's bool and err as an exit status: 1 for exactly the out of
- * memory message, 2 for any other. */
-static int reader_outcome(bool ok, const char *err)
+/* A reader's status and err as an exit status: 1 for out of memory, whose
+ * err must say exactly that, 2 for any other refusal. */
+static int reader_outcome(config_status st, const char *err)
 {
-	snprintf(said, sizeof said, "%s", ok ? "" : err);
-	return ok ? EXIT_OK : config_is_nomem(err) ? EXIT_RUNTIME : EXIT_USAGE;
+	snprintf(said, sizeof said, "%s", st == CONFIG_OK ? "" : err);
+	if (st == CONFIG_NOMEM && strcmp(err, "out of memory") != 0)
+		fail_msg("out of memory, but its message says: %s", err);
+	return st == CONFIG_OK ? EXIT_OK : config_exit(st);
 }
 
 /* A diag's failure, which must say what ran out when it is a runtime one. */
@@ -84,9 +86,9 @@ static int vehicle_file(void)
 	vehicle_desc v;
 	char err[320];
 	oom_arm();
-	bool ok = vehicle_load(path, &v, err, sizeof err);
+	config_status st = vehicle_load(path, &v, err, sizeof err);
 	oom_disarm();
-	return reader_outcome(ok, err);
+	return reader_outcome(st, err);
 }
 
 static int track_file(void)
@@ -95,29 +97,28 @@ static int track_file(void)
 	track_desc t;
 	char err[320];
 	oom_arm();
-	bool ok = track_load(path, &t, err, sizeof err);
+	config_status st = track_load(path, &t, err, sizeof err);
 	oom_disarm();
-	return reader_outcome(ok, err);
+	return reader_outcome(st, err);
 }
 
 /* --track FILE --vehicle FILE --speed 80, then --modulus-profile. */
 static int scenario_files(void)
 {
-	phys_opts o;
-	phys_opts_init(&o);
-	o.track = preset_file("tracks", "soft");
-	o.vehicle = preset_file("vehicles", "D");
-	o.has_speed = true;
-	o.speed = 80.0;
-	variation_opts var = {.modulus_profile = "0:50,10:80,20:40"};
+	scenario_opts o;
+	scenario_opts_init(&o);
+	o.phys.track = preset_file("tracks", "soft");
+	o.phys.vehicle = preset_file("vehicles", "D");
+	o.phys.has_speed = true;
+	o.phys.speed = 80.0;
+	o.var.modulus_profile = "0:50,10:80,20:40";
 	scenario s;
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = scenario_resolve(&o, &s, &d);
-	if (!rc)
-		rc = scenario_apply_variation(&s, &var, &d);
+	int rc = scenario_build(&o, &s, &d);
 	oom_disarm();
+	scenario_free(&s);
 	return diag_outcome(rc, &d);
 }
 
@@ -135,15 +136,16 @@ static int irregularity_profile(void)
 	irregularity_opts o;
 	irregularity_opts_init(&o);
 	o.profile = file_with("profile.csv", text);
-	irregularity_def def;
+	rw_irregularity_def def;
+	rail_profile profile;
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = irregularity_build(&o, &def, &d);
+	int rc = irregularity_build(&o, &def, &profile, &d);
 	oom_disarm();
 	if (!rc)
-		assert_int_equal(def.def.profile_count, 1501);
-	irregularity_def_free(&def); /* after a failure too (irregularity.h) */
+		assert_int_equal(def.profile_count, 1501);
+	rail_profile_free(&profile); /* empty after a failure (irregularity.h) */
 	return diag_outcome(rc, &d);
 }
 
@@ -162,7 +164,8 @@ static int merge_shards(void)
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = cmd_merge(5, argv, &d);
+	const command_env env = {NULL};
+	int rc = command_run(&merge_command, &env, 5, argv, &d);
 	oom_disarm();
 	if (rc)
 		assert_int_equal(access(out, F_OK), -1); /* nothing half-written */
@@ -188,7 +191,8 @@ static int merge_stats(void)
 	diag d;
 	diag_init(&d);
 	oom_arm();
-	int rc = cmd_merge(7, argv, &d);
+	const command_env env = {NULL};
+	int rc = command_run(&merge_command, &env, 7, argv, &d);
 	oom_disarm();
 	if (rc) {
 		assert_int_equal(access(out, F_OK), -1);
