@@ -23,9 +23,19 @@ static void loader_dir(char *dir, size_t cap)
 	Dl_info info;
 	char real[PATH_MAX];
 	dir[0] = '\0';
-	if (!dladdr((void *)(uintptr_t)render_loader_open, &info) || !info.dli_fname ||
-	    !realpath(info.dli_fname, real))
+	if (!dladdr((void *)(uintptr_t)render_loader_open, &info) || !info.dli_fname)
 		return;
+	/* The program itself is named as it was started: a bare name when
+	 * found through PATH, which realpath would look for here. The kernel
+	 * knows where it is. */
+	if (!strchr(info.dli_fname, '/')) {
+		ssize_t n = readlink("/proc/self/exe", real, sizeof real - 1);
+		if (n <= 0)
+			return;
+		real[n] = '\0';
+	} else if (!realpath(info.dli_fname, real)) {
+		return;
+	}
 	char *slash = strrchr(real, '/');
 	if (slash)
 		snprintf(dir, cap, "%.*s", (int)(slash - real), real);

@@ -191,9 +191,6 @@ def environment(scratch):
     build = os.path.dirname(app)
     env = dict(os.environ)
     env["PATH"] = os.pathsep.join([app, bindir, env.get("PATH", "/usr/bin:/bin")])
-    module = os.path.join(build, "render", "railwave-render.so")
-    if os.path.exists(module):
-        env["RAILWAVE_RENDER_MODULE"] = module
     env["PYTHONPATH"] = os.path.join(app, "python")
     env["PKG_CONFIG_PATH"] = os.path.join(build, "meson-uninstalled")
     env["LD_LIBRARY_PATH"] = os.path.join(build, "core")

@@ -217,6 +217,19 @@ class RenderTest(unittest.TestCase):
         self.assertGreater(side["exaggeration"], 1)
         self.assertFalse([n for n in os.listdir(out) if ".part" in n])
 
+    def test_the_module_is_found_beside_a_program_started_through_path(self):
+        """Started by its bare name, found on PATH, from another directory,
+        the program still finds the renderer beside itself (the name it was
+        started by is no path: /proc/self/exe says where it is)."""
+        e = dict(program_env(), PATH=os.path.dirname(os.path.abspath(RAILWAVE)) + os.pathsep +
+                 os.environ.get("PATH", ""))
+        e.pop("RAILWAVE_RENDER_MODULE", None)
+        p = subprocess.run(["railwave", "render", "--out", "viapath", "--size", "%dx%d" % SIZE,
+                            "--frames", "1"], cwd=self.tmp, env=e, capture_output=True,
+                           text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(os.path.exists(self.path(os.path.join("viapath", "frame_00000.png"))))
+
     def test_rail_is_lower_under_the_deepest_point_by_the_exaggerated_deflection(self):
         x = 700.0
         out, _, _ = self.render("depth", "--frames", "3", "--exaggeration", "%g" % x)
