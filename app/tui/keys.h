@@ -1,5 +1,7 @@
-/* railwave explorer: keys. A handler changes the model and the user
- * interface's state and says what the screen must do; it never draws. */
+/* railwave explorer: the keys. One table says which key does what and
+ * what the help says of it; an action changes the model and the user
+ * interface's state and returns what the screen must do; it never draws.
+ */
 #ifndef RAILWAVE_APP_TUI_KEYS_H
 #define RAILWAVE_APP_TUI_KEYS_H
 
@@ -18,12 +20,13 @@ enum tui_action {
  * tui_action. */
 unsigned tui_key(tui_model *m, tui_ui *ui, int key);
 
-/* The help overlay's lines (NULL-terminated), and the hint bar's keys. */
-extern const char *const tui_help_lines[];
-/* How many of them a page holds on a terminal of rows lines, and how many
- * pages they take. */
+/* The help overlay's text, from the key table and the model's limits. */
+void tui_help_build(tui_help_overlay *h);
+/* How many of its lines a page holds on a terminal of rows lines, and how
+ * many pages they take. */
 int tui_help_page_lines(int rows);
-int tui_help_pages(int rows);
+int tui_help_pages(const tui_help_overlay *h, int rows);
+/* The hint bar's keys, most wanted first (NULL-terminated). */
 extern const char *const tui_hint_keys[];
 
 #endif

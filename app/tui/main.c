@@ -293,6 +293,7 @@ int cmd_tui(int argc, char **argv, diag *d)
 		return diag_fail(d, "out of memory");
 	}
 	tui_clock_reset(&app->ui.clock);
+	tui_help_build(&app->ui.help);
 	rc = scenario_resolve(&o.phys, scn, d);
 	if (!rc)
 		rc = tui_model_init(&app->model, scn, o.accel, d);

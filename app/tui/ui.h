@@ -13,10 +13,12 @@
 
 #include <stdbool.h>
 
-#define TUI_HINT_S   5.0 /* wall s a message stays in the hint bar */
-#define TUI_RATE_MIN (1.0 / 64.0)
-#define TUI_RATE_MAX 64.0
-#define TUI_VIEWS    3 /* the field, the histories, the resonance */
+#define TUI_HINT_S     5.0 /* wall s a message stays in the hint bar */
+#define TUI_RATE_MIN   (1.0 / 64.0)
+#define TUI_RATE_MAX   64.0
+#define TUI_VIEWS      3   /* the field, the histories, the resonance (view.c's table) */
+#define TUI_HELP_LINES 40  /* the help overlay's lines, at most */
+#define TUI_HELP_COLS  100 /* bytes of one */
 
 /* How fast the simulation runs against the wall clock: what the user set
  * (rate, pause) and what the machine achieves. */
@@ -28,11 +30,19 @@ typedef struct tui_clock {
 	bool behind;      /* the machine cannot keep up with the rate */
 } tui_clock;
 
+/* The help overlay: its text (tui/keys.c writes it from the key table
+ * once) and whether it is up. */
+typedef struct tui_help_overlay {
+	bool shown;
+	int page; /* from 0, when the help needs more than one screen */
+	int count;
+	char line[TUI_HELP_LINES][TUI_HELP_COLS];
+} tui_help_overlay;
+
 typedef struct tui_ui {
 	tui_clock clock;
-	int view; /* 0: field, 1: history, 2: resonance (TUI_VIEWS in all) */
-	bool help;
-	int help_page; /* from 0, when the help needs more than one screen */
+	int view; /* 0 .. TUI_VIEWS - 1: field, histories, resonance */
+	tui_help_overlay help;
 	char hint[200];
 	bool hint_warn;
 	double hint_until;  /* wall-clock s; the hint bar shows keys after */

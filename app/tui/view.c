@@ -629,18 +629,19 @@ static void draw_hint(tui_view *v, const tui_model *m, const tui_ui *ui)
 
 /* The help overlay, one page of it when it does not fit (? and space turn
  * the pages, tui_key). */
-static void draw_help(tui_view *v, int page)
+static void draw_help(tui_view *v, const tui_help_overlay *help)
 {
 	const tui_layout *l = &v->lay;
-	int n = 0, w = 0;
-	for (; tui_help_lines[n]; n++) {
-		int tw = tui_text_width(tui_help_lines[n]);
+	const int n = help->count;
+	int w = 0, page = help->page;
+	for (int i = 0; i < n; i++) {
+		int tw = tui_text_width(help->line[i]);
 		w = tw > w ? tw : w;
 	}
 	w += 4;
 	if (w > l->cols)
 		w = l->cols;
-	const int per = tui_help_page_lines(l->rows), pages = tui_help_pages(l->rows);
+	const int per = tui_help_page_lines(l->rows), pages = tui_help_pages(help, l->rows);
 	if (page >= pages) /* the terminal grew */
 		page = pages - 1;
 	const int first = page * per, shown = n - first < per ? n - first : per;
@@ -654,7 +655,7 @@ static void draw_help(tui_view *v, int page)
 	else
 		tui_put(v, y0, x0, w, bar | TUI_BOLD, " %s", "Help (? or any key closes)");
 	for (int i = 0; i < shown; i++)
-		tui_put(v, y0 + 1 + i, x0, w, A_NORMAL, "  %s", tui_help_lines[first + i]);
+		tui_put(v, y0 + 1 + i, x0, w, A_NORMAL, "  %s", help->line[first + i]);
 	tui_put(v, y0 + h - 1, x0, w, bar, " %s", "");
 }
 
@@ -721,6 +722,6 @@ void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui)
 		draw_status(v, m);
 	}
 	draw_hint(v, m, ui);
-	if (ui->help)
-		draw_help(v, ui->help_page);
+	if (ui->help.shown)
+		draw_help(v, &ui->help);
 }
