@@ -221,9 +221,8 @@ static void draw_train(const tui_view *v, const tui_model *m, double lo, double 
 	}
 	for (int i = 0; i < veh->wheel_count; i++) {
 		int c = tui_map_x(veh->wheels[i].offset, lo, hi, pw) / 2;
-		int a = i == m->wheel && v->which ? tui_attr(v->term, TUI_PAIR_MARK) : train;
 		if (c >= 0 && c < l->plot_w)
-			tui_put(v, l->train_y + 1, l->plot_x + c, 1, a, "%s", v->g.wheel);
+			tui_put(v, l->train_y + 1, l->plot_x + c, 1, train, "%s", v->g.wheel);
 	}
 	char travel[32];
 	snprintf(travel, sizeof travel, "travel %s", v->g.arrow);

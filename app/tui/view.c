@@ -4,6 +4,7 @@
 #include "tui/keys.h"
 #include "railwave/units.h"
 
+#include <assert.h>
 #include <curses.h>
 #include <math.h>
 #include <stdarg.h>
@@ -60,8 +61,71 @@ void tui_view_init(tui_view *v, const tui_term *term)
 	v->force_scale = v->irr_scale = v->fig_scale = none;
 }
 
+/* The field view: title, body and bogies, chart, track, k(x), axis. */
+static void layout_field(tui_layout *l)
+{
+	l->train_y = 1;
+	l->chart_y = 3;
+	l->chart_h = l->panel_y - 3 - l->chart_y;
+	if (l->chart_h > TUI_CANVAS_MAX_ROWS)
+		l->chart_h = TUI_CANVAS_MAX_ROWS;
+	l->track_y = l->chart_y + l->chart_h;
+	l->k_y = l->track_y + 1;
+	l->xaxis_y = l->k_y + 1;
+}
+
+/* The history view: two charts, each with a title row and an axis row. */
+static void layout_history(tui_layout *l)
+{
+	const int area = l->panel_y - 1;
+	l->h1_h = (area - 4) / 2;
+	l->h1_y = 2;
+	l->h2_h = area - 4 - l->h1_h;
+	l->h2_y = l->h1_y + l->h1_h + 2;
+	if (l->coupled && l->h2_h >= 8) { /* w and the force, and the irregularity below */
+		int both = l->h2_h + 2;
+		l->h2_h = (both - 4) * 2 / 3;
+		l->h3_h = both - 4 - l->h2_h;
+		l->h3_y = l->h2_y + l->h2_h + 2;
+	}
+}
+
+/* The resonance view: its chart over 55 % of the width, full height, and
+ * the two speed charts at the right. */
+static void layout_resonance(tui_layout *l)
+{
+	const int area = l->panel_y - 1;
+	l->res_x = l->axis_w;
+	l->res_w = (l->cols - 2 * l->axis_w) * 55 / 100;
+	l->res_y = 3;
+	l->res_h = area - 3;
+	l->fig_x = l->res_x + l->res_w + l->axis_w + 1;
+	l->fig_w = l->cols - l->fig_x - 1;
+	l->f1_y = 2;
+	l->f1_h = (area - 4) / 2;
+	l->f2_y = l->f1_y + l->f1_h + 2;
+	l->f2_h = area - 4 - l->f1_h;
+}
+
+/* The views, in the order v shows them (ui->view is the index). */
+typedef struct view_kind {
+	const char *name;       /* in the title bar, from 130 columns */
+	const char *short_name; /* below */
+	bool needs_rows;        /* below 40 rows a status line stands for the panels */
+	void (*layout)(tui_layout *l);
+	void (*draw)(tui_view *v, const tui_model *m, double wall);
+} view_kind;
+
+static const view_kind views[] = {
+    {"deflection field", "field", false, layout_field, tui_plot_field},
+    {"Fig. 4 live and w(t)", "Fig. 4, w(t)", true, layout_history, tui_plot_history},
+    {"resonance", "resonance", true, layout_resonance, tui_plot_resonance},
+};
+_Static_assert(sizeof views / sizeof views[0] == TUI_VIEWS, "a view for each of TUI_VIEWS");
+
 void tui_view_layout(tui_view *v, int cols, int rows, int view, bool coupled)
 {
+	assert(view >= 0 && view < TUI_VIEWS);
 	tui_layout *l = &v->lay;
 	memset(l, 0, sizeof *l);
 	l->cols = cols;
@@ -83,43 +147,12 @@ void tui_view_layout(tui_view *v, int cols, int rows, int view, bool coupled)
 	l->panel_h = rows >= TUI_TALL_ROWS ? TUI_TALL_PANEL : 9;
 	l->panel_y = l->hint_y - l->panel_h;
 	l->status_y = -1;
-	if (view > 0 && rows < 40) { /* the charts need the rows more */
+	if (views[view].needs_rows && rows < 40) {
 		l->panel_h = 0;
 		l->status_y = l->hint_y - 1;
 		l->panel_y = l->status_y;
 	}
-	/* field view: title, body and bogies, chart, track, k(x), axis */
-	l->train_y = 1;
-	l->chart_y = 3;
-	l->chart_h = l->panel_y - 3 - l->chart_y;
-	if (l->chart_h > TUI_CANVAS_MAX_ROWS)
-		l->chart_h = TUI_CANVAS_MAX_ROWS;
-	l->track_y = l->chart_y + l->chart_h;
-	l->k_y = l->track_y + 1;
-	l->xaxis_y = l->k_y + 1;
-	/* history view: two charts, each with a title row and an axis row */
-	int area = l->panel_y - 1;
-	l->h1_h = (area - 4) / 2;
-	l->h1_y = 2;
-	l->h2_h = area - 4 - l->h1_h;
-	l->h2_y = l->h1_y + l->h1_h + 2;
-	if (coupled && l->h2_h >= 8) { /* w and the force, and the irregularity below */
-		int both = l->h2_h + 2;
-		l->h2_h = (both - 4) * 2 / 3;
-		l->h3_h = both - 4 - l->h2_h;
-		l->h3_y = l->h2_y + l->h2_h + 2;
-	}
-	/* resonance view: the chart over 55 % of the width, full height */
-	l->res_x = l->axis_w;
-	l->res_w = (cols - 2 * l->axis_w) * 55 / 100;
-	l->res_y = 3;
-	l->res_h = area - 3;
-	l->fig_x = l->res_x + l->res_w + l->axis_w + 1;
-	l->fig_w = cols - l->fig_x - 1;
-	l->f1_y = 2;
-	l->f1_h = (area - 4) / 2;
-	l->f2_y = l->f1_y + l->f1_h + 2;
-	l->f2_h = area - 4 - l->f1_h;
+	views[view].layout(l);
 	/* panels: inputs, metrics and, when there is room, the model */
 	if (cols >= 130) {
 		l->in_w = 42;
@@ -191,9 +224,6 @@ static void draw_title(tui_view *v, const tui_model *m, const tui_ui *ui)
 		snprintf(right, sizeof right, " sim time %.2f s %s real-time %.2f%s %s %2.0f fps ",
 		         rw_fe_time(m->fe), v->g.bar, c->rt_factor, v->g.times, v->g.bar, ui->fps);
 	int rw = tui_text_width(right);
-	static const char *const names[TUI_VIEWS] = {"deflection field", "Fig. 4 live and w(t)",
-	                                             "resonance"};
-	static const char *const short_names[TUI_VIEWS] = {"field", "Fig. 4, w(t)", "resonance"};
 	const bool wide = l->cols >= 130;
 	char model[96];
 	if (m->coupled)
@@ -202,7 +232,7 @@ static void draw_title(tui_view *v, const tui_model *m, const tui_ui *ui)
 	else
 		snprintf(model, sizeof model, "constant loads");
 	tui_put(v, 0, 0, l->cols - rw, bar | TUI_BOLD, " railwave: %s, %s%s",
-	        wide ? names[ui->view] : short_names[ui->view], model,
+	        wide ? views[ui->view].name : views[ui->view].short_name, model,
 	        l->cols < 130 ? ""
 	        : m->coupled  ? " (masses, springs, Hertz contact) on a Winkler-founded beam"
 	                      : " on an Euler-Bernoulli beam on a viscoelastic Winkler "
@@ -695,7 +725,6 @@ void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui)
 	const double wall = ui->wall;
 	if (v->lay.view != ui->view || v->lay.coupled != m->coupled)
 		tui_view_layout(v, v->lay.cols, v->lay.rows, ui->view, m->coupled);
-	v->which = ui->view;
 	if (v->clear) {
 		erase();
 		v->clear = false;
@@ -705,12 +734,7 @@ void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui)
 		return;
 	}
 	draw_title(v, m, ui);
-	if (ui->view == 0)
-		tui_plot_field(v, m, wall);
-	else if (ui->view == 1)
-		tui_plot_history(v, m, wall);
-	else
-		tui_plot_resonance(v, m, wall);
+	views[ui->view].draw(v, m, wall);
 	if (v->lay.panel_h > 0) {
 		draw_inputs(v, m, ui);
 		if (m->coupled && v->lay.info_w <= 0) /* no third panel: the wheels first */

@@ -28,6 +28,7 @@ typedef struct tui_layout {
 	bool small;         /* below TUI_MIN_COLS x TUI_MIN_ROWS */
 	int axis_w;         /* left margin for the vertical axis */
 	int plot_x, plot_w; /* columns of the plots */
+	/* each view's own rows, set for it only (view.c's table of views) */
 	/* field view */
 	int train_y;          /* body row; the bogies and wheels below it */
 	int chart_y, chart_h; /* the deflection field */
@@ -40,7 +41,7 @@ typedef struct tui_layout {
 	int res_x, res_w, res_y, res_h;
 	int fig_x, fig_w, f1_y, f1_h, f2_y, f2_h;
 	/* panels and bars */
-	int panel_y, panel_h; /* panel_h 0: no panels (history view, short terminal) */
+	int panel_y, panel_h; /* panel_h 0: no panels (a chart view, short terminal) */
 	int status_y;         /* a one-line status instead of the panels; -1: none */
 	int in_x, in_w, met_x, met_w, info_x, info_w;
 	int hint_y;
@@ -64,7 +65,6 @@ typedef struct tui_view {
 	tui_glyphs g;
 	tui_layout lay;
 	bool clear; /* erase once before the next frame: the layout changed */
-	int which;  /* the view being drawn: 0 field, 1 histories (ui->view) */
 	tui_scale w_scale, x_scale, hist_scale, time_scale, force_scale, irr_scale, fig_scale;
 	tui_canvas canvas;
 	/* per-pixel samples of the field view, fixed size */
@@ -74,8 +74,8 @@ typedef struct tui_view {
 } tui_view;
 
 void tui_view_init(tui_view *v, const tui_term *term);
-/* Recomputes the layout from the terminal size, for view 0 (the field) or
- * 1 (the histories). */
+/* Recomputes the layout from the terminal size, for one of the views
+ * (0 .. TUI_VIEWS - 1, as ui->view) and the model. */
 void tui_view_layout(tui_view *v, int cols, int rows, int view, bool coupled);
 /* Draws one frame of the model and the user interface's state (ui->wall:
  * wall-clock s, for hysteresis) into the ncurses buffer; the caller
