@@ -100,6 +100,7 @@ if have_tui
     'tui/coupled.c',
     'tui/keys.c',
     'tui/view.c',
+    'tui/panels.c',
     'tui/plot.c',
     'tui/resonance.c',
     'tui/canvas.c',

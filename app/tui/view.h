@@ -86,6 +86,8 @@ void tui_view_draw(tui_view *v, const tui_model *m, const tui_ui *ui);
 void tui_put(const tui_view *v, int y, int x, int w, int attr, const char *fmt, ...)
     __attribute__((format(printf, 6, 7)));
 int tui_text_width(const char *s);
+/* The panels under the charts, or the status line instead (panels.c). */
+void tui_draw_panels(tui_view *v, const tui_model *m, const tui_ui *ui);
 void tui_plot_field(tui_view *v, const tui_model *m, double wall);
 void tui_plot_history(tui_view *v, const tui_model *m, double wall);
 void tui_plot_resonance(tui_view *v, const tui_model *m, double wall);
