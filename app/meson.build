@@ -103,7 +103,7 @@ if have_tui
     'tui/panels.c',
     'tui/plot.c',
     'tui/resonance.c',
-    'tui/canvas.c',
+    'tui/braille_canvas.c',
     'tui/term.c',
     'tui/record.c',
     'tui/ui.c',

@@ -5,7 +5,7 @@
  * its switch, irregularities, support, wheel and body readings, modes),
  * ui.c (the user interface's state beside it: view, help, hints, clock),
  * keys.c (keys into model and ui), view.c, plot.c and resonance.c
- * (layout, panels, charts), canvas.c (braille dots), term.c (the
+ * (layout, panels, charts), braille_canvas.c (braille dots), term.c (the
  * terminal, colours, signals, restoration), record.c (`r`: recording to
  * PNG frames with the renderer module).
  *

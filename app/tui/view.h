@@ -7,7 +7,7 @@
 #ifndef RAILWAVE_APP_TUI_VIEW_H
 #define RAILWAVE_APP_TUI_VIEW_H
 
-#include "tui/canvas.h"
+#include "tui/braille_canvas.h"
 #include "tui/model.h"
 #include "tui/term.h"
 #include "tui/ui.h"

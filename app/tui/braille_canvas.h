@@ -5,8 +5,8 @@
  * the view turns into a colour. The same dots become ASCII characters when
  * the terminal cannot show braille.
  */
-#ifndef RAILWAVE_APP_TUI_CANVAS_H
-#define RAILWAVE_APP_TUI_CANVAS_H
+#ifndef RAILWAVE_APP_TUI_BRAILLE_CANVAS_H
+#define RAILWAVE_APP_TUI_BRAILLE_CANVAS_H
 
 #include <stdbool.h>
 #include <stdint.h>

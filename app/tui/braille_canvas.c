@@ -1,5 +1,5 @@
 /* railwave explorer: the braille canvas. */
-#include "tui/canvas.h"
+#include "tui/braille_canvas.h"
 
 #include <stdlib.h>
 
