@@ -101,7 +101,7 @@ if have_tui
     'tui/keys.c',
     'tui/view.c',
     'tui/panels.c',
-    'tui/plot.c',
+    'tui/braille_chart.c',
     'tui/resonance.c',
     'tui/braille_canvas.c',
     'tui/term.c',
