@@ -102,6 +102,8 @@ if have_tui
     'tui/view.c',
     'tui/panels.c',
     'tui/braille_chart.c',
+    'tui/field_view.c',
+    'tui/history_view.c',
     'tui/resonance.c',
     'tui/braille_canvas.c',
     'tui/term.c',
