@@ -34,7 +34,7 @@
 
 #define TUI_FPS           30.0
 #define TUI_STEP_SHARE    0.6  /* of a frame's time, at most, for the solver */
-#define TUI_OBSERVE_SHARE 0.75 /* ... and with the exact curve of the second view */
+#define TUI_OBSERVE_SHARE 0.75 /* ... and with the exact curve of Fig. 4 */
 
 #define TUI_RECORD_POLL_S 0.1 /* progress refresh of a recording while paused */
 

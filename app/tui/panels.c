@@ -330,7 +330,8 @@ static void draw_info(tui_view *v, const tui_model *m)
 	panel_line(v, y + 8, x, w, "Speed ramp", s);
 }
 
-/* The history view's one line of inputs and readings on a short terminal. */
+/* The one line of inputs and readings that stands for the panels under a
+ * chart view on a short terminal. */
 static void draw_status(tui_view *v, const tui_model *m)
 {
 	const tui_layout *l = &v->lay;
