@@ -419,17 +419,15 @@ unsigned tui_key(tui_model *m, tui_ui *ui, int key)
 }
 
 /* The help's next line. */
-static char *help_add(tui_help_overlay *h, const char *fmt, ...)
+static void help_add(tui_help_overlay *h, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
-static char *help_add(tui_help_overlay *h, const char *fmt, ...)
+static void help_add(tui_help_overlay *h, const char *fmt, ...)
 {
 	assert(h->count < TUI_HELP_LINES);
-	char *line = h->line[h->count++];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(line, TUI_HELP_COLS, fmt, ap);
+	vsnprintf(h->line[h->count++], TUI_HELP_COLS, fmt, ap);
 	va_end(ap);
-	return line;
 }
 
 /* A row's text with its numbers in place of the '#'. */
@@ -454,6 +452,31 @@ static void help_text(const key_row *r, const double *value, char *out, size_t c
 /* Label and text at 2 and 13 columns in; continuation lines under the text. */
 #define HELP_LABEL_W 11
 
+/* A row's lines of the help (text: its text, the numbers in): a heading as
+ * it is, keys with their label, or beside those of the row before. */
+static void help_row(tui_help_overlay *h, const key_row *r, char *text)
+{
+	if (!r->label) {
+		help_add(h, "%s", text);
+		return;
+	}
+	if (r->beside) {
+		assert(h->count > 0);
+		char *line = h->line[h->count - 1];
+		size_t len = strlen(line);
+		assert(len < (size_t)r->beside); /* a blank at least before it */
+		snprintf(line + len, TUI_HELP_COLS - len, "%*s%s%*s%s", r->beside - (int)len, "",
+		         r->label, r->gap, "", text);
+		return;
+	}
+	const char *label = r->label;
+	for (char *s = text, *next; s; s = next, label = "") {
+		if ((next = strchr(s, '\n')))
+			*next++ = '\0';
+		help_add(h, "  %-*s%s", HELP_LABEL_W, label, s);
+	}
+}
+
 void tui_help_build(tui_help_overlay *h)
 {
 	const double value[V_COUNT] = {
@@ -475,31 +498,11 @@ void tui_help_build(tui_help_overlay *h)
 	};
 	h->count = 0;
 	for (int i = 0; i < N_OF(key_table); i++) {
-		const key_row *r = &key_table[i];
-		char text[4 * TUI_HELP_COLS]; /* its lines, all */
-		if (!r->text)
-			continue;
-		help_text(r, value, text, sizeof text);
-		if (!r->label) {
-			help_add(h, "%s", text);
-		} else if (r->beside) {
-			assert(h->count > 0);
-			char *line = h->line[h->count - 1];
-			size_t len = strlen(line);
-			assert(len < (size_t)r->beside); /* a blank at least before it */
-			snprintf(line + len, TUI_HELP_COLS - len, "%*s%s%*s%s",
-			         r->beside - (int)len, "", r->label, r->gap, "", text);
-		} else {
-			char *rest = strchr(text, '\n');
-			if (rest)
-				*rest++ = '\0';
-			help_add(h, "  %-*s%s", HELP_LABEL_W, r->label, text);
-			for (char *s = rest; s; s = rest) {
-				if ((rest = strchr(s, '\n')))
-					*rest++ = '\0';
-				help_add(h, "  %*s%s", HELP_LABEL_W, "", s);
-			}
-		}
+		char text[4 * TUI_HELP_COLS]; /* all its lines */
+		if (!key_table[i].text)
+			continue; /* a key the help does not name */
+		help_text(&key_table[i], value, text, sizeof text);
+		help_row(h, &key_table[i], text);
 	}
 	for (int i = 0; i < N_OF(help_model); i++)
 		help_add(h, "%s", help_model[i]);
