@@ -141,13 +141,11 @@ static void draw_track(tui_view *v, const tui_model *m, double lo, double hi)
 	tui_plot_label(v, l->k_y, l->plot_w - 1, label, ks);
 }
 
-void tui_plot_field(tui_view *v, const tui_model *m, double wall)
+/* The stretch of track shown, m from the leading wheel: where the response
+ * of the local beam is above 1 % of a wheel's, around the vehicle, inside
+ * the FE window; into v->x_scale. */
+static void field_range(tui_view *v, const tui_model *m, double wall)
 {
-	const tui_layout *l = &v->lay;
-	const int pw = 2 * l->plot_w, ph = 4 * l->chart_h;
-	const double lead = rw_fe_position(m->fe);
-	/* the stretch of track shown: where the response of the local beam is
-	 * above 1 % of a wheel's, around the vehicle, inside the FE window */
 	double ahead = 5.0, behind = 5.0;
 	if (m->steady_ok)
 		rw_steady_decay(&m->steady, 1e-2, &ahead, &behind);
@@ -156,9 +154,16 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 	double nlo = fmax(from, -(rw_loads_length(&m->veh) + behind + 1.0));
 	double nhi = fmin(to, ahead + 1.0);
 	tui_scale_fit(&v->x_scale, nlo, nhi, wall);
-	const double lo = v->x_scale.lo, hi = v->x_scale.hi;
+}
 
-	/* sample the FE field and the exact steady state at every dot column */
+/* The FE field and the exact steady state at every dot column over lo..hi,
+ * and the deflection's scale (v->w_scale, mm) that fits them: room for the
+ * deepest point above the bottom row and for the wave ahead above the zero
+ * line. */
+static void field_sample(tui_view *v, const tui_model *m, double lo, double hi, double wall)
+{
+	const int pw = 2 * v->lay.plot_w;
+	const double lead = rw_fe_position(m->fe);
 	double wmax = 0.0, wmin = 0.0;
 	for (int px = 0; px < pw; px++) {
 		double xi = lo + (hi - lo) * px / (pw - 1);
@@ -173,31 +178,37 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 		wmax = fmax(wmax, v->fe_w[px]);
 		wmin = fmin(wmin, v->fe_w[px]);
 	}
-	/* the scale, mm: room for the deepest point above the bottom row and
-	 * for the wave ahead above the zero line */
-	const double rows = l->chart_h;
+	const double rows = v->lay.chart_h;
 	double need = rw_m_to_mm(wmax) / (1.25 * (rows - 1.0) / rows - 0.25);
 	double bottom = ticks_ceil_fine(fmax(need, 0.01));
 	double top = -fmax(0.25 * bottom, ticks_ceil_fine(-rw_m_to_mm(wmin) * 1.2));
 	tui_scale_fit(&v->w_scale, top, bottom, wall);
-	const double wlo = rw_mm_to_m(v->w_scale.lo), whi = rw_mm_to_m(v->w_scale.hi);
+}
 
+/* The samples on the canvas, under the wheels' guides, with stems to the
+ * deepest point and up to the highest uplift; *dpx and *upx: their dot
+ * columns (-1: none). */
+static void field_curves(tui_view *v, const tui_model *m, double lo, double hi, int *dpx, int *upx)
+{
+	const tui_layout *l = &v->lay;
+	const int pw = 2 * l->plot_w, ph = 4 * l->chart_h;
+	const double wlo = rw_mm_to_m(v->w_scale.lo), whi = rw_mm_to_m(v->w_scale.hi);
 	tui_canvas *c = &v->canvas;
 	tui_canvas_clear(c, l->plot_w, l->chart_h);
 	tui_canvas_dotted_row(c, tui_map_y(0.0, wlo, whi, ph, true), TUI_LAYER_GRID);
 	/* a sparse guide down from each wheel, so the lag behind it shows */
 	for (int j = 0; j < m->veh.wheel_count; j++) {
 		int wx = tui_map_x(m->veh.wheels[j].offset, lo, hi, pw);
-		for (int y = 3; y<ph; y += ph> 64 ? 8 : 4)
+		for (int y = 3; y < ph; y += (ph > 64 ? 8 : 4))
 			tui_canvas_dot(c, wx, y, TUI_LAYER_GRID);
 	}
-	int prev = -1;
 	for (int px = 0; px < pw; px += 2) { /* the reference: every other dot, faint */
 		if (isnan(v->ref_w[px]))
 			continue;
 		int py = tui_map_y(v->ref_w[px], wlo, whi, ph, true);
 		tui_canvas_dot(c, px, py, TUI_LAYER_REF);
 	}
+	int prev = -1;
 	for (int px = 0; px < pw; px++) {
 		int py = tui_map_y(v->fe_w[px], wlo, whi, ph, true);
 		if (prev > -1e5 && px > 0)
@@ -206,22 +217,27 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 	}
 	/* the deepest point: a stem down to its label in the bottom row */
 	const rw_metrics *mt = &m->metrics;
-	int dpx = -1, upx = -1;
-	if (m->metrics_ok) {
-		dpx = tui_map_x(mt->max_deflection_xi, lo, hi, pw);
-		int dpy = tui_map_y(mt->max_deflection, wlo, whi, ph, true);
-		for (int y = dpy + 2; y < ph - 4; y += 2)
-			tui_canvas_dot(c, dpx, y, TUI_LAYER_MARK);
-		if (mt->max_uplift > 1e-7) {
-			upx = tui_map_x(mt->max_uplift_xi, lo, hi, pw);
-			int upy = tui_map_y(-mt->max_uplift, wlo, whi, ph, true);
-			for (int y = 4; y < upy - 1; y += 2)
-				tui_canvas_dot(c, upx, y, TUI_LAYER_MARK);
-		}
+	*dpx = *upx = -1;
+	if (!m->metrics_ok)
+		return;
+	*dpx = tui_map_x(mt->max_deflection_xi, lo, hi, pw);
+	int dpy = tui_map_y(mt->max_deflection, wlo, whi, ph, true);
+	for (int y = dpy + 2; y < ph - 4; y += 2)
+		tui_canvas_dot(c, *dpx, y, TUI_LAYER_MARK);
+	if (mt->max_uplift > 1e-7) {
+		*upx = tui_map_x(mt->max_uplift_xi, lo, hi, pw);
+		int upy = tui_map_y(-mt->max_uplift, wlo, whi, ph, true);
+		for (int y = 4; y < upy - 1; y += 2)
+			tui_canvas_dot(c, *upx, y, TUI_LAYER_MARK);
 	}
-	tui_blit(v, l->chart_y, false);
-	tui_y_axis(v, l->chart_y, l->chart_h, v->w_scale.lo, v->w_scale.hi, true);
+}
 
+/* The deepest point's label in the bottom row; the legend and the uplift's
+ * label in the top row (dpx, upx: their dot columns, -1: none). */
+static void field_labels(tui_view *v, const tui_model *m, int dpx, int upx)
+{
+	const tui_layout *l = &v->lay;
+	const rw_metrics *mt = &m->metrics;
 	char s[128];
 	const int mark = tui_attr(v->term, TUI_PAIR_MARK);
 	const bool wide = l->plot_w >= 110;
@@ -264,6 +280,19 @@ void tui_plot_field(tui_view *v, const tui_model *m, double wall)
 		shown = 1;
 	tui_put(v, l->chart_y, l->plot_x, tui_text_width(legend[shown]),
 	        tui_attr(v->term, TUI_PAIR_LABEL), "%s", legend[shown]);
+}
+
+void tui_plot_field(tui_view *v, const tui_model *m, double wall)
+{
+	const tui_layout *l = &v->lay;
+	field_range(v, m, wall);
+	const double lo = v->x_scale.lo, hi = v->x_scale.hi;
+	field_sample(v, m, lo, hi, wall);
+	int dpx, upx;
+	field_curves(v, m, lo, hi, &dpx, &upx);
+	tui_blit(v, l->chart_y, false);
+	tui_y_axis(v, l->chart_y, l->chart_h, v->w_scale.lo, v->w_scale.hi, true);
+	field_labels(v, m, dpx, upx);
 	draw_train(v, m, lo, hi);
 	draw_track(v, m, lo, hi);
 	tui_x_axis(v, l->xaxis_y, lo, hi, 1.0, "xi, m");
