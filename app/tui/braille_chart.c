@@ -163,51 +163,54 @@ void tui_chart_title(const tui_view *v, int y, const char *text)
 	        tui_attr(v->term, TUI_PAIR_LABEL) | TUI_BOLD, " %s", text);
 }
 
-/* Fig. 4 live in rows y..y+h-1: max deflection against speed, one curve
- * per set of inputs with the exact steady curve of the current one; or
- * (force) the largest contact force per speed bin of the coupled curves,
- * with the current static wheel load as the reference. */
-void tui_plot_speed(tui_view *v, const tui_model *m, double wall, int y0, int rows, bool force,
-                    tui_scale *scale, double vtop)
+/* The speed chart's curves: which of them (force: only the coupled ones). */
+static bool speed_shown(const tui_series *s, bool force)
 {
-	const tui_layout *l = &v->lay;
-	const int pw = 2 * l->plot_w, ph = 4 * rows;
-	double vmax = 0.0, ymax = 0.0;
+	return s->used && (!force || s->config.coupled);
+}
+
+/* The speed chart's top speed, m/s (vtop > 0: that one), and its largest
+ * value: deflection, m, or force, N, which is at least the static wheel
+ * load p0 (0 for deflection). */
+static double speed_range(const tui_model *m, bool force, double vtop, double *ymax, double *p0)
+{
+	double vmax = 0.0;
+	*ymax = 0.0;
 	for (int i = 0; i < TUI_SERIES; i++) {
 		const tui_series *s = &m->series[i];
-		if (!s->used || (force && !s->config.coupled))
+		if (!speed_shown(s, force))
 			continue;
 		vmax = fmax(vmax, s->vmax);
 		for (int b = 0; b < TUI_SPEED_BINS; b++) {
 			const float *val = force ? s->force : s->fe;
 			if (!isnan(val[b]))
-				ymax = fmax(ymax, (double)val[b]);
+				*ymax = fmax(*ymax, (double)val[b]);
 			if (!force && i == m->series_now && !isnan(s->exact[b]))
-				ymax = fmax(ymax, (double)s->exact[b]);
+				*ymax = fmax(*ymax, (double)s->exact[b]);
 		}
 	}
-	double p0 = 0.0; /* the static wheel load: the force's reference */
+	*p0 = 0.0; /* the static wheel load: the force's reference */
 	for (int j = 0; force && j < m->veh.wheel_count; j++)
-		p0 = fmax(p0, m->wstate[j].static_load);
-	ymax = fmax(ymax, p0);
+		*p0 = fmax(*p0, m->wstate[j].static_load);
+	*ymax = fmax(*ymax, *p0);
 	if (!(vmax > 0.0))
 		vmax = tui_model_vmax(m);
 	if (vtop > 0.0) /* beside the resonance chart: its speeds */
 		vmax = vtop;
-	const double unit = force ? 1e-3 : 1e3;
-	tui_scale_fit(scale, 0.0, ticks_ceil_fine(fmax(ymax * unit * 1.1, 0.1)), wall);
-	const double yhi = scale->hi / unit;
+	return vmax;
+}
+
+/* The curves on the canvas, rows high, over 0..vmax and 0..yhi: one for
+ * each set of inputs, the current one's exact steady state faint
+ * (deflection); the current speed and value as a cross. */
+static void speed_curves(tui_view *v, const tui_model *m, int rows, bool force, double vmax,
+                         double yhi)
+{
 	tui_canvas *c = &v->canvas;
-	tui_canvas_clear(c, l->plot_w, rows);
-	int vcr_px = tui_map_x(tui_model_vcr(m), 0.0, vmax, pw);
-	for (int y = 0; y < ph; y += 2)
-		tui_canvas_dot(c, vcr_px, y, TUI_LAYER_GRID);
-	if (force && p0 > 0.0)
-		for (int px = 0; px < pw; px += 2)
-			tui_canvas_dot(c, px, tui_map_y(p0, 0.0, yhi, ph, false), TUI_LAYER_REF);
+	const int pw = 2 * v->lay.plot_w, ph = 4 * rows;
 	for (int i = 0; i < TUI_SERIES; i++) {
 		const tui_series *s = &m->series[i];
-		if (!s->used || (force && !s->config.coupled))
+		if (!speed_shown(s, force))
 			continue;
 		const bool now = i == m->series_now;
 		const float *val = force ? s->force : s->fe;
@@ -247,8 +250,12 @@ void tui_plot_speed(tui_view *v, const tui_model *m, double wall, int y0, int ro
 		tui_canvas_line(c, px - 1, py, px + 1, py, TUI_LAYER_MARK);
 		tui_canvas_line(c, px, py - 1, px, py + 1, TUI_LAYER_MARK);
 	}
-	tui_blit(v, y0, false);
-	tui_y_axis(v, y0, rows, 0.0, scale->hi, false);
+}
+
+/* The speed chart's title above row y0 and its curves' labels at the right. */
+static void speed_texts(const tui_view *v, const tui_model *m, int y0, int rows, bool force)
+{
+	const tui_layout *l = &v->lay;
 	char t[200];
 	const bool wide = l->plot_w >= 120;
 	if (force)
@@ -269,12 +276,40 @@ void tui_plot_speed(tui_view *v, const tui_model *m, double wall, int y0, int ro
 	int row = 0;
 	for (int i = 0; i < TUI_SERIES && row < rows; i++) {
 		const tui_series *s = &m->series[i];
-		if (!s->used || (force && !s->config.coupled))
+		if (!speed_shown(s, force))
 			continue;
 		int a = tui_attr(v->term, i == m->series_now ? TUI_PAIR_FE : TUI_PAIR_ALT);
 		char lab[sizeof s->label + 10]; /* the label, " (now)" and two blanks */
 		snprintf(lab, sizeof lab, " %s%s ", s->label, i == m->series_now ? " (now)" : "");
 		tui_plot_label(v, y0 + row++, l->plot_w - 1, a, lab);
 	}
+}
+
+/* Fig. 4 live in rows y..y+h-1: max deflection against speed, one curve
+ * per set of inputs with the exact steady curve of the current one; or
+ * (force) the largest contact force per speed bin of the coupled curves,
+ * with the current static wheel load as the reference. */
+void tui_plot_speed(tui_view *v, const tui_model *m, double wall, int y0, int rows, bool force,
+                    tui_scale *scale, double vtop)
+{
+	const tui_layout *l = &v->lay;
+	const int pw = 2 * l->plot_w, ph = 4 * rows;
+	double ymax, p0;
+	const double vmax = speed_range(m, force, vtop, &ymax, &p0);
+	const double unit = force ? 1e-3 : 1e3;
+	tui_scale_fit(scale, 0.0, ticks_ceil_fine(fmax(ymax * unit * 1.1, 0.1)), wall);
+	const double yhi = scale->hi / unit;
+	tui_canvas *c = &v->canvas;
+	tui_canvas_clear(c, l->plot_w, rows);
+	int vcr_px = tui_map_x(tui_model_vcr(m), 0.0, vmax, pw);
+	for (int y = 0; y < ph; y += 2)
+		tui_canvas_dot(c, vcr_px, y, TUI_LAYER_GRID);
+	if (force && p0 > 0.0)
+		for (int px = 0; px < pw; px += 2)
+			tui_canvas_dot(c, px, tui_map_y(p0, 0.0, yhi, ph, false), TUI_LAYER_REF);
+	speed_curves(v, m, rows, force, vmax, yhi);
+	tui_blit(v, y0, false);
+	tui_y_axis(v, y0, rows, 0.0, scale->hi, false);
+	speed_texts(v, m, y0, rows, force);
 	tui_x_axis(v, y0 + rows, 0.0, vmax, rw_ms_to_kmh(1.0), "km/h");
 }
