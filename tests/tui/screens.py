@@ -20,13 +20,17 @@ calls with a time read from a file, which this script moves on by hand
 (`tick`). Between two ticks no frame is due, so the run is the same every
 time: a key shows once the loop has drawn it (while paused at once, while
 running at the next tick), and each capture waits until the program sleeps
-in poll() and the pane has stopped changing. Not a test of the suite (it
-asserts nothing): a developer's tool; it takes long (some 3,000 screens,
-most of the time waiting for the pane to be still), not much CPU. A fifth
-argument runs only the sessions whose name contains it (`keys-80x24`).
-Standard library only; needs tmux and cc.
+in poll() with nothing left unread on its terminal either way, and the
+pane has not changed for a moment. A session that differs runs once more
+and only what differs twice is told. Not a test of the suite (it asserts
+nothing): a developer's tool, some 1,100 screens in a quarter of an hour,
+most of it waiting for the pane to be still. A fifth argument runs only
+the sessions whose name contains it (`keys-80x24`). Standard library
+only; needs tmux and cc.
 """
+import array
 import difflib
+import fcntl
 import json
 import os
 import shlex
@@ -34,6 +38,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import termios
 import time
 
 SHIM = r"""
@@ -164,7 +169,27 @@ class Session:
                 wchan = f.read()
         except OSError:
             return True
-        return state == "S" and ("poll" in wchan or wchan in ("0", ""))
+        if state != "S" or not ("poll" in wchan or wchan in ("0", "")):
+            return False
+        return self.tty_empty(pid)
+
+    @staticmethod
+    def tty_empty(pid):
+        """True when the program's terminal holds no key it has not read and
+        no output tmux has not read."""
+        try:
+            fd = os.open(f"/proc/{pid}/fd/0", os.O_RDWR | os.O_NOCTTY | os.O_NONBLOCK)
+        except OSError:
+            return True
+        try:
+            keys, output = array.array("i", [0]), array.array("i", [0])
+            fcntl.ioctl(fd, termios.FIONREAD, keys, True)
+            fcntl.ioctl(fd, termios.TIOCOUTQ, output, True)
+            return keys[0] == 0 and output[0] == 0
+        except OSError:
+            return True
+        finally:
+            os.close(fd)
 
     def text(self):
         return tmux("capture-pane", "-p", "-e", "-t", self.name)
@@ -357,7 +382,8 @@ SESSIONS += [
 ]
 
 
-def record_all(build, only=None):
+def record_all(build, wanted):
+    """The screens of the sessions wanted(name) says to run."""
     exe = os.path.join(build, "app", "railwave")
     screens = {}
     with tempfile.TemporaryDirectory(prefix="railwave-screens-") as work:
@@ -372,7 +398,7 @@ def record_all(build, only=None):
              "-s", "keep", "sleep 3600")
         try:
             for name, cols, rows, args, env, run in SESSIONS:
-                if only and only not in name:
+                if not wanted(name):
                     continue
                 print(name, file=sys.stderr, flush=True)
                 s = Session(work, exe, shim, name, cols, rows, args, env)
@@ -386,6 +412,11 @@ def record_all(build, only=None):
     return screens
 
 
+def differing(want, got):
+    """The names of the screens that differ between two recordings."""
+    return sorted(k for k in set(want) | set(got) if want.get(k) != got.get(k))
+
+
 def main():
     if len(sys.argv) not in (4, 5) or sys.argv[1] not in ("record", "compare"):
         sys.exit(__doc__.split("\n\n")[1])
@@ -393,7 +424,7 @@ def main():
         sys.exit("screens.py: needs tmux")
     build, path = os.path.abspath(sys.argv[2]), sys.argv[3]
     only = sys.argv[4] if len(sys.argv) == 5 else None
-    screens = record_all(build, only)
+    screens = record_all(build, lambda name: not only or only in name)
     if sys.argv[1] == "record":
         with open(path, "w") as f:
             json.dump(screens, f, indent=0, ensure_ascii=False)
@@ -403,19 +434,25 @@ def main():
         want = json.load(f)
     if only:
         want = {k: v for k, v in want.items() if only in k.split()[0]}
-    diffs = 0
-    for k in sorted(set(want) | set(screens)):
+    # a session that differs runs once more, and only what differs twice
+    # is told: a pane read a moment too early is not a change
+    again = {k.split()[0] for k in differing(want, screens)}
+    if again:
+        print(f"differing on the first run, once more: {' '.join(sorted(again))}",
+              file=sys.stderr, flush=True)
+        rerun = record_all(build, lambda name: name in again)
+        screens = {k: v for k, v in screens.items() if k.split()[0] not in again}
+        screens.update(rerun)
+    diffs = differing(want, screens)
+    for k in diffs:
         a, b = want.get(k), screens.get(k)
-        if a == b:
-            continue
-        diffs += 1
         print(f"--- {k}")
         if a is None or b is None:
             print("    only in the " + ("recording" if b is None else "new run"))
             continue
         sys.stdout.writelines(difflib.unified_diff(a.splitlines(True), b.splitlines(True),
                                                    "recorded", "now", n=1))
-    print(f"{diffs} differences in {len(screens)} screens")
+    print(f"{len(diffs)} differences in {len(screens)} screens")
     sys.exit(1 if diffs else 0)
 
 
