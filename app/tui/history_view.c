@@ -53,48 +53,17 @@ static void time_line(tui_view *v, const tui_model *m, const float *val, double 
 	}
 }
 
-/* w under the chosen wheel against simulated time; for the coupled
- * vehicle with that wheel's contact force over it (its own scale, at the
- * right) and the irregularity under it (rail + wheel) in a chart below. */
-static void plot_time(tui_view *v, const tui_model *m, double wall)
+/* The titles of w(t) and, coupled, the force's scale at the right. */
+static void time_texts(tui_view *v, const tui_model *m, bool coupled)
 {
 	const tui_layout *l = &v->lay;
-	const int pw = 2 * l->plot_w, ph = 4 * l->h2_h;
-	const double tnow = rw_fe_time(m->fe), t0 = tnow - TUI_TIME_SPAN;
-	rw_point ref = {0};
-	const double off = m->veh.wheels[m->wheel].offset;
-	double rlo = HUGE_VAL, rhi = -HUGE_VAL;
-	if (m->steady_ok) {
-		rw_steady_eval(&m->steady, &m->veh, off, &ref);
-		rlo = rhi = rw_m_to_mm(ref.w);
-	}
-	/* around the data, so a joint or a transient shows; the axis says where */
-	time_fit(&v->time_scale, m, m->samp_w, t0, 1e3, rlo, rhi, 0.01, wall);
-	const double ylo = rw_mm_to_m(v->time_scale.lo), yhi = rw_mm_to_m(v->time_scale.hi);
-	tui_canvas *c = &v->canvas;
-	tui_canvas_clear(c, l->plot_w, l->h2_h);
-	if (ylo < 0.0 && yhi > 0.0)
-		tui_canvas_dotted_row(c, tui_map_y(0.0, ylo, yhi, ph, true), TUI_LAYER_GRID);
-	if (m->steady_ok)
-		for (int px = 0; px < pw; px += 2)
-			tui_canvas_dot(c, px, tui_map_y(ref.w, ylo, yhi, ph, true), TUI_LAYER_REF);
-	const bool coupled = m->coupled && l->h3_h > 0;
-	if (coupled) { /* the force first, so that w stays on top */
-		double p0 = rw_n_to_kn(m->wstate[m->wheel].static_load);
-		time_fit(&v->force_scale, m, m->samp_f, t0, 1e-3, p0, p0, 0.5, wall);
-		time_line(v, m, m->samp_f, t0, 1e-3, v->force_scale.lo, v->force_scale.hi, false,
-		          TUI_LAYER_ALT);
-	}
-	time_line(v, m, m->samp_w, t0, 1.0, ylo, yhi, true, TUI_LAYER_MAIN);
-	tui_blit(v, l->h2_y, false);
-	tui_y_axis(v, l->h2_y, l->h2_h, v->time_scale.lo, v->time_scale.hi, true);
 	char t[240];
 	char where[48];
 	if (m->wheel == 0)
 		snprintf(where, sizeof where, "the leading wheel");
 	else
 		snprintf(where, sizeof where, "wheel %d, %.2f m behind the lead", m->wheel + 1,
-		         -off);
+		         -m->veh.wheels[m->wheel].offset);
 	if (coupled) {
 		const int alt = tui_attr(v->term, TUI_PAIR_ALT);
 		char f[48];
@@ -113,9 +82,50 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 	}
 	tui_chart_title(v, l->h2_y - 1, t);
 	tui_x_axis(v, l->h2_y + l->h2_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
-	if (!coupled)
-		return;
-	/* the irregularity under the wheel: r(x) + eta(s), mm, up = pressing */
+}
+
+/* w under the chosen wheel against simulated time since t0; coupled (the
+ * coupled vehicle with room for its third chart) with that wheel's contact
+ * force over it, on its own scale at the right. */
+static void plot_time(tui_view *v, const tui_model *m, double t0, bool coupled, double wall)
+{
+	const tui_layout *l = &v->lay;
+	const int pw = 2 * l->plot_w, ph = 4 * l->h2_h;
+	rw_point ref = {0};
+	const double off = m->veh.wheels[m->wheel].offset;
+	double rlo = HUGE_VAL, rhi = -HUGE_VAL;
+	if (m->steady_ok) {
+		rw_steady_eval(&m->steady, &m->veh, off, &ref);
+		rlo = rhi = rw_m_to_mm(ref.w);
+	}
+	/* around the data, so a joint or a transient shows; the axis says where */
+	time_fit(&v->time_scale, m, m->samp_w, t0, 1e3, rlo, rhi, 0.01, wall);
+	const double ylo = rw_mm_to_m(v->time_scale.lo), yhi = rw_mm_to_m(v->time_scale.hi);
+	tui_canvas *c = &v->canvas;
+	tui_canvas_clear(c, l->plot_w, l->h2_h);
+	if (ylo < 0.0 && yhi > 0.0)
+		tui_canvas_dotted_row(c, tui_map_y(0.0, ylo, yhi, ph, true), TUI_LAYER_GRID);
+	if (m->steady_ok)
+		for (int px = 0; px < pw; px += 2)
+			tui_canvas_dot(c, px, tui_map_y(ref.w, ylo, yhi, ph, true), TUI_LAYER_REF);
+	if (coupled) { /* the force first, so that w stays on top */
+		double p0 = rw_n_to_kn(m->wstate[m->wheel].static_load);
+		time_fit(&v->force_scale, m, m->samp_f, t0, 1e-3, p0, p0, 0.5, wall);
+		time_line(v, m, m->samp_f, t0, 1e-3, v->force_scale.lo, v->force_scale.hi, false,
+		          TUI_LAYER_ALT);
+	}
+	time_line(v, m, m->samp_w, t0, 1.0, ylo, yhi, true, TUI_LAYER_MAIN);
+	tui_blit(v, l->h2_y, false);
+	tui_y_axis(v, l->h2_y, l->h2_h, v->time_scale.lo, v->time_scale.hi, true);
+	time_texts(v, m, coupled);
+}
+
+/* The coupled vehicle's third chart: the irregularity under the chosen
+ * wheel since t0, r(x) + eta(s), mm, up = pressing. */
+static void plot_irregularity(tui_view *v, const tui_model *m, double t0, double wall)
+{
+	const tui_layout *l = &v->lay;
+	tui_canvas *c = &v->canvas;
 	time_fit(&v->irr_scale, m, m->samp_r, t0, 1e3, 0.0, 0.0, 0.01, wall);
 	tui_canvas_clear(c, l->plot_w, l->h3_h);
 	const int ph3 = 4 * l->h3_h;
@@ -127,10 +137,9 @@ static void plot_time(tui_view *v, const tui_model *m, double wall)
 	          TUI_LAYER_MAIN);
 	tui_blit(v, l->h3_y, false);
 	tui_y_axis(v, l->h3_y, l->h3_h, v->irr_scale.lo, v->irr_scale.hi, false);
-	snprintf(t, sizeof t,
-	         "irregularity under it, mm: rail r(x) + wheel eta(s), + presses wheel and rail "
-	         "together");
-	tui_chart_title(v, l->h3_y - 1, t);
+	tui_chart_title(v, l->h3_y - 1,
+	                "irregularity under it, mm: rail r(x) + wheel eta(s), + presses wheel and "
+	                "rail together");
 	tui_x_axis(v, l->h3_y + l->h3_h, -TUI_TIME_SPAN, 0.0, 1.0, "t, s");
 }
 
@@ -138,5 +147,9 @@ void tui_plot_history(tui_view *v, const tui_model *m, double wall)
 {
 	tui_put(v, 1, 0, v->lay.cols, A_NORMAL, "%s", "");
 	tui_plot_speed(v, m, wall, v->lay.h1_y, v->lay.h1_h, false, &v->hist_scale, 0.0);
-	plot_time(v, m, wall);
+	const double t0 = rw_fe_time(m->fe) - TUI_TIME_SPAN;
+	const bool coupled = m->coupled && v->lay.h3_h > 0;
+	plot_time(v, m, t0, coupled, wall);
+	if (coupled)
+		plot_irregularity(v, m, t0, wall);
 }
