@@ -88,6 +88,8 @@ void tui_put(const tui_view *v, int y, int x, int w, int attr, const char *fmt, 
 int tui_text_width(const char *s);
 /* The panels under the charts, or the status line instead (panels.c). */
 void tui_draw_panels(tui_view *v, const tui_model *m, const tui_ui *ui);
+/* The views, each its own file (field_view.c, history_view.c, resonance.c),
+ * named in view.c's table of views. */
 void tui_plot_field(tui_view *v, const tui_model *m, double wall);
 void tui_plot_history(tui_view *v, const tui_model *m, double wall);
 void tui_plot_resonance(tui_view *v, const tui_model *m, double wall);
