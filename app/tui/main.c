@@ -34,7 +34,7 @@
 
 #define TUI_FPS           30.0
 #define TUI_STEP_SHARE    0.6  /* of a frame's time, at most, for the solver */
-#define TUI_OBSERVE_SHARE 0.75 /* ... and with the exact curve of the second view */
+#define TUI_OBSERVE_SHARE 0.75 /* ... and with the exact curve of Fig. 4 */
 
 #define TUI_RECORD_POLL_S 0.1 /* progress refresh of a recording while paused */
 
@@ -293,6 +293,7 @@ int cmd_tui(int argc, char **argv, diag *d)
 		return diag_fail(d, "out of memory");
 	}
 	tui_clock_reset(&app->ui.clock);
+	tui_help_build(&app->ui.help);
 	rc = scenario_resolve(&o.phys, scn, d);
 	if (!rc)
 		rc = tui_model_init(&app->model, scn, o.accel, d);
