@@ -93,7 +93,7 @@ app_cmd_src = app_presets_src + files(
   # so that only plain data crosses into the renderer module
   '../render/api/snapshot.c',
 )
-app_cmd_deps = [core_dep, support_dep, inih_dep, threads_dep, dl_dep]
+app_cmd_deps = [core_dep, common_dep, inih_dep, threads_dep, dl_dep]
 app_cmd_lib = static_library('railwave-app', app_cmd_src, assets_c,
   pic : true,
   include_directories : app_inc,

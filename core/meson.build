@@ -89,4 +89,4 @@ pkg.generate(core_lib,
   description : 'rail deflection under moving multi-axle vehicles: exact steady state and time-domain finite elements',
   url : 'https://example.invalid/railwave',
   libraries_private : m_dep)
-subdir('support')
+subdir('common')

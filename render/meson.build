@@ -67,7 +67,7 @@ endif
 # the snapshot is taken in the program (and in the tests), never in the module
 render_snapshot_src = files('api/snapshot.c')
 
-render_common_deps = [core_dep, support_dep, png_dep, freetype_dep, zlib_dep, threads_dep, m_dep]
+render_common_deps = [core_dep, common_dep, png_dep, freetype_dep, zlib_dep, threads_dep, m_dep]
 render_common_deps += render_format_deps
 render_common_lib = static_library('railwave-render-common', render_common_src,
   include_directories : render_inc,
@@ -113,7 +113,7 @@ if have_video
     link_depends : 'video.map',
     include_directories : render_inc,
     dependencies : [core_dep.partial_dependency(includes : true, compile_args : true),
-      support_dep, m_dep] + video_deps,
+      common_dep, m_dep] + video_deps,
     install : true,
     install_dir : module_dir)
 endif

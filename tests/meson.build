@@ -1,6 +1,6 @@
 # The test suite: physics checks against independent solutions (cmocka) and
 # the real program driven from outside (Python, standard library only).
-# Grouped as the code is: core/, support/, app/, tui/, render/, python/.
+# Grouped as the code is: core/, common/, app/, tui/, render/, python/.
 # Test tools are optional, so a headless server builds with libinih alone;
 # .ci/install-deps installs them all.
 cmocka_dep = dependency('cmocka', required : false)
@@ -39,9 +39,9 @@ if cmocka_dep.found()
       dependencies : [core_private_dep, cmocka_dep]),
     args : [files('data/determinism.txt')], timeout : 120)
 
-  support_test_exe = executable('test_support', 'support/test_support.c',
-    dependencies : [support_dep, cmocka_dep])
-  test('files and axis numbers', support_test_exe, timeout : 60)
+  common_test_exe = executable('test_common', 'common/test_common.c',
+    dependencies : [common_dep, cmocka_dep])
+  test('files and axis numbers', common_test_exe, timeout : 60)
   test('irregularity options', executable('test_irregularity', 'app/test_irregularity.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
   test('run plot thinning', executable('test_run_plot', 'app/test_run_plot.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 60)
   test('readers out of memory at every allocation', executable('test_oom_readers', 'app/test_oom_readers.c', dependencies : [app_cmd_dep, cmocka_dep]), timeout : 120)

@@ -3,7 +3,7 @@
  * Every command renders its complete output into a text buffer first and
  * writes it only when nothing can fail any more, so an error never leaves
  * half a table on the screen or in a file. Files go through the one
- * writer of whole-or-absent files (support/afile.h).
+ * writer of whole-or-absent files (common/afile.h).
  */
 #ifndef RAILWAVE_APP_OUTPUT_H
 #define RAILWAVE_APP_OUTPUT_H
@@ -32,7 +32,7 @@ void textbuf_json_string(textbuf *tb, const char *s);
 /* Writes the buffer to standard output and flushes it. Exit status: 0, or
  * 1 with d filled when the buffer is incomplete or the write fails. */
 int output_stdout(const textbuf *tb, diag *d);
-/* Writes the buffer to `path` whole or not at all (support/afile.h).
+/* Writes the buffer to `path` whole or not at all (common/afile.h).
  * `what` names the option for the message. Exit status 0 or 1. */
 int output_file(const textbuf *tb, const char *path, const char *what, diag *d);
 

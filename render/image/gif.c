@@ -11,7 +11,7 @@
  * were not there: the rails' colours as the wave grows, a vehicle coming
  * into view), a new palette is made from that frame, written as the
  * frame's own colour table, and kept for the next frames. The file goes
- * through the one writer of whole-or-absent files (support/afile.h).
+ * through the one writer of whole-or-absent files (common/afile.h).
  */
 #include "render.h"
 

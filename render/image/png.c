@@ -169,7 +169,7 @@ render_status render_png_encode(render_png *png, const render_image *img, const 
 
 /* ------------------------------------------------------------------ files */
 
-/* Files go through the one writer of whole-or-absent files (support/afile.h):
+/* Files go through the one writer of whole-or-absent files (common/afile.h):
  * a temporary file beside the target, synced and renamed over it. */
 static render_status io_error(char *err, size_t cap, const char *path, int e)
 {

@@ -7,7 +7,7 @@
  * BT.709 matrix into limited range and the stream is tagged so, so a
  * player does not shift the colour scale. libavformat writes through our
  * own I/O callbacks into the one writer of whole-or-absent files
- * (support/afile.h): the MP4 muxer seeks back to finish its boxes, which a
+ * (common/afile.h): the MP4 muxer seeks back to finish its boxes, which a
  * temporary file allows; a target that cannot seek (a pipe) gets a
  * fragmented MP4, which needs no seeking.
  */

@@ -23,19 +23,19 @@ import re
 
 # The trees scanned, and the search path of each (longest prefix first).
 # From core/meson.build (core_public_inc, core_private_inc; the library's
-# target is in core/), core/support/meson.build (include_directories('.')),
-# app/meson.build (app_inc; core_dep, support_dep),
+# target is in core/), core/common/meson.build (include_directories('.')),
+# app/meson.build (app_inc; core_dep, common_dep),
 # app/python/railwave/meson.build (the extension's own directory, app_inc),
-# render/meson.build (render_inc; core_dep, support_dep).
-TREES = ["core/src", "core/include", "core/support", "app", "render"]
+# render/meson.build (render_inc; core_dep, common_dep).
+TREES = ["core/src", "core/include", "core/common", "app", "render"]
 SEARCH = [
     ("core/src", ["core", "core/include", "core/src"]),
     ("core/include", ["core/include"]),
-    ("core/support", ["core/support"]),
+    ("core/common", ["core/common"]),
     ("app/python", ["app/python/railwave", "app", "render/api", "core/include",
-                    "core/support"]),
-    ("app", ["app", "render/api", "core/include", "core/support"]),
-    ("render", ["render", "render/api", "core/include", "core/support"]),
+                    "core/common"]),
+    ("app", ["app", "render/api", "core/include", "core/common"]),
+    ("render", ["render", "render/api", "core/include", "core/common"]),
 ]
 
 # System headers by library, as the folder READMEs name them.

@@ -1,10 +1,10 @@
-# railwave support: helpers the program and the renderer module share
+# railwave common: helpers the program and the renderer module share
 # (libc and libm only), linked statically into each; not installed and not
 # part of librailwave's API.
-support_lib = static_library('railwave-support',
+common_lib = static_library('railwave-common',
   files('afile.c', 'monotonic.c', 'ticks.c'),
   pic : true,
   dependencies : m_dep)
-support_dep = declare_dependency(link_with : support_lib,
+common_dep = declare_dependency(link_with : common_lib,
   include_directories : include_directories('.'),
   dependencies : m_dep)

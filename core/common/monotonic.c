@@ -1,4 +1,4 @@
-/* railwave support: the monotonic clock. */
+/* railwave common: the monotonic clock. */
 #include "monotonic.h"
 
 #include <time.h>

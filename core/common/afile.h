@@ -1,4 +1,4 @@
-/* railwave support: files that are written whole or not at all.
+/* railwave common: files that are written whole or not at all.
  *
  * Not part of librailwave's API: a helper the program and the renderer
  * module share (libc only), so that every output of railwave goes through

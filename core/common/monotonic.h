@@ -1,4 +1,4 @@
-/* railwave support: the monotonic clock, read in one place (libc only;
+/* railwave common: the monotonic clock, read in one place (libc only;
  * not part of librailwave's API). What measures elapsed time (a sweep's
  * and a render's progress, the explorer's frames) or wants bits that
  * change (a temporary file's name) reads it here. */

@@ -1,4 +1,4 @@
-/* railwave support: the one writer of whole-or-absent files. */
+/* railwave common: the one writer of whole-or-absent files. */
 #define _GNU_SOURCE
 #include "afile.h"
 

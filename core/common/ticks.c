@@ -1,4 +1,4 @@
-/* railwave support: nice axis numbers. */
+/* railwave common: nice axis numbers. */
 #include "ticks.h"
 
 #include <math.h>

@@ -1,4 +1,4 @@
-/* railwave support: "nice" numbers for axes, shared by the explorer's
+/* railwave common: "nice" numbers for axes, shared by the explorer's
  * charts and the renderer's (libc and libm only; not part of librailwave's
  * API). Steps are 1, 2 or 5 x 10^n; limits may also take the finer ladder
  * 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 x 10^n, so an axis is not much longer
