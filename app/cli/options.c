@@ -94,7 +94,6 @@ bool opt_table_has_value(const opt_spec *specs, const char *name)
 typedef struct opt_entry {
 	const opt_spec *spec;
 	void *target;
-	const struct option *legacy;
 } opt_entry;
 
 typedef struct opt_table {
@@ -121,18 +120,14 @@ static void opt_table_add(opt_table *t, const char *name, bool flag, opt_entry e
 	t->entry[t->count++] = e;
 }
 
-/* The getopt_long table of the groups, the legacy table and --help. */
-static void opt_table_build(opt_table *t, const opt_group *groups, int count,
-                            const opt_legacy *legacy)
+/* The getopt_long table of the groups and --help. */
+static void opt_table_build(opt_table *t, const opt_group *groups, int count)
 {
 	t->count = 0;
 	for (int i = 0; i < count; i++)
 		for (const opt_spec *s = groups[i].specs; s->name; s++)
 			if (opt_taken(&groups[i], s->name))
-				opt_table_add(t, s->name, s->flag,
-				              (opt_entry){s, groups[i].target, NULL});
-	for (const struct option *p = legacy ? legacy->table : NULL; p && p->name; p++)
-		opt_table_add(t, p->name, p->has_arg == no_argument, (opt_entry){NULL, NULL, p});
+				opt_table_add(t, s->name, s->flag, (opt_entry){s, groups[i].target});
 	t->longopts[t->count] = (struct option){"help", no_argument, NULL, 'h'};
 	t->longopts[t->count + 1] = (struct option){NULL, 0, NULL, 0};
 }
@@ -153,11 +148,11 @@ static int options_getopt_error(const char *command, int c, char **argv, diag *d
 	                  command, word, command);
 }
 
-int opt_parse_legacy(const char *command, int argc, char **argv, const opt_group *groups, int count,
-                     const opt_legacy *legacy, bool *help, diag *d)
+int opt_parse(const char *command, int argc, char **argv, const opt_group *groups, int count,
+              bool *help, diag *d)
 {
 	opt_table table, *t = &table;
-	opt_table_build(t, groups, count, legacy);
+	opt_table_build(t, groups, count);
 	*help = false;
 	opterr = 0; /* errors are reported here, as one line */
 	optind = 0; /* 0, not 1: glibc then starts afresh on a new argv (the Python module parses
@@ -172,9 +167,7 @@ int opt_parse_legacy(const char *command, int argc, char **argv, const opt_group
 			break;
 		} else {
 			const opt_entry *e = &t->entry[c - OPT_VAL_BASE];
-			rc = e->spec
-			         ? e->spec->store(e->target, e->spec, optarg, &words, d)
-			         : legacy->fn(legacy->ctx, e->legacy->val, optarg, argc, argv, d);
+			rc = e->spec->store(e->target, e->spec, optarg, &words, d);
 		}
 	}
 	if (!rc && !*help && optind < argc)
@@ -182,12 +175,6 @@ int opt_parse_legacy(const char *command, int argc, char **argv, const opt_group
 		    d, "%s: unexpected argument '%s' (options only; see railwave %s --help)",
 		    command, argv[optind], command);
 	return rc;
-}
-
-int opt_parse(const char *command, int argc, char **argv, const opt_group *groups, int count,
-              bool *help, diag *d)
-{
-	return opt_parse_legacy(command, argc, argv, groups, count, NULL, help, d);
 }
 
 int opt_number(const char *what, const char *text, const num_spec *spec, double *out, diag *d)

@@ -139,19 +139,4 @@ int opt_out_file(const char *what, const char *arg, const char **out, diag *d);
 int opt_item_number(diag *d, const char *text, const num_spec *spec, double *out, const char *fmt,
                     ...) __attribute__((format(printf, 5, 6)));
 
-/* Options as getopt tables with a code each (struct option's val) and one
- * handler for them all: the form before the tables above, kept for the
- * explorer's tui/main.c and the scenario file's reader until they move to
- * opt_spec rows. Their codes start at OPT_COMMAND_FIRST. */
-enum { OPT_COMMAND_FIRST = 320 };
-typedef int (*option_fn)(void *ctx, int code, const char *arg, int argc, char **argv, diag *d);
-typedef struct opt_legacy {
-	const struct option *table; /* ending in a zero entry */
-	option_fn fn;
-	void *ctx;
-} opt_legacy;
-/* opt_parse with the legacy table's options beside the groups'. */
-int opt_parse_legacy(const char *command, int argc, char **argv, const opt_group *groups, int count,
-                     const opt_legacy *legacy, bool *help, diag *d);
-
 #endif

@@ -9,24 +9,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The command's own options beside the physical ones: rows, or a getopt
- * table with its handler (the form tui/main.c still has). */
+/* The command's own options (rows) beside the physical ones. */
 typedef struct scenario_read {
 	const opt_group *groups;
 	int count;
-	const opt_legacy *legacy;
 	scenario_words *words;
 } scenario_read;
-
-/* True when name is the whole name of an option in table that takes a
- * value. */
-static bool scenario_in_table(const struct option *table, const char *name)
-{
-	for (const struct option *p = table; p && p->name; p++)
-		if (strcmp(p->name, name) == 0)
-			return p->has_arg == required_argument;
-	return false;
-}
 
 /* True when name is the whole name of one of the command's options that
  * takes a value. */
@@ -37,7 +25,7 @@ static bool scenario_takes(const scenario_read *r, const char *name)
 	for (int i = 0; i < r->count; i++)
 		if (opt_table_has_value(r->groups[i].specs, name))
 			return true;
-	return r->legacy && scenario_in_table(r->legacy->table, name);
+	return false;
 }
 
 /* One "key = value" of a scenario file: the option --key=value. */
@@ -88,8 +76,8 @@ static int scenario_file_words(const char *path, const char *command, const scen
 		bool help = false;
 		diag e;
 		diag_init(&e);
-		int rc = opt_parse_legacy(command, 2, one, groups,
-		                          1 + (r->count < 7 ? r->count : 7), r->legacy, &help, &e);
+		int rc = opt_parse(command, 2, one, groups, 1 + (r->count < 7 ? r->count : 7), &help,
+		                   &e);
 		if (!rc) {
 			scenario alone;
 			rc = scenario_resolve(&phys, &alone, &e);
@@ -104,18 +92,10 @@ static int scenario_file_words(const char *path, const char *command, const scen
 	return EXIT_OK;
 }
 
-int scenario_file_read(const char *path, const char *command, const struct option *extra,
-                       option_fn fn, void *ctx, scenario_words *w, diag *d)
-{
-	const opt_legacy legacy = {extra, fn, ctx};
-	const scenario_read r = {NULL, 0, &legacy, w};
-	return scenario_file_words(path, command, &r, d);
-}
-
 int scenario_file_read_groups(const char *path, const char *command, const opt_group *groups,
                               int count, scenario_words *w, diag *d)
 {
-	const scenario_read r = {groups, count, NULL, w};
+	const scenario_read r = {groups, count, w};
 	return scenario_file_words(path, command, &r, d);
 }
 

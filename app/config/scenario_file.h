@@ -23,19 +23,13 @@ typedef struct scenario_words {
 	char word[SCENARIO_FILE_MAX_OPTIONS][320];
 } scenario_words;
 
-/* Reads the scenario file path into w: the keys checked against the shared
- * physical options and extra (a zero-terminated table of options that take
- * a value), each value through options_parse(command, ..., fn, ctx), which
- * may store into ctx, and the physical ones resolved alone (so a vehicle
+/* Reads the scenario file path into w: the keys checked against the
+ * shared physical options and the command's own (groups: rows of
+ * cli/options.h, stored into each group's target), each value parsed as
+ * an option on its own, and the physical ones resolved alone (so a vehicle
  * preset that does not exist is refused with its line). Returns 0 or
  * EXIT_USAGE with d naming the file and line ("--scenario 'F': line 3:
  * speed '1e9': ..."). */
-int scenario_file_read(const char *path, const char *command, const struct option *extra,
-                       option_fn fn, void *ctx, scenario_words *w, diag *d);
-/* The same with the command's own options as rows (cli/options.h): the
- * groups beside the physical options, each option stored into its
- * group's target. The getopt form above is the explorer's until it takes
- * rows. */
 int scenario_file_read_groups(const char *path, const char *command, const opt_group *groups,
                               int count, scenario_words *w, diag *d);
 

@@ -83,13 +83,3 @@ void phys_help(FILE *f)
 	      "  --dt S                 time step; default: automatic (core)\n",
 	      f);
 }
-
-int options_parse(const char *command, int argc, char **argv, phys_opts *phys,
-                  const struct option *extra, option_fn fn, void *ctx, bool *help, diag *d)
-{
-	if (phys)
-		phys_opts_init(phys);
-	const opt_group group = {PHYS_OPTIONS, phys, NULL};
-	const opt_legacy legacy = {extra, fn, ctx};
-	return opt_parse_legacy(command, argc, argv, &group, phys ? 1 : 0, &legacy, help, d);
-}

@@ -76,11 +76,4 @@ void phys_help(FILE *f);
  * model and irregularity options. */
 int scenario_opt_groups(scenario_opts *o, opt_group out[4]);
 
-/* The physical options and a getopt table with one handler (cli/options.h,
- * opt_legacy), for the explorer's tui/main.c and the scenario file's
- * reader until they take rows: phys (when not NULL) is initialised and
- * filled, the rest handed to fn. */
-int options_parse(const char *command, int argc, char **argv, phys_opts *phys,
-                  const struct option *extra, option_fn fn, void *ctx, bool *help, diag *d);
-
 #endif

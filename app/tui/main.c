@@ -13,6 +13,7 @@
 #include "cli/diag.h"
 #include "cli/options.h"
 #include "config/scenario.h"
+#include "config/scenario_options.h"
 #include "config/scenario_file.h"
 #include "tui/keys.h"
 #include "tui/model.h"
@@ -22,6 +23,8 @@
 #include "tui/view.h"
 #include "railwave/units.h"
 
+#include "monotonic.h"
+
 #include <curses.h>
 #include <locale.h>
 #include <math.h>
@@ -29,7 +32,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #define TUI_FPS           30.0
@@ -37,23 +39,6 @@
 #define TUI_OBSERVE_SHARE 0.75 /* ... and with the exact curve of Fig. 4 */
 
 #define TUI_RECORD_POLL_S 0.1 /* progress refresh of a recording while paused */
-
-enum {
-	OPT_SCENARIO = OPT_COMMAND_FIRST,
-	OPT_ACCEL,
-	OPT_RECORD_SECONDS,
-	OPT_RECORD_DIR,
-	OPT_RECORD_SIZE,
-};
-
-static const struct option tui_options[] = {
-    {"scenario", required_argument, NULL, OPT_SCENARIO},
-    {"accel", required_argument, NULL, OPT_ACCEL},
-    {"record-seconds", required_argument, NULL, OPT_RECORD_SECONDS},
-    {"record-dir", required_argument, NULL, OPT_RECORD_DIR},
-    {"record-size", required_argument, NULL, OPT_RECORD_SIZE},
-    {NULL, 0, NULL, 0},
-};
 
 static const num_spec NUM_ACCEL = {"m/s^2", 0.0, 100.0, false};
 
@@ -63,6 +48,40 @@ typedef struct tui_opts {
 	double accel; /* m/s^2 */
 	tui_record_opts record;
 } tui_opts;
+
+static int store_record_seconds(void *target, const opt_spec *s, const char *arg,
+                                const opt_words *w, diag *d)
+{
+	(void)s;
+	(void)w;
+	return tui_record_seconds_option(&((tui_opts *)target)->record, arg, d);
+}
+
+static int store_record_dir(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                            diag *d)
+{
+	(void)s;
+	(void)w;
+	return tui_record_dir_option(&((tui_opts *)target)->record, arg, d);
+}
+
+static int store_record_size(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                             diag *d)
+{
+	(void)s;
+	(void)w;
+	return tui_record_size_option(&((tui_opts *)target)->record, arg, d);
+}
+
+/* The explorer's own options, beside the physical ones. */
+static const opt_spec TUI_OPTIONS[] = {
+    OPT_FILE("scenario", tui_opts, scenario),
+    OPT_NUMBER_ONLY("accel", tui_opts, accel, &NUM_ACCEL),
+    OPT_CUSTOM("record-seconds", store_record_seconds),
+    OPT_CUSTOM("record-dir", store_record_dir),
+    OPT_CUSTOM("record-size", store_record_size),
+    OPT_END,
+};
 
 bool tui_on_terminal(void) { return isatty(STDIN_FILENO) && isatty(STDOUT_FILENO); }
 
@@ -98,60 +117,34 @@ static void tui_help(FILE *f)
 	phys_help(f);
 }
 
-static int tui_option(void *ctx, int c, const char *arg, int argc, char **argv, diag *d)
-{
-	(void)argc;
-	(void)argv;
-	tui_opts *o = ctx;
-	switch (c) {
-	case OPT_SCENARIO:
-		return opt_file("--scenario", arg, &o->scenario, d);
-	case OPT_ACCEL:
-		return opt_number("--accel", arg, &NUM_ACCEL, &o->accel, d);
-	case OPT_RECORD_SECONDS:
-		return tui_record_seconds_option(&o->record, arg, d);
-	case OPT_RECORD_DIR:
-		return tui_record_dir_option(&o->record, arg, d);
-	case OPT_RECORD_SIZE:
-		return tui_record_size_option(&o->record, arg, d);
-	default:
-		return diag_usage(d, "internal error: option %d", c);
-	}
-}
-
 /* The options, the scenario file's first so the command line wins: both
  * go through the one option table and its messages. */
-static int tui_parse(int argc, char **argv, tui_opts *o, scenario_words *words, bool *help, diag *d)
+static void tui_opts_default(tui_opts *o)
 {
 	memset(o, 0, sizeof *o);
 	o->accel = TUI_ACCEL_DEFAULT;
 	tui_record_opts_default(&o->record);
-	int rc = options_parse("tui", argc, argv, &o->phys, tui_options, tui_option, o, help, d);
+}
+
+static int tui_parse(int argc, char **argv, tui_opts *o, scenario_words *words, bool *help, diag *d)
+{
+	tui_opts_default(o);
+	const opt_group groups[] = {{PHYS_OPTIONS, &o->phys, NULL}, {TUI_OPTIONS, o, NULL}};
+	int rc = opt_parse("tui", argc, argv, groups, 2, help, d);
 	if (rc || *help || !o->scenario)
 		return rc;
 	const char *file = o->scenario;
-	rc = scenario_file_read(file, "tui", tui_options, tui_option, o, words, d);
+	rc = scenario_file_read_groups(file, "tui", &groups[1], 1, words, d);
 	if (rc)
 		return rc;
 	char **all = scenario_file_argv(argc, argv, words);
 	if (!all)
 		return diag_fail(d, "out of memory");
-	double accel = TUI_ACCEL_DEFAULT;
-	memset(o, 0, sizeof *o);
-	o->accel = accel;
-	tui_record_opts_default(&o->record);
-	rc = options_parse("tui", argc + words->count, all, &o->phys, tui_options, tui_option, o,
-	                   help, d);
+	tui_opts_default(o);
+	rc = opt_parse("tui", argc + words->count, all, groups, 2, help, d);
 	o->scenario = file;
-	free(all);
+	rw_free(all);
 	return rc;
-}
-
-static double now_s(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 /* A wait of s seconds for poll(): never negative, so never "forever". */
@@ -185,7 +178,7 @@ static void tui_run(tui_app *app)
 	const tui_watch watch = tui_record_watch(ui->record);
 	tui_note note = {"", false};
 	const double period = 1.0 / TUI_FPS;
-	double last = now_s(), next = last, fps_from = last;
+	double last = monotonic_seconds(), next = last, fps_from = last;
 	int fps_frames = 0;
 	bool was_paused = ui->clock.paused;
 	unsigned flags = TUI_RELAYOUT | TUI_REDRAW;
@@ -201,7 +194,7 @@ static void tui_run(tui_app *app)
 	while (!tui_quit_signal) {
 		if (flags & TUI_RELAYOUT)
 			tui_view_layout(v, COLS, LINES, ui->view, m->coupled);
-		double t = now_s();
+		double t = monotonic_seconds();
 		ui->wall = t;
 		if (tui_record_poll(ui->record, t, ui->hint[0] ? ui->hint_until : 0.0,
 		                    ui->hint_warn))
@@ -222,13 +215,13 @@ static void tui_run(tui_app *app)
 			bool capped;
 			long done =
 			    tui_model_advance(m, want, t + (one ? 1.0 : TUI_STEP_SHARE) * period,
-			                      now_s, &watch, &capped, &note);
+			                      monotonic_seconds, &watch, &capped, &note);
 			if (done < 0)
 				ui->clock.paused = true; /* the solver stopped: 0 resets */
 			else if (!one)
 				tui_clock_ran(&ui->clock, done, dt, wall_dt, capped);
 			tui_ui_say(ui, &note);
-			tui_model_observe(m, t + TUI_OBSERVE_SHARE * period, now_s);
+			tui_model_observe(m, t + TUI_OBSERVE_SHARE * period, monotonic_seconds);
 			tui_view_draw(v, m, ui);
 			refresh();
 			flags = 0;
@@ -251,19 +244,19 @@ static void tui_run(tui_app *app)
 		/* -1 blocks until a key; a late frame must not compute -1 */
 		int timeout = -1;
 		if (!ui->clock.paused)
-			timeout = wait_ms(next - now_s());
+			timeout = wait_ms(next - monotonic_seconds());
 		else if (tui_record_shown(ui->record)) /* its progress, its end */
 			timeout = wait_ms(TUI_RECORD_POLL_S);
 		else if (ui->hint[0] && ui->hint_until > t) /* wake to put the keys back */
 			timeout = wait_ms(ui->hint_until - t + 0.01);
 		wait_input(timeout);
-		ui->wall = now_s(); /* a key's hint lasts from now, also after a long pause */
+		ui->wall = monotonic_seconds(); /* a key's hint lasts from now, also after a long pause */
 		for (int key; (key = getch()) != ERR;) {
 			flags |= tui_key(m, ui, key);
 			if (flags & TUI_QUIT)
 				return;
 		}
-		if (ui->clock.paused && ui->hint_until > 0.0 && now_s() >= ui->hint_until) {
+		if (ui->clock.paused && ui->hint_until > 0.0 && monotonic_seconds() >= ui->hint_until) {
 			ui->hint_until = 0.0;
 			flags |= TUI_REDRAW;
 		}

@@ -10,22 +10,15 @@
 
 #include <stdlib.h>
 
-enum { FUZZ_OPT_ACCEL = OPT_COMMAND_FIRST };
+typedef struct fuzz_opts {
+	double accel; /* m/s^2 */
+} fuzz_opts;
 
-static const struct option fuzz_extra[] = {
-    {"accel", required_argument, NULL, FUZZ_OPT_ACCEL},
-    {NULL, 0, NULL, 0},
+static const num_spec NUM_ACCEL = {"m/s^2", 0.0, 100.0, false};
+static const opt_spec FUZZ_OPTIONS[] = {
+    OPT_NUMBER_ONLY("accel", fuzz_opts, accel, &NUM_ACCEL),
+    OPT_END,
 };
-
-static int fuzz_option(void *ctx, int code, const char *arg, int argc, char **argv, diag *d)
-{
-	static const num_spec accel = {"m/s^2", 0.0, 100.0, false};
-	(void)argc;
-	(void)argv;
-	if (code != FUZZ_OPT_ACCEL)
-		return diag_usage(d, "internal error: option %d", code);
-	return opt_number("--accel", arg, &accel, ctx, d);
-}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -33,16 +26,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	static scenario_words w;
 	static diag d;
 	diag_init(&d);
-	double accel = 0.0;
-	if (scenario_file_read(path, "tui", fuzz_extra, fuzz_option, &accel, &w, &d))
+	phys_opts phys;
+	phys_opts_init(&phys);
+	fuzz_opts own = {0.0};
+	const opt_group groups[] = {{PHYS_OPTIONS, &phys, NULL}, {FUZZ_OPTIONS, &own, NULL}};
+	if (scenario_file_read_groups(path, "tui", &groups[1], 1, &w, &d))
 		return 0;
 	char *argv[] = {"tui", "--speed=120", NULL};
 	char **all = scenario_file_argv(2, argv, &w);
 	if (!all)
 		return 0;
-	phys_opts phys;
 	bool help;
-	options_parse("tui", 2 + w.count, all, &phys, fuzz_extra, fuzz_option, &accel, &help, &d);
-	free(all);
+	opt_parse("tui", 2 + w.count, all, groups, 2, &help, &d);
+	rw_free(all);
 	return 0;
 }
