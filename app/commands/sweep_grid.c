@@ -135,12 +135,9 @@ static int sweep_speeds(const sweep_opts *o, const scenario *base, sweep_grid *g
 
 uint64_t sweep_realisation_seed(uint64_t seed, long r)
 {
-	/* splitmix64's output for the state seed + (r + 1) gamma: realisation
-	 * r depends on the seed and r only, and neighbours are unrelated */
-	uint64_t z = seed + (uint64_t)(r + 1) * 0x9e3779b97f4a7c15u;
-	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-	z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-	return z ^ (z >> 31);
+	/* output r of splitmix64 from the seed: realisation r depends on the
+	 * seed and r only, and neighbours are unrelated */
+	return rw_splitmix64_at(seed, (uint64_t)r);
 }
 
 static int sweep_build(const sweep_opts *o, const scenario *base, sweep_grid *g, diag *d)
