@@ -1,7 +1,7 @@
-/* railwave explorer: the braille charts' shared pieces (tui/plot.h):
+/* railwave explorer: the braille charts' shared pieces (tui/braille_chart.h):
  * values to dots, the scales' hysteresis, the canvas into cells, axes,
  * labels and titles; and the live Fig. 4, which two views show. */
-#include "tui/plot.h"
+#include "tui/braille_chart.h"
 #include "ticks.h"
 
 #include "railwave/units.h"

@@ -2,7 +2,7 @@
  * vehicle with the exact steady state faint behind it, the train above and
  * the track and its modulus k(x) below. Everything plotted comes from the
  * model; here it is only mapped to cells. */
-#include "tui/plot.h"
+#include "tui/braille_chart.h"
 #include "ticks.h"
 
 #include "railwave/units.h"

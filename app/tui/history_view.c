@@ -1,7 +1,7 @@
 /* railwave explorer: the history view. Fig. 4 live (max deflection
  * against speed) above, and w(t) under the chosen wheel below; for the
  * coupled vehicle with its contact force and the irregularity under it. */
-#include "tui/plot.h"
+#include "tui/braille_chart.h"
 
 #include "railwave/units.h"
 

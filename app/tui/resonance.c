@@ -3,7 +3,7 @@
  * frequencies of the run against speed, the vehicle's modes on rigid track
  * and P2 as bands, the current speed as a cursor, the coincidences marked;
  * beside it Fig. 4 live over the same speeds. */
-#include "tui/plot.h"
+#include "tui/braille_chart.h"
 
 #include "analysis/resonance.h"
 

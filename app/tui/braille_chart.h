@@ -3,8 +3,8 @@
  * resonance.c): values to dots, the scales, the canvas into cells, axes,
  * titles, labels, and the live Fig. 4. Every chart is drawn over the
  * layout's plot_x, plot_w. */
-#ifndef RAILWAVE_APP_TUI_PLOT_H
-#define RAILWAVE_APP_TUI_PLOT_H
+#ifndef RAILWAVE_APP_TUI_BRAILLE_CHART_H
+#define RAILWAVE_APP_TUI_BRAILLE_CHART_H
 
 #include "tui/view.h"
 
