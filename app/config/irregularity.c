@@ -155,7 +155,7 @@ static int rail_harmonic(void *target, const opt_spec *s, const char *text, cons
 	return rc;
 }
 
-/* --track-class FRA1..FRA6 or 1..6, in any case. */
+/* --track-class FRA1..FRA6 or 1..6 (RW_FRA_CLASS_MAX), in any case. */
 static int track_class(void *target, const opt_spec *s, const char *text, const opt_words *w,
                        diag *d)
 {
@@ -163,11 +163,12 @@ static int track_class(void *target, const opt_spec *s, const char *text, const 
 	(void)w;
 	irregularity_opts *o = target;
 	const char *digits = strncasecmp(text, "FRA", 3) == 0 ? text + 3 : text;
-	if (digits[0] >= '1' && digits[0] <= '6' && digits[1] == '\0') {
+	if (digits[0] >= '1' && digits[0] - '0' <= RW_FRA_CLASS_MAX && digits[1] == '\0') {
 		o->track_class = digits[0] - '0';
 		return EXIT_OK;
 	}
-	return diag_usage(d, "--track-class '%s': expected FRA1 to FRA6 (or 1 to 6)", text);
+	return diag_usage(d, "--track-class '%s': expected FRA1 to FRA%d (or 1 to %d)", text,
+	                  RW_FRA_CLASS_MAX, RW_FRA_CLASS_MAX);
 }
 
 /* The rows' stores: target is the irregularity_opts. */
@@ -225,11 +226,14 @@ void irregularity_help(FILE *f)
 	      "  --rail-harmonic WAVELENGTH_M:AMP_MM\n"
 	      "                         a rail top of AMP cos(2 pi x / WAVELENGTH)\n"
 	      "  --joint-dip MRAD       a V dip of half angle MRAD over 1 m either side of\n"
-	      "                         every joint (needs --joints or a jointed track)\n"
-	      "  --track-class FRA1..FRA6\n"
-	      "                         a random vertical profile of that FRA track class\n"
-	      "                         (6: the best), wavelengths 1 to 80 m\n"
-	      "  --seed N               draws the random profile (0 or more); default 1\n"
+	      "                         every joint (needs --joints or a jointed track)\n",
+	      f);
+	fprintf(f,
+	        "  --track-class FRA1..FRA%d\n"
+	        "                         a random vertical profile of that FRA track class\n"
+	        "                         (%d: the best), wavelengths %g to %g m\n",
+	        RW_FRA_CLASS_MAX, RW_FRA_CLASS_MAX, RW_FRA_LAMBDA_MIN, RW_FRA_LAMBDA_MAX);
+	fputs("  --seed N               draws the random profile (0 or more); default 1\n"
 	      "  --irregularity FILE    a measured rail profile: CSV with the header x_m,z_mm,\n",
 	      f);
 	fprintf(f,

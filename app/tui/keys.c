@@ -32,6 +32,13 @@ enum help_value {
 	V_FLAT_MIN,
 	V_FLAT_MAX,
 	V_DIP_MAX,
+	V_SUMMER_STEP,
+	V_WINTER_STEP,
+	V_RATE_STEP,
+	V_AMPLITUDE_MIN,
+	V_AMPLITUDE_MAX,
+	V_FRA_BEST,
+	V_DAMPING_LIST, /* the whole list, "10, 20, ..." */
 	V_COUNT
 };
 
@@ -61,7 +68,7 @@ typedef struct key_row {
 	const char *label; /* the keys as the help writes them; NULL: not in it */
 	const char *text;  /* what they do: each '#' is the next of values;
 	                      after '\n' the text goes on under itself */
-	enum help_value values[3];
+	enum help_value values[4];
 	int beside; /* 0: a line of its own; else on the row before's, from this column */
 	int gap;    /* beside: blanks between the label and the text */
 } key_row;
@@ -264,9 +271,9 @@ static const key_row key_table[] = {
     {.act = act_modulus,
      .on = {{'[', -1}, {']', +1}},
      .label = "[ / ]",
-     .text = "modulus -/+: summer 2, winter 1 MPa steps inside the season's\n"
+     .text = "modulus -/+: summer #, winter # MPa steps inside the season's\n"
              "range (paper Table 1); custom #-# MPa",
-     .values = {V_CUSTOM_MIN, V_CUSTOM_MAX}},
+     .values = {V_SUMMER_STEP, V_WINTER_STEP, V_CUSTOM_MIN, V_CUSTOM_MAX}},
     {.act = act_axle,
      .on = {{'a', -1}, {'A', +1}},
      .label = "a / A",
@@ -281,7 +288,8 @@ static const key_row key_table[] = {
     {.act = act_damping,
      .on = {{'d', 0}, {'D', 0}},
      .label = "d",
-     .text = "damping: 10, 20, 30, 45, 60, 100 kN s/m^2 (zeta = c / c_cr)"},
+     .text = "damping: # kN s/m^2 (zeta = c / c_cr)",
+     .values = {V_DAMPING_LIST}},
     {.act = act_joints,
      .on = {{'j', 0}, {'J', 0}},
      .label = "j",
@@ -302,7 +310,8 @@ static const key_row key_table[] = {
     {.act = act_rate,
      .on = {{'+', +1}, {'=', +1}, {'-', -1}, {'_', -1}},
      .label = "+ / -",
-     .text = "simulation rate x2 / /2 (1 = real time)"},
+     .text = "simulation rate x# / /# (1 = real time)",
+     .values = {V_RATE_STEP, V_RATE_STEP}},
     {.act = act_view,
      .on = {{'v', 0}, {'V', 0}},
      .label = "v",
@@ -342,7 +351,8 @@ static const key_row key_table[] = {
     {.act = act_amplitude,
      .on = {{'u', -1}, {'U', +1}},
      .label = "u / U",
-     .text = "harmonic amplitude -/+ (0.05-10 mm)"},
+     .text = "harmonic amplitude -/+ (#-# mm)",
+     .values = {V_AMPLITUDE_MIN, V_AMPLITUDE_MAX}},
     {.act = act_flat,
      .on = {{'f', 0}, {'F', 0}},
      .label = "f",
@@ -360,7 +370,8 @@ static const key_row key_table[] = {
     {.act = act_fra,
      .on = {{'c', +1}, {'C', -1}},
      .label = "c / C",
-     .text = "FRA class of a random rail profile: none, 6 (best) ... 1"},
+     .text = "FRA class of a random rail profile: none, # (best) ... 1",
+     .values = {V_FRA_BEST}},
     {.act = act_support,
      .on = {{'t', 0}, {'T', 0}},
      .label = "t",
@@ -441,9 +452,13 @@ static void help_text(const key_row *r, const double *value, char *out, size_t c
 			continue;
 		}
 		assert(next < N_OF(r->values) && r->values[next] != V_NONE);
-		int n = snprintf(out + len, cap - len, "%g", value[r->values[next++]]);
-		if (n > 0)
-			len = len + (size_t)n < cap ? len + (size_t)n : cap - 1;
+		const int v = r->values[next++];
+		for (int i = 0; i < (v == V_DAMPING_LIST ? TUI_DAMPING_STEPS : 1); i++) {
+			int n = snprintf(out + len, cap - len, "%s%g", i ? ", " : "",
+			                 v == V_DAMPING_LIST ? tui_damping_steps_kns[i] : value[v]);
+			if (n > 0)
+				len = len + (size_t)n < cap ? len + (size_t)n : cap - 1;
+		}
 	}
 	out[len] = '\0';
 	assert(next == N_OF(r->values) || r->values[next] == V_NONE); /* one '#' each */
@@ -495,6 +510,12 @@ void tui_help_build(tui_help_overlay *h)
 	    [V_FLAT_MIN] = TUI_FLAT_MIN_MM,
 	    [V_FLAT_MAX] = TUI_FLAT_MAX_MM,
 	    [V_DIP_MAX] = TUI_DIP_MAX_MRAD,
+	    [V_SUMMER_STEP] = TUI_SUMMER_STEP_MPA,
+	    [V_WINTER_STEP] = TUI_WINTER_STEP_MPA,
+	    [V_RATE_STEP] = TUI_RATE_STEP,
+	    [V_AMPLITUDE_MIN] = tui_amplitude_steps_mm[0],
+	    [V_AMPLITUDE_MAX] = tui_amplitude_steps_mm[TUI_AMPLITUDE_STEPS - 1],
+	    [V_FRA_BEST] = RW_FRA_CLASS_MAX,
 	};
 	h->count = 0;
 	for (int i = 0; i < N_OF(key_table); i++) {

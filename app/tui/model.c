@@ -22,7 +22,7 @@ static const char *const preset_vehicles[] = {"A", "C", "D", "quarter", "single"
 /* The damping values `d` cycles through, kN s/m^2: PHYSICS.md gives 30-100
  * for pads and ballast; 10 and 20 show a lightly damped track, 45 is the
  * soft preset's. */
-static const double damping_steps_kns[] = {10.0, 20.0, 30.0, 45.0, 60.0, 100.0};
+const double tui_damping_steps_kns[TUI_DAMPING_STEPS] = {10.0, 20.0, 30.0, 45.0, 60.0, 100.0};
 
 #define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
@@ -351,9 +351,9 @@ bool tui_model_season_next(tui_model *m, tui_note *note)
 static double modulus_step_mpa(const tui_model *m, double mpa, int dir)
 {
 	if (m->season == TUI_WINTER)
-		return 1.0;
+		return TUI_WINTER_STEP_MPA;
 	if (m->season == TUI_SUMMER)
-		return 2.0;
+		return TUI_SUMMER_STEP_MPA;
 	double probe = dir > 0 ? mpa : mpa - 1e-9;
 	return probe < 10.0 ? 1.0 : probe < 40.0 ? 2.0 : probe < 100.0 ? 5.0 : 10.0;
 }
@@ -470,10 +470,10 @@ bool tui_model_vehicle_next(tui_model *m, tui_note *note)
 bool tui_model_damping_next(tui_model *m, tui_note *note)
 {
 	double old = m->track_def.damping, kns = rw_ns_to_kns(old);
-	double next = damping_steps_kns[0];
-	for (int i = 0; i < N_OF(damping_steps_kns); i++)
-		if (damping_steps_kns[i] > kns + 1e-9) {
-			next = damping_steps_kns[i];
+	double next = tui_damping_steps_kns[0];
+	for (int i = 0; i < N_OF(tui_damping_steps_kns); i++)
+		if (tui_damping_steps_kns[i] > kns + 1e-9) {
+			next = tui_damping_steps_kns[i];
 			break;
 		}
 	m->track_def.damping = rw_kns_to_ns(next);

@@ -23,6 +23,14 @@
 #define TUI_SPEED_MAX_RATIO  1.5 /* top speed / critical speed */
 #define TUI_CUSTOM_MIN_MPA   2.0 /* custom season: modulus range */
 #define TUI_CUSTOM_MAX_MPA   300.0
+#define TUI_SUMMER_STEP_MPA  2.0 /* [ ] steps of the modulus inside a season */
+#define TUI_WINTER_STEP_MPA  1.0
+/* The damping values d steps through, kN s/m^2, and the wheel harmonic's
+ * amplitudes u/U steps through, mm (the help lists them). */
+#define TUI_DAMPING_STEPS   6
+#define TUI_AMPLITUDE_STEPS 8
+extern const double tui_damping_steps_kns[TUI_DAMPING_STEPS];
+extern const double tui_amplitude_steps_mm[TUI_AMPLITUDE_STEPS];
 #define TUI_JOINT_SPACING    25.0 /* m: a standard R65 rail length */
 #define TUI_RANDOM_SPREAD    0.4  /* random k within (1 -/+ 0.4) x modulus */
 #define TUI_RANDOM_CORR      3.0  /* m, correlation length of random k */

@@ -20,7 +20,8 @@
 
 /* The amplitudes u/U step through, mm: a worn wheel's out-of-roundness is
  * tenths of a millimetre, 10 mm is the option's bound. */
-static const double amplitude_steps_mm[] = {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0};
+const double tui_amplitude_steps_mm[TUI_AMPLITUDE_STEPS] = {0.05, 0.1, 0.2, 0.5,
+                                                             1.0,  2.0, 5.0, 10.0};
 /* The joint dips i/I step through, mrad (0: none); dipped joints measure a
  * few mrad, 50 is the option's bound. */
 static const double dip_steps_mrad[] = {0.0, 1.0,  2.0,  3.0,  4.0,  5.0,
@@ -328,18 +329,18 @@ bool tui_model_harmonic_order(tui_model *m, int dir, tui_note *note)
 bool tui_model_harmonic_amplitude(tui_model *m, int dir, tui_note *note)
 {
 	int i = 0;
-	while (i + 1 < N_OF(amplitude_steps_mm) &&
-	       amplitude_steps_mm[i] < m->irr.amplitude_mm - 1e-9)
+	while (i + 1 < N_OF(tui_amplitude_steps_mm) &&
+	       tui_amplitude_steps_mm[i] < m->irr.amplitude_mm - 1e-9)
 		i++;
 	int next = i + dir;
-	if (next < 0 || next >= N_OF(amplitude_steps_mm)) {
+	if (next < 0 || next >= N_OF(tui_amplitude_steps_mm)) {
 		tui_note_set(note, true,
 		             "harmonic amplitude stops at %.2f mm: the range is %.2f-%.0f mm",
-		             m->irr.amplitude_mm, amplitude_steps_mm[0],
-		             amplitude_steps_mm[N_OF(amplitude_steps_mm) - 1]);
+		             m->irr.amplitude_mm, tui_amplitude_steps_mm[0],
+		             tui_amplitude_steps_mm[N_OF(tui_amplitude_steps_mm) - 1]);
 		return false;
 	}
-	m->irr.amplitude_mm = amplitude_steps_mm[next];
+	m->irr.amplitude_mm = tui_amplitude_steps_mm[next];
 	m->irr.harmonic = true;
 	tui_note_set(note, false, "wheel harmonic k = %d, %.2f mm", m->irr.order,
 	             m->irr.amplitude_mm);
@@ -397,13 +398,14 @@ bool tui_model_dip_step(tui_model *m, int dir, tui_note *note)
 bool tui_model_fra_step(tui_model *m, int dir, tui_note *note)
 {
 	/* none, then from the best class to the worst: 0, 6, 5, ..., 1 */
-	int pos = m->irr.fra == 0 ? 0 : 7 - m->irr.fra;
-	pos = ((pos + dir) % 7 + 7) % 7;
-	m->irr.fra = pos == 0 ? 0 : 7 - pos;
+	const int n = RW_FRA_CLASS_MAX + 1;
+	int pos = m->irr.fra == 0 ? 0 : n - m->irr.fra;
+	pos = ((pos + dir) % n + n) % n;
+	m->irr.fra = pos == 0 ? 0 : n - pos;
 	if (m->irr.fra)
 		tui_note_set(note, false,
-		             "random rail profile of FRA class %d (6 best, 1 worst), seed %d",
-		             m->irr.fra, TUI_FRA_SEED);
+		             "random rail profile of FRA class %d (%d best, 1 worst), seed %d",
+		             m->irr.fra, RW_FRA_CLASS_MAX, TUI_FRA_SEED);
 	else
 		tui_note_set(note, false, "no random rail profile");
 	return irr_changed(m, note);

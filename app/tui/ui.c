@@ -57,10 +57,10 @@ void tui_clock_ran(tui_clock *c, long done, double dt, double wall_dt, bool capp
 
 bool tui_clock_rate_step(tui_clock *c, int dir, tui_note *note)
 {
-	double r = dir > 0 ? c->rate * 2.0 : c->rate / 2.0;
+	double r = dir > 0 ? c->rate * TUI_RATE_STEP : c->rate / TUI_RATE_STEP;
 	if (r > TUI_RATE_MAX * 1.0001 || r < TUI_RATE_MIN * 0.9999) {
-		tui_note_set(note, true, "simulation rate stops at %g x real time (range 1/64 to 64)",
-		             c->rate);
+		tui_note_set(note, true, "simulation rate stops at %g x real time (range 1/%g to %g)",
+		             c->rate, 1.0 / TUI_RATE_MIN, TUI_RATE_MAX);
 		return false;
 	}
 	c->rate = r;

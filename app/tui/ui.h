@@ -16,6 +16,7 @@
 #define TUI_HINT_S     5.0 /* wall s a message stays in the hint bar */
 #define TUI_RATE_MIN   (1.0 / 64.0)
 #define TUI_RATE_MAX   64.0
+#define TUI_RATE_STEP  2.0 /* + doubles the rate, - halves it */
 #define TUI_VIEWS      3   /* the field, the histories, the resonance (view.c's table) */
 #define TUI_HELP_LINES 40  /* the help overlay's lines, at most */
 #define TUI_HELP_COLS  100 /* bytes of one */

@@ -21,6 +21,10 @@
 /* A dipped joint: a half angle up to this, rad (50 mrad). */
 #define RW_JOINT_DIP_MAX 0.05
 
+/* The FRA track classes of a random rail profile: 1 (the worst) to this
+ * (the best). */
+#define RW_FRA_CLASS_MAX 6
+
 /* The vehicle's speed, m/s: 0 to 10 000 km/h. */
 #define RW_SPEED_MAX (1e4 / 3.6)
 

@@ -85,7 +85,7 @@ double rw_fra_psd(int track_class, double omega)
 	 * and STEM (Zhang et al. 2001) write another form, 2 pi A_v Omega_c^2 /
 	 * (Omega^2 (Omega^2 + Omega_c^2)) with Omega_c = 0.8242 rad/m and
 	 * amplitudes sqrt(4 S dOmega): not this one. */
-	assert(track_class >= 0 && track_class <= 6);
+	assert(track_class >= 0 && track_class <= RW_FRA_CLASS_MAX);
 	assert(omega > 0.0);
 	if (track_class == 0)
 		return 0.0;
@@ -119,7 +119,7 @@ static double fra_band_variance(int track_class, double a, double b)
 
 void rw_fra_lines(int track_class, double *omega, double *amplitude)
 {
-	assert(track_class >= 1 && track_class <= 6);
+	assert(track_class >= 1 && track_class <= RW_FRA_CLASS_MAX);
 	double a = rw_fra_edge(0);
 	for (int i = 0; i < RW_FRA_MODES; i++) {
 		double b = rw_fra_edge(i + 1);
@@ -310,8 +310,9 @@ static rw_status check_def(const rw_irregularity_def *d, const rw_joints *j)
 		return rw_range("joint spacing %g m with joint dips: at least %g m (the dips of "
 		                "neighbouring joints would overlap)",
 		                j->spacing, 2.0 * JOINT_HALF_LENGTH);
-	if (d->track_class < 0 || d->track_class > 6)
-		return rw_range("FRA track class %d: 1 to 6, or 0 for none", d->track_class);
+	if (d->track_class < 0 || d->track_class > RW_FRA_CLASS_MAX)
+		return rw_range("FRA track class %d: 1 to %d, or 0 for none", d->track_class,
+		                RW_FRA_CLASS_MAX);
 	return check_profile(d);
 }
 
