@@ -62,7 +62,12 @@ void run_help(FILE *f)
 	      "                         was off the rail; with --contact linear, pulled),\n"
 	      "                         max_deflection_mm (under a wheel),\n"
 	      "                         max_uplift_mm (anywhere, sampled every --interval),\n"
-	      "                         and the inputs used\n"
+	      "                         what the solver did (time_steps, support_steps and\n"
+	      "                         support_iterations on a nonlinear support,\n"
+	      "                         support_iterations_most in one step,\n"
+	      "                         statics_iterations, contact_solves and\n"
+	      "                         contact_iterations of a coupled vehicle,\n"
+	      "                         contact_iterations_most) and the inputs used\n"
 	      "  --png FILE             also draw the run against time as a PNG: each\n"
 	      "                         wheel's contact force (--model vehicle; the constant\n"
 	      "                         loads otherwise) above w under the leading wheel, as\n"
@@ -285,6 +290,7 @@ static int run_solve(const run_opts *o, const scenario *s, run_result *res, diag
 		rc =
 		    run_loop(fe, s, &run.beam, steps, every, snap_step, o->summary != NULL, res, d);
 	}
+	rw_fe_stats_get(fe, &res->stats);
 	scenario_run_close(&run);
 	return rc;
 }
@@ -481,6 +487,16 @@ void run_summary_json(textbuf *tb, const run_result *res)
 	report_key_number(tb, "  ", "max_deflection_mm", rw_m_to_mm(e->max_deflection));
 	report_key_number(tb, "  ", "max_uplift_mm", rw_m_to_mm(e->max_uplift));
 	report_key_number(tb, "  ", "duration_s", res->duration);
+	/* what the solver did, to trust the run: every step's iterations on a
+	 * nonlinear support and of a coupled vehicle's contact forces */
+	const rw_fe_stats *st = &res->stats;
+	textbuf_printf(tb,
+	               "  \"time_steps\": %ld,\n  \"support_steps\": %ld,\n"
+	               "  \"support_iterations\": %ld,\n  \"support_iterations_most\": %d,\n"
+	               "  \"statics_iterations\": %d,\n  \"contact_solves\": %ld,\n"
+	               "  \"contact_iterations\": %ld,\n  \"contact_iterations_most\": %d,\n",
+	               st->steps, st->support_steps, st->support_iters, st->support_most,
+	               st->statics_iters, st->contact_solves, st->contact_iters, st->contact_most);
 	report_inputs_json(tb, res->scn, METHOD_FE, res->element, res->dt, "  ");
 	textbuf_printf(tb, "\n}\n");
 }

@@ -65,6 +65,7 @@ typedef struct run_result {
 	int snap_count;
 	run_extremes ext;
 	double element, dt; /* what the solver used */
+	rw_fe_stats stats;  /* how hard it worked: the steps and iterations */
 	double duration;    /* s */
 } run_result;
 

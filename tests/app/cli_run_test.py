@@ -27,6 +27,41 @@ class RunTest(unittest.TestCase):
             self.assertEqual(code, 0, err)
             self.assertEqual(len(rows(out)[1:]), 2, out)
 
+    def test_the_summary_counts_what_the_solver_did(self):
+        """--summary's counts are the run's: its time steps are the duration
+        over the step; a linear support iterates no step and a tensionless
+        one iterates every step, each at least once, at most the most in a
+        step; constant loads solve no contact, a coupled vehicle on a linear
+        support once a step, each solve at least one iteration."""
+        import json
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            def summary(*args):
+                path = os.path.join(tmp, "s.json")
+                code, _, err = rw("run", "--distance", "3", "--interval", "0.01",
+                                  "--summary", path, *args)
+                self.assertEqual(code, 0, err)
+                with open(path) as f:
+                    return json.load(f)
+            lin = summary()
+            steps = round(lin["duration_s"] / lin["inputs"]["dt_s"])
+            self.assertEqual(lin["time_steps"], steps)
+            self.assertEqual([lin[k] for k in ("support_steps", "support_iterations",
+                                               "support_iterations_most", "statics_iterations",
+                                               "contact_solves", "contact_iterations")],
+                             [0, 0, 0, 0, 0, 0])
+            ten = summary("--support", "tensionless")
+            self.assertEqual(ten["support_steps"], ten["time_steps"])
+            self.assertGreaterEqual(ten["support_iterations"], ten["support_steps"])
+            self.assertLessEqual(ten["support_iterations"],
+                                 ten["support_steps"] * ten["support_iterations_most"])
+            self.assertGreater(ten["statics_iterations"], 0)
+            veh = summary("--model", "vehicle", "--vehicle", "D")
+            self.assertEqual(veh["contact_solves"], veh["time_steps"])
+            self.assertGreaterEqual(veh["contact_iterations"], veh["contact_solves"])
+            self.assertLessEqual(veh["contact_iterations"],
+                                 veh["contact_solves"] * veh["contact_iterations_most"])
+
     def test_run_is_deterministic(self):
         args = ["run", "--random-stiffness", "55:236:3:42", "--joints", "25", "--distance", "30",
                 "--vehicle", "D", "--speed", "90"]
