@@ -441,6 +441,12 @@ async function mp4() {
   return 'mp4 ' + v.videoWidth + 'x' + v.videoHeight + ' duration=' + v.duration + ' ' +
          sums.join(' ');
 }
+// Headless Chromium's virtual time runs ahead whenever the page is idle,
+// and a video or image decodes on other threads in real time: on a busy
+// machine the budget ran out before they had (the test failed "pending").
+// A tick that keeps the page busy for a moment of real time each virtual
+// millisecond holds virtual time back to about real time until the end.
+const tick = setInterval(() => { let x = 0; for (let i = 0; i < 2e5; i++) x += i; }, 1);
 (async () => {
   const out = document.getElementById('out');
   const lines = [];
@@ -449,6 +455,7 @@ async function mp4() {
   for (const f of [mp4, gif]) {
     try { lines.push(await f()); } catch (e) { lines.push('error ' + e); }
   }
+  clearInterval(tick);
   out.textContent = lines.join('\\n');
 })();
 </script></body></html>
