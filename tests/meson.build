@@ -26,6 +26,7 @@ if cmocka_dep.found()
     'Hermite beam element' : 'core/test_element.c',
     'dense matrices' : 'core/test_dense.c',
     'Newton iteration' : 'core/test_newton.c',
+    'polynomial roots and matrix exponential' : 'core/test_poly.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
