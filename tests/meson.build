@@ -27,6 +27,7 @@ if cmocka_dep.found()
     'dense matrices' : 'core/test_dense.c',
     'Newton iteration' : 'core/test_newton.c',
     'polynomial roots and matrix exponential' : 'core/test_poly.c',
+    'receptance, resonances and P2' : 'core/test_receptance.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,

@@ -19,6 +19,7 @@
  *   railwave/irregular.h wheel and rail irregularities
  *   railwave/field.h    a field's quantities and metrics
  *   railwave/steady.h   the exact steady state on uniform track
+ *   railwave/receptance.h the track's receptance, resonances, critical speed
  *   railwave/fe.h       the time-domain finite-element solver
  *   railwave/units.h    user units <-> SI (header only)
  *   railwave/limits.h   the bounds of the inputs (header only)
@@ -33,6 +34,7 @@
 #include "railwave/irregular.h"
 #include "railwave/limits.h"
 #include "railwave/random.h"
+#include "railwave/receptance.h"
 #include "railwave/status.h"
 #include "railwave/steady.h"
 #include "railwave/track.h"

@@ -71,6 +71,23 @@ RW_API double rw_hertz_linear_stiffness(double hertz, double load);
  * the root of mass w^2 = (1 / (8 EI beta^3) + 1 / k_contact)^-1 below the
  * foundation's own frequency sqrt(k/m). */
 RW_API double rw_p2_frequency(const rw_beam *beam, double mass, double k_contact);
+/* The P2 frequency on the track's structure, Hz, into *frequency: a
+ * wheelset's unsprung mass (kg, on one rail) on the contact spring
+ * k_contact (N/m; 0: rigid) on the track's point receptance alpha, where
+ * the wheel's response to a harmonic force on it,
+ *   z / F = 1 / (1 / (alpha + 1 / k_contact) - mass Omega^2),
+ * has its peak (the lowest peak of |z / F| from 1 to RW_P2_TO Hz, refined
+ * by golden section to 1e-6 of its frequency; the damping of the track
+ * included). The track is track's def with its static modulus set to
+ * `modulus` (N/m^2, the layers' ballast scaled to it); on a discrete track
+ * the wheel stands `over` metres past a sleeper (0: over it, half the
+ * spacing: at mid-span). On the Winkler layer under an Euler-Bernoulli
+ * rail without a Pasternak layer it is rw_p2_frequency's figure exactly
+ * (the undamped beam's). RW_ERR_RANGE for a modulus the pads cannot give,
+ * a mass or spring out of range, or no peak (an overdamped wheel). */
+#define RW_P2_TO 2000.0
+RW_API rw_status rw_p2_frequency_track(const rw_track *track, double modulus, double over,
+                                       double mass, double k_contact, double *frequency);
 
 /* Checks every mass, inertia, stiffness and the radius positive (damping,
  * friction and the motor zero or more, the share in 0..1) and the formula. */

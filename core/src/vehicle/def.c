@@ -1,9 +1,13 @@
-/* The vehicle's definition: its checks, its weight and the Hertz constant. */
+/* The vehicle's definition: its checks, its weight and the Hertz constant;
+ * the P2 frequency on the paper's track and on any track's structure. */
 #include "railwave/railwave.h"
 #include "railwave/vehicle.h"
 
+#include "freq/receptance.h"
 #include "model/check.h"
+#include "numeric/golden.h"
 
+#include <complex.h>
 #include <math.h>
 
 double rw_hertz_constant(double radius)
@@ -34,6 +38,65 @@ double rw_p2_frequency(const rw_beam *b, double mass, double k_contact)
 			hi = w;
 	}
 	return 0.5 * (lo + hi) / (2.0 * M_PI);
+}
+
+typedef struct wheel_on_track {
+	const rw_local *l;
+	double over;   /* m, the force's place */
+	double mass;   /* kg */
+	double spring; /* 1 / k_contact, m/N */
+} wheel_on_track;
+
+/* log |z / F| of the wheel at f Hz */
+static double wheel_level(const wheel_on_track *w, double f)
+{
+	double complex a;
+	const double x = w->l->offset + w->over;
+	if (rw_local_receptance(w->l, f, x, x, &a) != RW_OK)
+		return NAN;
+	const double omega = 2.0 * M_PI * f;
+	return -log(cabs(1.0 / (a + w->spring) - w->mass * omega * omega));
+}
+
+static double wheel_at(const void *ctx, double x) { return wheel_level(ctx, exp(x)); }
+
+#define P2_FROM 1.0
+#define P2_GRID 400
+
+rw_status rw_p2_frequency_track(const rw_track *t, double modulus, double over, double mass,
+                                double k_contact, double *frequency)
+{
+	const rw_track_def *d = &t->def;
+	if (rw_need_positive(mass, "unsprung mass, kg") ||
+	    rw_need_nonnegative(k_contact, "contact stiffness, N/m") ||
+	    rw_need_finite(over, "wheel position past a sleeper, m"))
+		return RW_ERR_RANGE;
+	if (d->rail_model == RW_RAIL_EULER_BERNOULLI && !d->layers.enabled && d->pasternak == 0.0) {
+		if (rw_need_positive(modulus, "static modulus, N/m^2"))
+			return RW_ERR_RANGE;
+		rw_beam b = {d->rail.ei, d->rail.mass + d->added_mass, modulus, d->damping};
+		*frequency = rw_p2_frequency(&b, mass, k_contact);
+		return RW_OK;
+	}
+	rw_local l;
+	rw_status st = rw_local_from_def(d, modulus, d->damping, &l);
+	if (st)
+		return st;
+	const wheel_on_track w = {&l, over, mass, k_contact > 0.0 ? 1.0 / k_contact : 0.0};
+	const double lo = log(P2_FROM), h = (log(RW_P2_TO) - lo) / (P2_GRID - 1);
+	double prev = wheel_level(&w, P2_FROM), cur = wheel_level(&w, exp(lo + h));
+	for (int i = 1; i + 1 < P2_GRID; i++) {
+		const double x = lo + (double)i * h, next = wheel_level(&w, exp(x + h));
+		if (cur > prev && cur >= next) {
+			*frequency = exp(rw_golden_max(wheel_at, &w, x - h, x + h, 1e-7, NULL));
+			return RW_OK;
+		}
+		prev = cur;
+		cur = next;
+	}
+	return rw_range("unsprung mass %g kg on this track: the wheel's response has no peak "
+	                "from %g to %g Hz (overdamped)",
+	                mass, P2_FROM, RW_P2_TO);
 }
 
 rw_status rw_vehicle_def_check(const rw_vehicle_def *d)
