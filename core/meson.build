@@ -32,6 +32,7 @@ core_src = files(
   'src/beam/support_law.c',
   'src/solve/metrics.c',
   'src/solve/steady.c',
+  'src/solve/steady_track.c',
   'src/solve/rail_state.c',
   'src/solve/rail_support.c',
   'src/solve/constant_loads.c',

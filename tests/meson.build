@@ -28,6 +28,7 @@ if cmocka_dep.found()
     'Newton iteration' : 'core/test_newton.c',
     'polynomial roots and matrix exponential' : 'core/test_poly.c',
     'receptance, resonances and P2' : 'core/test_receptance.c',
+    'exact steady state of the track structure' : 'core/test_steady_track.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,

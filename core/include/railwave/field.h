@@ -24,8 +24,13 @@ typedef struct rw_point {
 	double curvature;  /* psi', 1/m */
 	double dcurvature; /* psi'', 1/m^2 */
 	/* A layered support's force on the rail per metre of rail (the pads',
-	 * positive against a downward w), N/m; 0 on the Winkler layer, whose
-	 * reaction its law gives from w (rw_quantities_at). */
+	 * their dashpots' included, positive against a downward w), N/m; 0 on
+	 * the Winkler layer, whose reaction its law gives from w
+	 * (rw_quantities_at). On smeared sleepers the smeared pads' force; on
+	 * discrete ones the force of the rail seat whose bay (half a spacing
+	 * either side of its sleeper) holds the point, over the spacing:
+	 * piecewise constant, so that reaction times spacing is that seat's
+	 * load. */
 	double reaction;
 } rw_point;
 
@@ -41,6 +46,10 @@ typedef struct rw_quantities {
 	double seat_load;   /* q s, N on one rail seat at the sleeper spacing s */
 } rw_quantities;
 
+/* On the paper's track (an Euler-Bernoulli rail on the Winkler layer) the
+ * moment is -EI w'' and the pressure the law's q(w); on a Timoshenko rail
+ * the moment is -EI psi' (curvature); on layers the pressure is the
+ * reaction. The seat load is the pressure times the spacing. */
 RW_API rw_quantities rw_quantities_at(const rw_track_def *track, const rw_point *p);
 
 typedef struct rw_metrics {
@@ -67,7 +76,17 @@ typedef void (*rw_field_fn)(const void *ctx, double xi, rw_point *out);
 /* Metrics of a field over [from, to] (xi, m), searched on a grid of `sample`
  * metres and refined to the solver's accuracy by root finding on w' and on
  * w - 1 % of the peak. speed in m/s, beam is the local track for v_cr.
- * RW_ERR_RANGE for a grid of more than RW_METRICS_MAX_SAMPLES points. */
+ * RW_ERR_RANGE for a grid of more than RW_METRICS_MAX_SAMPLES points.
+ *
+ * What a field must fill: w to d3w and modulus always. On a Timoshenko rail
+ * or layers (track's rail_model, layers.enabled) the metrics read the
+ * moment from curvature and locate its extremes by root finding on
+ * dcurvature (so both must be psi' and psi'', continuous but for a jump of
+ * psi'' under a wheel), and the pressure from reaction (its largest by
+ * golden section about the grid's; on discrete sleepers a sample finer
+ * than the spacing finds every seat); the critical speed is then
+ * rw_track_critical_speed's at beam's modulus. On the paper's track they
+ * read w'', w''' and the law's q(w), as ever. */
 #define RW_METRICS_MAX_SAMPLES 1e8
 RW_API rw_status rw_metrics_compute(rw_field_fn field, const void *ctx, const rw_track_def *track,
                                     const rw_loads *vehicle, const rw_beam *beam, double speed,

@@ -7,26 +7,45 @@
 #include "model/check.h"
 
 #include "beam/support_law.h"
+#include "numeric/golden.h"
 
 #include <math.h>
 
 /* The steady field's metrics look no further than this from the loads, m. */
 #define STEADY_REACH 2000.0
 
+/* A track whose field carries what the Euler-Bernoulli rail on the Winkler
+ * layer does not: the section's own rotation (Timoshenko) or the pads'
+ * force (layers). Only such a track reads rw_point's curvature and
+ * reaction, so the paper's track keeps its arithmetic to the bit. */
+static bool structured(const rw_track_def *t)
+{
+	return t->rail_model == RW_RAIL_TIMOSHENKO || t->layers.enabled;
+}
+
 /* The foundation's reaction per metre at a point: the support's static
- * law q(w) at the local modulus (k w on a linear support, exactly). A
- * field holds no rates, so a dry friction is not in it. */
+ * law q(w) at the local modulus (k w on a linear support, exactly); on
+ * layers the pads' force the field carries. A field holds no rates, so a
+ * dry friction is not in it. */
 static double pressure(const rw_track_def *t, const rw_point *p)
 {
+	if (t->layers.enabled)
+		return p->reaction;
 	return rw_support_pressure(&t->support, (t->rail.mass + t->added_mass) * RW_GRAVITY,
 	                           p->modulus, p->w);
+}
+
+/* The curvature the moment is -EI times: w'' on the paper's track, psi'. */
+static double curvature(const rw_track_def *t, const rw_point *p)
+{
+	return structured(t) ? p->curvature : p->d2w;
 }
 
 rw_quantities rw_quantities_at(const rw_track_def *t, const rw_point *p)
 {
 	rw_quantities q;
 	q.w = p->w;
-	q.moment = -t->rail.ei * p->d2w;
+	q.moment = -t->rail.ei * curvature(t, p);
 	q.foot_stress = q.moment / t->rail.w_foot;
 	q.head_stress = -q.moment / t->rail.w_head;
 	q.pressure = pressure(t, p);
@@ -34,7 +53,8 @@ rw_quantities rw_quantities_at(const rw_track_def *t, const rw_point *p)
 	return q;
 }
 
-enum which { W, DW, D2W, D3W };
+/* The fields a probe reads; each one's derivative follows it. */
+enum which { W, DW, D2W, D3W, CURV, DCURV };
 
 typedef struct probe {
 	rw_field_fn field;
@@ -48,10 +68,12 @@ static double probe_at(const probe *p, double xi)
 {
 	rw_point pt;
 	p->field(p->ctx, xi, &pt);
-	double v = p->which == W     ? pt.w
-	           : p->which == DW  ? pt.dw
-	           : p->which == D2W ? pt.d2w
-	                             : pt.d3w;
+	double v = p->which == W      ? pt.w
+	           : p->which == DW   ? pt.dw
+	           : p->which == D2W  ? pt.d2w
+	           : p->which == D3W  ? pt.d3w
+	           : p->which == CURV ? pt.curvature
+	                              : pt.dcurvature;
 	return p->sign * (v - p->shift);
 }
 
@@ -101,6 +123,30 @@ static double refine_extremum(rw_field_fn f, const void *ctx, enum which q, doub
 	return bracket_root(&d, a, b, fa, fb);
 }
 
+typedef struct field_ref {
+	rw_field_fn f;
+	const void *ctx;
+} field_ref;
+
+static double reaction_at(const void *ctx, double x)
+{
+	const field_ref *r = ctx;
+	rw_point p;
+	r->f(r->ctx, x, &p);
+	return p.reaction;
+}
+
+/* The largest reaction near grid point x, on [x - h, x + h] within
+ * [lo, hi], to the metrics' 1e-10 m. */
+static double refine_reaction(rw_field_fn f, const void *ctx, double x, double h, double lo,
+                              double hi)
+{
+	const field_ref r = {f, ctx};
+	double q;
+	(void)rw_golden_max(reaction_at, &r, fmax(lo, x - h), fmin(hi, x + h), 1e-10, &q);
+	return q;
+}
+
 rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def *track,
                              const rw_loads *v, const rw_beam *beam, double speed, double from,
                              double to, double sample, rw_metrics *out)
@@ -118,15 +164,19 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 		                sample, RW_METRICS_MAX_SAMPLES);
 	const long n = (long)ceil((to - from) / sample) + 1;
 	const double h = (to - from) / (double)(n - 1);
+	/* the moment's field: w'' on the paper's track, psi' on a structured one */
+	const enum which moment = structured(track) ? CURV : D2W;
+	const bool layered = track->layers.enabled;
 
 	/* Pass 1: bracket the extrema on the grid. */
 	double wmax = -HUGE_VAL, xmax = from, wmin_ahead = HUGE_VAL, xmin_ahead = to;
 	double mmax = -HUGE_VAL, xmmax = from, mmin = HUGE_VAL, xmmin = from, qmax = -HUGE_VAL;
+	double xqmax = from;
 	for (long i = 0; i < n; i++) {
 		double x = from + (double)i * h;
 		rw_point p;
 		f(ctx, x, &p);
-		if (!isfinite(p.w) || !isfinite(p.d2w))
+		if (!isfinite(p.w) || !isfinite(curvature(track, &p)))
 			return RW_ERR_NONFINITE;
 		if (p.w > wmax) {
 			wmax = p.w;
@@ -136,7 +186,7 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 			wmin_ahead = p.w;
 			xmin_ahead = x;
 		}
-		double m = -p.d2w;
+		double m = -curvature(track, &p);
 		if (m > mmax) {
 			mmax = m;
 			xmmax = x;
@@ -145,14 +195,17 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 			mmin = m;
 			xmmin = x;
 		}
-		qmax = fmax(qmax, pressure(track, &p));
+		const double q = pressure(track, &p);
+		if (layered && q > qmax)
+			xqmax = x;
+		qmax = fmax(qmax, q);
 	}
 	/* Sagging moments peak in a cusp under a wheel: try the wheels too. */
 	for (int j = 0; j < v->wheel_count; j++) {
 		rw_point p;
 		f(ctx, v->wheels[j].offset, &p);
-		if (-p.d2w > mmax) {
-			mmax = -p.d2w;
+		if (-curvature(track, &p) > mmax) {
+			mmax = -curvature(track, &p);
 			xmmax = v->wheels[j].offset;
 		}
 	}
@@ -189,12 +242,16 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 	out->lag_wheel = near;
 	out->lag = v->wheels[near].offset - xmax;
 
-	x = refine_extremum(f, ctx, D2W, -1.0, xmmax, h, from, to);
+	x = refine_extremum(f, ctx, moment, -1.0, xmmax, h, from, to);
 	f(ctx, x, &p);
-	mmax = fmax(mmax, -p.d2w);
-	x = refine_extremum(f, ctx, D2W, 1.0, xmmin, h, from, to);
+	mmax = fmax(mmax, -curvature(track, &p));
+	x = refine_extremum(f, ctx, moment, 1.0, xmmin, h, from, to);
 	f(ctx, x, &p);
-	mmin = fmin(mmin, -p.d2w);
+	mmin = fmin(mmin, -curvature(track, &p));
+	/* The pads' force peaks where no derivative of it is at hand (the
+	 * dashpots move it off the deepest point): golden section there. */
+	if (layered)
+		qmax = fmax(qmax, refine_reaction(f, ctx, xqmax, h, from, to));
 	out->max_moment = fmax(0.0, mmax) * track->rail.ei;
 	out->min_moment = fmin(0.0, mmin) * track->rail.ei;
 	out->max_foot_stress = out->max_moment / track->rail.w_foot;
@@ -225,6 +282,11 @@ rw_status rw_metrics_compute(rw_field_fn f, const void *ctx, const rw_track_def 
 	out->involved_length = involved;
 
 	out->critical_speed = rw_beam_critical_speed(beam);
+	if (structured(track) || track->pasternak > 0.0) {
+		rw_status st = rw_track_critical_speed(track, beam->modulus, &out->critical_speed);
+		if (st)
+			return st;
+	}
 	out->speed_ratio = speed / out->critical_speed;
 	return RW_OK;
 }
@@ -246,8 +308,22 @@ rw_status rw_steady_metrics(const rw_steady *st, const rw_track_def *track, cons
 	ahead = fmin(ahead, STEADY_REACH);
 	behind = fmin(behind, STEADY_REACH);
 	double smax = 1.0;
-	for (int i = 0; i < 4; i++)
-		smax = fmax(smax, hypot(st->root_re[i], st->root_im[i]));
+	if (!st->structured) {
+		for (int i = 0; i < 4; i++)
+			smax = fmax(smax, hypot(st->root_re[i], st->root_im[i]));
+	} else {
+		/* the grid resolves every root that weighs in the curvature (a
+		 * slow load's far sleeper roots hardly do) */
+		double top = 0.0, weight[RW_STEADY_MAX_ROOTS];
+		for (int i = 0; i < st->roots; i++) {
+			double s = hypot(st->root_re[i], st->root_im[i]);
+			weight[i] = hypot(st->res_re[i], st->res_im[i]) * s * s;
+			top = fmax(top, weight[i]);
+		}
+		for (int i = 0; i < st->roots; i++)
+			if (weight[i] >= 1e-6 * top)
+				smax = fmax(smax, hypot(st->root_re[i], st->root_im[i]));
+	}
 	const double sample = fmax(st->length / (16.0 * smax), (ahead + behind) / 2e5);
 	rw_steady_view view = {st, v};
 	return rw_metrics_compute(rw_steady_field, &view, track, v, &st->beam, st->speed,

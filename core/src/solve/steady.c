@@ -6,10 +6,18 @@
  *   D = (k/4) Q(s),  Q(s) = s^4 - 4 a^2 s^2 - 8 i a z s + 4,
  * a = v / v_cr and z = c / c_cr. Closing the inverse transform in the upper
  * half plane for xi > 0 and the lower one for xi < 0 gives
- *   w(xi) = (4 P / (k L)) * (+-i) * sum e^(i s_r xi/L) / Q'(s_r). */
+ *   w(xi) = (4 P / (k L)) * (+-i) * sum e^(i s_r xi/L) / Q'(s_r).
+ *
+ * Any other smeared track (a Timoshenko rail, the rail seat's layers, a
+ * Pasternak layer) goes the same way through the roots of its dispersion
+ * polynomial (freq/dispersion.h), of degree up to 8: `structured` below. */
 #include "railwave/railwave.h"
 
 #include "model/check.h"
+
+#include "freq/dispersion.h"
+#include "numeric/poly.h"
+#include "solve/steady_local.h"
 
 #include "vehicle/contact.h"
 #include "vehicle/multibody.h"
@@ -78,6 +86,10 @@ rw_status rw_steady_init(rw_steady *st, const rw_beam *beam, double speed)
 	st->beam = *beam;
 	st->speed = speed;
 	st->length = rw_beam_char_length(beam);
+	st->roots = 4;
+	st->up = 2;
+	st->structured = st->timoshenko = st->layered = false;
+	st->critical_speed = vcr;
 
 	const double complex c[4] = {4.0, -8.0 * J * a * z, -4.0 * a * a, 0.0};
 	double complex r[4];
@@ -128,6 +140,10 @@ static void add_load(const rw_steady *st, double d, double load, double out[4])
 
 void rw_steady_eval(const rw_steady *st, const rw_loads *v, double xi, rw_point *out)
 {
+	if (st->structured) {
+		rw_steady_eval_structured(st, v, xi, out);
+		return;
+	}
 	double acc[4] = {0.0, 0.0, 0.0, 0.0};
 	for (int j = 0; j < v->wheel_count; j++)
 		add_load(st, xi - v->wheels[j].offset, v->wheels[j].load, acc);
@@ -144,6 +160,10 @@ void rw_steady_eval(const rw_steady *st, const rw_loads *v, double xi, rw_point 
 
 void rw_steady_decay(const rw_steady *st, double ratio, double *ahead, double *behind)
 {
+	if (st->structured) {
+		rw_steady_decay_structured(st, ratio, ahead, behind);
+		return;
+	}
 	double ia = fmin(st->root_im[0], st->root_im[1]);
 	double ib = fmin(-st->root_im[2], -st->root_im[3]);
 	double n = log(1.0 / ratio);
