@@ -157,6 +157,17 @@ if python.found()
     timeout : 120)
 endif
 
+# The core's frequency domain and exact steady state of the track structure
+# against tests/track/reference.py's independent solutions (numpy, scipy:
+# /usr/bin/python3 from Debian's python3-numpy and python3-scipy; the test
+# skips without them), through a small program over the core (probe.c).
+track_probe_exe = executable('track_probe', 'track/probe.c', dependencies : [core_dep])
+if python.found()
+  test('track structure against independent solutions', have_python ? py : python,
+    args : [files('track/track_test.py'), track_probe_exe],
+    timeout : 300)
+endif
+
 # Benchmarks print their figures; they assert nothing about speed.
 bench_exe = executable('bench', 'core/bench.c', app_presets_src, assets_c,
   include_directories : app_inc,

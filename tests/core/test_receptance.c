@@ -10,6 +10,8 @@
  * tests/track/track_test.py's. */
 #include "testutil.h"
 
+#include "oom.h"
+
 #include "freq/local.h"
 #include "freq/receptance.h"
 
@@ -388,6 +390,39 @@ static void receptance_refuses_what_it_cannot_give(void **state)
 	assert_int_equal(rw_p2_frequency_track(&t, 24e6, 0.0, -1.0, 1e9, &re), RW_ERR_RANGE);
 }
 
+/* Nothing of the frequency domain takes memory (the sweep fills the
+ * caller's arrays), so none of it can fail for it: every allocation
+ * through the hook is refused and counted, and none is asked for. */
+static void frequency_domain_allocates_nothing(void **state)
+{
+	(void)state;
+	rw_track_def d = layered_def(RW_SLEEPERS_DISCRETE);
+	d.rail_model = RW_RAIL_TIMOSHENKO;
+	rw_track disc = track_of(&d);
+	d.layers.sleepers = RW_SLEEPERS_SMEARED;
+	rw_track smeared = track_of(&d);
+	rw_set_allocator(oom_alloc, NULL);
+	atomic_store(&oom.calls, 0);
+	atomic_store(&oom.fail_at, 1);
+	oom_arm();
+	double f[50], re[50], im[50], v;
+	assert_int_equal(rw_receptance_sweep(&disc, 10.0, 5000.0, 50, 0.0, 0.0, f, re, im), RW_OK);
+	assert_int_equal(rw_receptance_sweep(&smeared, 10.0, 5000.0, 50, 0.0, 0.3, f, re, im), RW_OK);
+	rw_resonance r[RW_MAX_RESONANCES];
+	int n;
+	assert_int_equal(rw_track_resonances(&disc, r, &n), RW_OK);
+	assert_int_equal(rw_track_critical_speed(&d, d.modulus, &v), RW_OK);
+	assert_int_equal(rw_p2_frequency_track(&disc, d.modulus, 0.0, 1000.0, 1.4e9, &v), RW_OK);
+	rw_steady st;
+	assert_int_equal(rw_steady_init_track(&st, &smeared, 100.0), RW_OK);
+	rw_loads l = single_wheel();
+	rw_metrics m;
+	assert_int_equal(rw_steady_metrics(&st, &smeared.def, &l, &m), RW_OK);
+	oom_disarm();
+	assert_int_equal(atomic_load(&oom.calls), 0);
+	rw_set_allocator(NULL, NULL);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -404,6 +439,7 @@ int main(void)
 	    cmocka_unit_test(p2_on_a_vanishing_sleeper_tends_to_the_papers),
 	    cmocka_unit_test(sweep_is_log_spaced_and_pointwise),
 	    cmocka_unit_test(receptance_refuses_what_it_cannot_give),
+	    cmocka_unit_test(frequency_domain_allocates_nothing),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
