@@ -173,6 +173,8 @@ bench_exe = executable('bench', 'core/bench.c', app_presets_src, assets_c,
   include_directories : app_inc,
   dependencies : [core_private_dep, inih_dep])
 benchmark('solvers', bench_exe, timeout : 600)
+benchmark('frequency domain', executable('bench_receptance', 'core/bench_receptance.c',
+  dependencies : [core_dep]), timeout : 120)
 bench_startup_exe = executable('bench_startup', 'app/bench_startup.c')
 benchmark('start-up', bench_startup_exe, args : [railwave_exe], timeout : 120)
 if python.found()
