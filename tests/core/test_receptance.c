@@ -150,18 +150,53 @@ static void timoshenko_tends_to_euler_bernoulli_at_order_one_in_the_shear_flexib
 
 /* Maxwell-Betti: the displacement at b under a force at a is the one at a
  * under the force at b, a property of the track the Floquet solution is
- * not built to have (its two sides differ). */
+ * not built to have (its two sides differ). To the rounding its decaying
+ * waves allow: their eigenvectors come out of a bay matrix whose largest
+ * eigenvalue is e^(beta d), beta of the Euler-Bernoulli rail (which
+ * decays faster than Timoshenko's), so 16 eps e^(2 beta d), 1.4e-10 at
+ * 5 kHz and 6e-6 at 20 kHz on R65 at 0.55 m. */
 static void discrete_receptance_is_reciprocal(void **state)
 {
 	(void)state;
-	rw_track_def d = layered_def(RW_SLEEPERS_DISCRETE);
-	d.rail_model = RW_RAIL_TIMOSHENKO;
-	d.layers.ballast.loss_factor = 0.5;
-	rw_track t = track_of(&d);
-	const double fs[] = {0.0, 77.0, 400.0, 1100.0, 3000.0};
-	for (int i = 0; i < 5; i++) {
-		double complex ab = alpha(&t, fs[i], 0.1, 1.3), ba = alpha(&t, fs[i], 1.3, 0.1);
-		assert_close(cabs(ab - ba), 0.0, 1e-12 * cabs(ab));
+	for (int m = 0; m < 2; m++) {
+		rw_track_def d = layered_def(RW_SLEEPERS_DISCRETE);
+		d.rail_model = m ? RW_RAIL_TIMOSHENKO : RW_RAIL_EULER_BERNOULLI;
+		d.layers.ballast.loss_factor = 0.5;
+		rw_track t = track_of(&d);
+		const double fs[] = {0.0, 77.0, 400.0, 1100.0, 3000.0, 5000.0, 2e4};
+		for (int i = 0; i < 7; i++) {
+			const double w = 2.0 * M_PI * fs[i];
+			const double bd = pow(d.rail.mass * w * w / d.rail.ei, 0.25) * d.sleeper_spacing;
+			double complex ab = alpha(&t, fs[i], 0.1, 1.3), ba = alpha(&t, fs[i], 1.3, 0.1);
+			assert_close(cabs(ab - ba), 0.0, 16.0 * DBL_EPSILON * exp(2.0 * bd) * cabs(ab));
+		}
+	}
+}
+
+/* Without any damping a propagating wave is taken in the limit of
+ * vanishing damping: the receptance is the damped one's limit, the
+ * damping's effect linear in it (smeared and discrete, in the pass bands
+ * above the full-track resonance). */
+static void undamped_receptance_is_the_limit_of_vanishing_damping(void **state)
+{
+	(void)state;
+	for (int w = 0; w < 2; w++) {
+		rw_track_def d = layered_def(w ? RW_SLEEPERS_DISCRETE : RW_SLEEPERS_SMEARED);
+		d.layers.pad.damping = d.layers.ballast.damping = 0.0;
+		rw_track free = track_of(&d);
+		rw_track damped[2];
+		for (int i = 0; i < 2; i++) {
+			d.layers.pad.damping = d.layers.ballast.damping = i ? 1e-3 : 1e-1;
+			damped[i] = track_of(&d);
+		}
+		const double fs[] = {150.0, 700.0, 1500.0, 3000.0};
+		for (int i = 0; i < 4; i++) {
+			double complex a0 = alpha(&free, fs[i], 0.0, 2.3);
+			double e1 = cabs(alpha(&damped[0], fs[i], 0.0, 2.3) - a0) / cabs(a0);
+			double e2 = cabs(alpha(&damped[1], fs[i], 0.0, 2.3) - a0) / cabs(a0);
+			assert_true(e1 < 1e-5);
+			assert_close(e1 / e2, 100.0, 10.0);
+		}
 	}
 }
 
@@ -431,6 +466,7 @@ int main(void)
 	    cmocka_unit_test(discrete_static_deflection_converges_to_winklers_at_order_four),
 	    cmocka_unit_test(timoshenko_tends_to_euler_bernoulli_at_order_one_in_the_shear_flexibility),
 	    cmocka_unit_test(discrete_receptance_is_reciprocal),
+	    cmocka_unit_test(undamped_receptance_is_the_limit_of_vanishing_damping),
 	    cmocka_unit_test(loss_factor_is_the_equivalent_dashpot_at_its_frequency),
 	    cmocka_unit_test(pinned_pinned_frequency_is_where_the_mid_span_peaks),
 	    cmocka_unit_test(winkler_resonance_is_where_the_support_stiffness_is_least),
