@@ -6,6 +6,8 @@
  *   meson test -C build --benchmark 'frequency domain' --verbose */
 #include "railwave/railwave.h"
 
+#include "layered.h"
+
 #include <stdio.h>
 #include <time.h>
 
@@ -16,19 +18,6 @@ static double now(void)
 	struct timespec t;
 	clock_gettime(CLOCK_MONOTONIC, &t);
 	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static rw_track_def layered(rw_sleepers where, rw_rail_model model)
-{
-	rw_track_def d = rw_track_default_def();
-	d.rail_model = model;
-	d.layers.enabled = true;
-	d.layers.sleepers = where;
-	d.layers.pad = (rw_layer){150e6, 30e3, 0.0};
-	d.layers.sleeper_mass = 135.0;
-	d.layers.ballast = (rw_layer){60e6, 50e3, 0.0};
-	d.modulus = rw_layers_modulus(&d.layers, d.sleeper_spacing);
-	return d;
 }
 
 static void sweep_case(const char *name, const rw_track_def *d, double x)
@@ -56,12 +45,12 @@ int main(void)
 {
 	rw_track_def w = rw_track_default_def();
 	sweep_case("Winkler layer (the paper's track)", &w, 0.0);
-	rw_track_def s = layered(RW_SLEEPERS_SMEARED, RW_RAIL_TIMOSHENKO);
+	rw_track_def s = layered_track_def(RW_SLEEPERS_SMEARED, RW_RAIL_TIMOSHENKO);
 	sweep_case("smeared layers, Timoshenko", &s, 0.0);
-	rw_track_def e = layered(RW_SLEEPERS_DISCRETE, RW_RAIL_EULER_BERNOULLI);
+	rw_track_def e = layered_track_def(RW_SLEEPERS_DISCRETE, RW_RAIL_EULER_BERNOULLI);
 	sweep_case("discrete, Euler-Bernoulli, at a sleeper", &e, 0.0);
 	sweep_case("discrete, Euler-Bernoulli, at mid-span", &e, 0.275);
-	rw_track_def t = layered(RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+	rw_track_def t = layered_track_def(RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
 	sweep_case("discrete, Timoshenko, at a sleeper", &t, 0.0);
 	sweep_case("discrete, Timoshenko, at mid-span", &t, 0.275);
 

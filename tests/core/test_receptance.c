@@ -10,6 +10,7 @@
  * tests/track/track_test.py's. */
 #include "testutil.h"
 
+#include "layered.h"
 #include "oom.h"
 
 #include "freq/local.h"
@@ -34,18 +35,9 @@ static rw_track track_of(const rw_track_def *d)
 	return t;
 }
 
-/* R65 on pad 150 MN/m, 30 kN s/m; sleeper 135 kg; ballast 60 MN/m,
- * 50 kN s/m; 0.55 m (PHYSICS.md section 5's example, 78 MPa). */
 static rw_track_def layered_def(rw_sleepers where)
 {
-	rw_track_def d = rw_track_default_def();
-	d.layers.enabled = true;
-	d.layers.sleepers = where;
-	d.layers.pad = (rw_layer){150e6, 30e3, 0.0};
-	d.layers.sleeper_mass = 135.0;
-	d.layers.ballast = (rw_layer){60e6, 50e3, 0.0};
-	d.modulus = rw_layers_modulus(&d.layers, d.sleeper_spacing);
-	return d;
+	return layered_track_def(where, RW_RAIL_EULER_BERNOULLI);
 }
 
 static void static_receptance_of_the_paper_track_is_zimmermanns(void **state)

@@ -11,23 +11,16 @@
  * quadratures of tests/track/reference.py are tests/track/track_test.py's. */
 #include "testutil.h"
 
+#include "layered.h"
+
 #include "freq/local.h"
 #include "solve/steady_local.h"
 
 #include <float.h>
 
-/* PHYSICS.md section 5's example seat: pad 150 MN/m, 30 kN s/m; sleeper
- * 135 kg; ballast 60 MN/m, 50 kN s/m; 0.55 m. */
 static rw_track_def layered_def(void)
 {
-	rw_track_def d = rw_track_default_def();
-	d.layers.enabled = true;
-	d.layers.sleepers = RW_SLEEPERS_SMEARED;
-	d.layers.pad = (rw_layer){150e6, 30e3, 0.0};
-	d.layers.sleeper_mass = 135.0;
-	d.layers.ballast = (rw_layer){60e6, 50e3, 0.0};
-	d.modulus = rw_layers_modulus(&d.layers, d.sleeper_spacing);
-	return d;
+	return layered_track_def(RW_SLEEPERS_SMEARED, RW_RAIL_EULER_BERNOULLI);
 }
 
 static rw_track track_of(const rw_track_def *d)

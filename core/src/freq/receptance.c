@@ -150,8 +150,10 @@ static double complex det3(const double complex m[16], int r0, int r1, int r2, i
 #undef M
 }
 
-/* A null vector of C - mu I: the largest column of its adjugate. */
-static void eigenvector(const double complex c[16], double complex mu, double complex v[4])
+/* A null vector of C - mu I: the largest column of its adjugate (false
+ * when every column vanishes: a double eigenvalue with two vectors, which
+ * only the pinned-pinned frequency itself can give). */
+static bool eigenvector(const double complex c[16], double complex mu, double complex v[4])
 {
 	double complex m[16];
 	for (int k = 0; k < 16; k++)
@@ -179,9 +181,12 @@ static void eigenvector(const double complex c[16], double complex mu, double co
 			memcpy(v, col, sizeof col);
 		}
 	}
+	if (!(best > 0.0) || !isfinite(best))
+		return false;
 	const double scale = 1.0 / sqrt(best);
 	for (int i = 0; i < 4; i++)
 		v[i] *= scale;
+	return true;
 }
 
 /* Whether wave mu decays to the right. A propagating one (|mu| = 1, no
@@ -241,7 +246,8 @@ static rw_status discrete(const rw_local *l, double omega, double x_force, doubl
 	double complex sys[16], rhs[4];
 	int right[2], left[2];
 	for (int k = 0; k < 4; k++)
-		eigenvector(c, mu[k], v[k]);
+		if (!eigenvector(c, mu[k], v[k]))
+			return RW_ERR_NONFINITE;
 	for (int p = 0; p < 2; p++) {
 		/* of a pair mu, 1/mu one wave decays (or goes) each way */
 		const bool small = decays_right(l, omega, ell, mu[2 * p + 1]);

@@ -60,8 +60,10 @@ static void add(rw_resonance *out, int *count, const probe *p, rw_resonance_kind
 	                              "pinned-pinned anti-resonance"};
 	if (*count >= RW_MAX_RESONANCES)
 		return;
+	/* at f, or as its limit just below (an exact double wave at f_pp) */
 	double complex a = 0.0;
-	(void)rw_local_receptance(p->l, f, p->at, p->at, &a);
+	if (rw_local_receptance(p->l, f, p->at, p->at, &a) != RW_OK)
+		(void)rw_local_receptance(p->l, f * (1.0 - 1e-9), p->at, p->at, &a);
 	out[(*count)++] = (rw_resonance){kind, names[kind], f, creal(a), cimag(a)};
 }
 
