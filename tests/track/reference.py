@@ -74,16 +74,17 @@ def _fourier(f_re, f_im, x, scale):
     return a - b * scale / np.pi, ea + eb * scale / np.pi
 
 
-def smeared_receptance(rail, support, freq, x=0.0, pasternak=0.0):
+def smeared_receptance(rail, support, freq, x=0.0, pasternak=0.0, full=False):
     """The receptance w(x)/P, m/N, of a smeared track under a stationary
     harmonic load at 0, by quadrature of (1/2 pi) int e^{i kappa x} / D.
-    D is even in kappa for v = 0, so the integral is twice its half."""
+    D is even in kappa for v = 0, so the integral is twice its half.
+    full: (the receptance, QUADPACK's error estimate of it, m/N)."""
     Omega = 2.0 * np.pi * freq
     inv = lambda k: 1.0 / dispersion(rail, support, k, Omega, 0.0, pasternak)
     scale = abs(inv(0.0)) + 1.0 / abs(support(Omega))
-    re, _ = _even(lambda k: inv(k).real, abs(x), scale)
-    im, _ = _even(lambda k: inv(k).imag, abs(x), scale)
-    return re + 1j * im
+    re, ere = _even(lambda k: inv(k).real, abs(x), scale)
+    im, eim = _even(lambda k: inv(k).imag, abs(x), scale)
+    return (re + 1j * im, ere + eim) if full else re + 1j * im
 
 
 def _even(f, x, scale):

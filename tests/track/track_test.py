@@ -77,8 +77,11 @@ def receptance(track, f, xf, xr):
 
 class SmearedReceptance(unittest.TestCase):
     """Residues in closed form against the integral (1/2 pi) int e^{i kappa x}
-    / D dkappa by QUADPACK, asked for 1e-11: agreement to 1e-9 of the point
-    receptance (observed: 1e-15)."""
+    / D dkappa by QUADPACK: agreement within twice its error estimate and
+    the residues' rounding, 1e-13 of the point receptance (observed: 1e-15,
+    but 5e-10 where QUADPACK's Fourier integral errs by that, inside its
+    estimate: 60 Hz at 0.4 m on the two layers, against 3e-16 from a finer
+    quadrature)."""
 
     def check(self, seat, timoshenko, spacing=SPACING, pasternak=0.0):
         d = spacing
@@ -90,10 +93,12 @@ class SmearedReceptance(unittest.TestCase):
         worst = 0.0
         for i, f in enumerate(fs):
             for j, x in enumerate(xs):
-                want = reference.smeared_receptance(rail(timoshenko), support, f, x, pasternak)
-                err = abs(got[i, j] - want) / abs(got[i, 0])
-                worst = max(worst, err)
-                self.assertLess(err, 1e-9, "f %g Hz, x %g m: %s against %s" % (f, x, got[i, j], want))
+                want, est = reference.smeared_receptance(rail(timoshenko), support, f, x,
+                                                         pasternak, full=True)
+                err = abs(got[i, j] - want)
+                worst = max(worst, err / abs(got[i, 0]))
+                self.assertLess(err, 2.0 * est + 1e-13 * abs(got[i, 0]),
+                                "f %g Hz, x %g m: %s against %s" % (f, x, got[i, j], want))
         return worst
 
     def test_two_layers_euler_bernoulli(self):
