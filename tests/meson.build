@@ -26,6 +26,9 @@ if cmocka_dep.found()
     'Hermite beam element' : 'core/test_element.c',
     'dense matrices' : 'core/test_dense.c',
     'Newton iteration' : 'core/test_newton.c',
+    'polynomial roots and matrix exponential' : 'core/test_poly.c',
+    'receptance, resonances and P2' : 'core/test_receptance.c',
+    'exact steady state of the track structure' : 'core/test_steady_track.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
@@ -159,11 +162,24 @@ if python.found()
     timeout : 120)
 endif
 
+# The core's frequency domain and exact steady state of the track structure
+# against tests/track/reference.py's independent solutions (numpy, scipy:
+# /usr/bin/python3 from Debian's python3-numpy and python3-scipy; the test
+# skips without them), through a small program over the core (probe.c).
+track_probe_exe = executable('track_probe', 'track/probe.c', dependencies : [core_dep])
+if python.found()
+  test('track structure against independent solutions', have_python ? py : python,
+    args : [files('track/track_test.py'), track_probe_exe],
+    timeout : 300)
+endif
+
 # Benchmarks print their figures; they assert nothing about speed.
 bench_exe = executable('bench', 'core/bench.c', app_presets_src, assets_c,
   include_directories : app_inc,
   dependencies : [core_private_dep, inih_dep])
 benchmark('solvers', bench_exe, timeout : 600)
+benchmark('frequency domain', executable('bench_receptance', 'core/bench_receptance.c',
+  dependencies : [core_dep]), timeout : 120)
 bench_startup_exe = executable('bench_startup', 'app/bench_startup.c')
 benchmark('start-up', bench_startup_exe, args : [railwave_exe], timeout : 120)
 if python.found()
