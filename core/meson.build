@@ -20,6 +20,8 @@ core_src = files(
   'src/numeric/element.c',
   'src/beam/structure.c',
   'src/beam/euler_bernoulli.c',
+  'src/beam/timoshenko.c',
+  'src/beam/pasternak.c',
   'src/beam/winkler.c',
   'src/beam/window.c',
   'src/beam/support_law.c',

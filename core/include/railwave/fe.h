@@ -193,7 +193,9 @@ typedef struct rw_fe_stats {
 RW_API void rw_fe_stats_get(const rw_fe *fe, rw_fe_stats *out);
 
 /* The current field without copying: nodes at x0 + i h, i < nodes,
- * dof[2i] = w (m), dof[2i + 1] = w' (1). Valid until the next step. */
+ * dof[2i] = w (m), dof[2i + 1] = the rotation (1): w' on an
+ * Euler-Bernoulli rail, the section's rotation psi on a Timoshenko one.
+ * Valid until the next step. */
 typedef struct rw_fe_view {
 	int nodes;
 	double x0;

@@ -1,16 +1,14 @@
-/* Which rail and which foundation a track is (beam/structure.h): today
- * every track is the paper's, an Euler-Bernoulli rail on a Winkler layer;
- * a track definition that asks for another picks its table here. */
+/* Which rail and which foundation a track is (beam/structure.h): the
+ * paper's Euler-Bernoulli rail or a Timoshenko one; the Winkler layer,
+ * or with a Pasternak shear layer over it. */
 #include "beam/structure.h"
 
 const rw_rail_ops *rw_rail_of(const rw_track_def *d)
 {
-	(void)d;
-	return &rw_euler_bernoulli;
+	return d->rail_model == RW_RAIL_TIMOSHENKO ? &rw_timoshenko : &rw_euler_bernoulli;
 }
 
 const rw_foundation_ops *rw_foundation_of(const rw_track_def *d)
 {
-	(void)d;
-	return &rw_winkler;
+	return d->pasternak > 0.0 ? &rw_winkler_pasternak : &rw_winkler;
 }

@@ -72,13 +72,19 @@ rw_status rw_window_assemble(rw_window *w, bool static_only)
 	const int n = w->n;
 	const double a0 = 4.0 / (w->dt * w->dt), a1 = 2.0 / w->dt;
 	const rw_track_def *d = &w->track->def;
-	double kb[16], me[16];
+	double kb[16], me[16], gram[16];
 	w->rail->matrices(d, w->h, kb, me);
 	/* a uniform damping (the support's friction's, beam/support_law.h) in
-	 * the step matrix alone: the pattern of the consistent mass of rail
-	 * and track, scaled (the integral of N_a N_b, for a rail whose mass
-	 * matrix is m times that) */
-	const double extra = w->extra_damping / (d->rail.mass + d->added_mass);
+	 * the step matrix alone: the integral of N_a N_b of w's shapes, scaled;
+	 * the consistent mass of rail and track over its mass per metre for a
+	 * rail whose mass matrix is m times that (no rotary inertia) */
+	const double *pattern = me;
+	double extra = w->extra_damping / (d->rail.mass + d->added_mass);
+	if (w->rail->w_gram && extra > 0.0) {
+		w->rail->w_gram(d, w->h, gram);
+		pattern = gram;
+		extra = w->extra_damping;
+	}
 	memset(w->krow, 0, (size_t)n * RW_BAND_ROW * sizeof(double));
 	memset(w->mrow, 0, (size_t)n * RW_BAND_ROW * sizeof(double));
 	memset(w->keff, 0, (size_t)n * RW_BAND_ROW * sizeof(double));
@@ -92,7 +98,7 @@ rw_status rw_window_assemble(rw_window *w, bool static_only)
 		}
 		if (extra > 0.0 && !static_only)
 			for (int a = 0; a < 16; a++)
-				eff[a] += a1 * extra * me[a];
+				eff[a] += a1 * extra * pattern[a];
 		rw_band_add_element(w->krow, 2 * e, k, -2.0);
 		rw_band_add_element(w->mrow, 2 * e, me, 4.0 / w->dt);
 		rw_band_add_element(w->keff, 2 * e, eff, 1.0);
@@ -282,7 +288,8 @@ bool rw_window_locate(const rw_window *w, double x, int *e, double *s)
 	return true;
 }
 
-bool rw_window_interpolate(const rw_window *w, const double *u, double x, double out[4])
+bool rw_window_interpolate(const rw_window *w, const double *u, double x,
+                           double out[RW_EVAL_COUNT])
 {
 	int e;
 	double s;
@@ -318,7 +325,7 @@ void rw_window_eval(const rw_window *w, const double *u, const double *x, const 
 	memset(out, 0, sizeof *out);
 	out->modulus = rw_track_modulus_at(w->track, at);
 	int e;
-	double s, acc[4];
+	double s, acc[RW_EVAL_COUNT];
 	if (!rw_window_locate(w, at, &e, &s))
 		return;
 	w->rail->eval(&w->track->def, u + 2 * e, s, w->h, acc);
@@ -328,12 +335,12 @@ void rw_window_eval(const rw_window *w, const double *u, const double *x, const 
 		if (a >= 0.0 && a < w->h)
 			rw_window_load_inside(w, a, p[j], at - xa, acc);
 	}
-	out->w = acc[0];
-	out->dw = acc[1];
-	out->d2w = acc[2];
-	out->d3w = acc[3];
-	out->rotation = acc[1]; /* Euler-Bernoulli: psi = w' */
-	out->curvature = acc[2];
-	out->dcurvature = acc[3];
+	out->w = acc[RW_EVAL_W];
+	out->dw = acc[RW_EVAL_DW];
+	out->d2w = acc[RW_EVAL_D2W];
+	out->d3w = acc[RW_EVAL_D3W];
+	out->rotation = acc[RW_EVAL_PSI];
+	out->curvature = acc[RW_EVAL_DPSI];
+	out->dcurvature = acc[RW_EVAL_D2PSI];
 	out->reaction = 0.0;
 }

@@ -132,23 +132,26 @@ static inline void rw_window_shape(const rw_window *w, double s, double n[4])
 {
 	w->rail->shape(&w->track->def, s, w->h, n);
 }
-/* Adds to out (w, w', w'', w''') at x (m from an element's left end) what
- * a point load p at a inside that element adds to the nodes' field. */
+/* Adds to out (as the rail's eval, beam/structure.h) at x (m from an
+ * element's left end) what a point load p at a inside that element adds
+ * to the nodes' field. */
 static inline void rw_window_load_inside(const rw_window *w, double a, double p, double x,
-                                         double out[4])
+                                         double out[RW_EVAL_COUNT])
 {
 	w->rail->load_inside(&w->track->def, w->h, a, p, x, out);
 }
-/* w, w', w'', w''' of the nodal field u alone at track position x;
+/* The nodal field u alone at track position x (as the rail's eval);
  * false (out untouched) outside the window. */
-bool rw_window_interpolate(const rw_window *w, const double *u, double x, double out[4]);
+bool rw_window_interpolate(const rw_window *w, const double *u, double x,
+                           double out[RW_EVAL_COUNT]);
 /* Nodal forces of `count` point loads p[i] (N, downward) at track positions
  * x[i]; loads outside the window are left out. */
 void rw_window_point_loads(const rw_window *w, const double *x, const double *p, int count,
                            rw_nodal *out);
-/* w, w', w'', w''' at track position x of the field u (dof vector), with
- * the clamped-element solution of the point loads inside that element
- * added, so the moment keeps its cusp under a load. Zero outside. */
+/* The field u (dof vector) at track position x, with the clamped-element
+ * solution of the point loads inside that element added, so the moment
+ * keeps its cusp under a load: w and its derivatives, the rotation and
+ * its; the reaction is the caller's (0 here). Zero outside. */
 void rw_window_eval(const rw_window *w, const double *u, const double *x, const double *p,
                     int count, double at, rw_point *out);
 

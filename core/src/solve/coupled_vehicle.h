@@ -123,9 +123,7 @@ static inline double rw_coupled_clamped(const rw_coupled_vehicle *cp, const rw_w
 {
 	if (cp->first[j] != cp->first[k])
 		return 0.0;
-	double acc[4] = {0.0, 0.0, 0.0, 0.0};
-	rw_window_load_inside(w, cp->at[k], 1.0, cp->at[j], acc);
-	return acc[0];
+	return w->rail->deflection_inside(&w->track->def, w->h, cp->at[k], 1.0, cp->at[j]);
 }
 /* The irregularities under the wheels with the leading one at x. */
 void rw_coupled_irregularities(rw_coupled_vehicle *cp, const rw_rail_state *rail, double x);

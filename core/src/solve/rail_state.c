@@ -58,14 +58,14 @@ void rw_rail_state_transfer(rw_rail_state *r, const rw_rail_state *old)
 	const rw_window *w = &r->win;
 	for (int i = 0; i <= w->elems; i++) {
 		const double x = rw_window_x0(w) + i * w->h;
-		double wv[4], vv[4];
+		double wv[RW_EVAL_COUNT], vv[RW_EVAL_COUNT];
 		if (!rw_window_interpolate(&old->win, old->u, x, wv) ||
 		    !rw_window_interpolate(&old->win, old->vel, x, vv))
 			continue;
-		r->u[2 * i] = wv[0];
-		r->u[2 * i + 1] = wv[1];
-		r->vel[2 * i] = vv[0];
-		r->vel[2 * i + 1] = vv[1];
+		r->u[2 * i] = wv[RW_EVAL_W];
+		r->u[2 * i + 1] = wv[RW_EVAL_PSI];
+		r->vel[2 * i] = vv[RW_EVAL_W];
+		r->vel[2 * i + 1] = vv[RW_EVAL_PSI];
 	}
 	const int n = w->n;
 	r->u[n - 2] = r->u[n - 1] = r->vel[n - 2] = r->vel[n - 1] = 0.0;

@@ -80,7 +80,8 @@ rw_status rw_rail_state_step(rw_rail_state *r, int steps);
 /* -------------------------- for a model that finds the loads each step */
 
 static inline const rw_window *rw_rail_state_window(const rw_rail_state *r) { return &r->win; }
-/* The field: w, w' of each node (a padded vector of the window's n). */
+/* The field: w and the rotation (w' on an Euler-Bernoulli rail, psi on a
+ * Timoshenko one) of each node (a padded vector of the window's n). */
 static inline const double *rw_rail_state_field(const rw_rail_state *r) { return r->u; }
 static inline double rw_rail_state_position(const rw_rail_state *r) { return r->x; }
 static inline const rw_loads *rw_rail_state_loads(const rw_rail_state *r) { return &r->loads; }
