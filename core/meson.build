@@ -22,6 +22,7 @@ core_src = files(
   'src/beam/euler_bernoulli.c',
   'src/beam/timoshenko.c',
   'src/beam/pasternak.c',
+  'src/beam/seats.c',
   'src/beam/winkler.c',
   'src/beam/window.c',
   'src/beam/support_law.c',

@@ -28,10 +28,20 @@ RW_API rw_fe_def rw_fe_default_def(void);
 
 typedef struct rw_fe rw_fe;
 
-/* A window of Hermite cubic elements, fixed on the track, that follows the
- * vehicle by whole elements; damping layers at both ends absorb waves.
- * Newmark average acceleration; the banded LDL^T factorisation is reused
- * until the matrices change. The track and vehicle are copied. */
+/* A window of beam elements, fixed on the track, that follows the vehicle
+ * by whole elements; damping layers at both ends absorb waves. The rail is
+ * the track's: Euler-Bernoulli on Hermite cubics, or Timoshenko on
+ * interdependent interpolation elements (free of shear locking). The
+ * support is the Winkler layer (with a Pasternak layer over it when the
+ * track has one), or the track's rail seats (pads, sleepers, ballast and a
+ * ballast mass on the subgrade; smeared over the spacing or at each
+ * sleeper), the seats' masses moving on their own. Newmark average
+ * acceleration; the banded LDL^T factorisation is reused until the
+ * matrices change. The track and vehicle are copied. A layered track whose
+ * layers have a loss factor (hysteretic damping, for the frequency domain)
+ * is refused (RW_ERR_RANGE naming the layer), and so is a nonlinear
+ * support law or a friction on a layered track: the laws act on the
+ * Winkler layer. */
 RW_API rw_status rw_fe_create(rw_fe **out, const rw_track *track, const rw_loads *vehicle,
                               const rw_fe_def *def);
 RW_API void rw_fe_destroy(rw_fe *fe);
@@ -39,10 +49,15 @@ RW_API void rw_fe_destroy(rw_fe *fe);
 /* The coarsest element (m) and time step (s) that keep the FE within its
  * accuracy on this track at speeds up to max_speed (m/s): h at most L/4
  * (L of the softest support; the clamped-element correction inside a loaded
- * element assumes h << L) and half the random field's correlation length;
- * dt at most 1/8 of the foundation's natural period and no longer than the
- * wheels take to cross one element of length h. rw_fe_create refuses an
- * explicit element or step beyond them with RW_ERR_COARSE. */
+ * element assumes h << L), half the random field's correlation length and,
+ * on discrete sleepers, the sleeper spacing; dt at most 1/8 of the
+ * foundation's natural period (on a layered support, of the highest
+ * natural frequency of a sleeper bay's rail on its seat: the pads'
+ * resonance) and no longer than the wheels take to cross one element of
+ * length h. rw_fe_create refuses an explicit element or step beyond them
+ * with RW_ERR_COARSE. On discrete sleepers an automatic element divides
+ * the spacing (the sleepers then lie on nodes), and so does a given one
+ * within 1e-9 of doing so (it is made to exactly: rw_fe_element). */
 RW_API void rw_fe_limits(const rw_track *track, double max_speed, double h, double *h_max,
                          double *dt_max);
 

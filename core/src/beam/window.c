@@ -43,7 +43,7 @@ static double *slot_c(const rw_window *w, long g) { return w->elem_c + 16 * rw_w
 
 static void compute_track_element(rw_window *w, long global_elem)
 {
-	double xa = (double)global_elem * w->h;
+	double xa = w->origin + (double)global_elem * w->h;
 	w->foundation->element(w->track, w->rail, xa, w->h, slot_k(w, global_elem),
 	                       slot_c(w, global_elem));
 	if (w->quad)
@@ -103,6 +103,8 @@ rw_status rw_window_assemble(rw_window *w, bool static_only)
 		rw_band_add_element(w->mrow, 2 * e, me, 4.0 / w->dt);
 		rw_band_add_element(w->keff, 2 * e, eff, 1.0);
 	}
+	if (w->seats.on)
+		rw_seats_assemble(w, static_only, w->keff, w->krow);
 	clamp_front(w, w->krow);
 	clamp_front(w, w->mrow);
 	clamp_front(w, w->keff);
@@ -147,8 +149,36 @@ rw_beam rw_window_weakest_beam(const rw_track_def *d)
 	}
 	if (d->joints.spacing > 0.0)
 		k *= fmin(1.0, fmin(d->joints.dip, d->joints.bar));
+	if (d->layers.enabled) /* the layers' own damping, not the Winkler layer's */
+		return rw_seats_equivalent_beam(d, k);
 	rw_beam b = {d->rail.ei, d->rail.mass + d->added_mass, k, c};
 	return b;
+}
+
+/* The largest modulus the track reaches (as rw_window_weakest_beam the
+ * smallest). */
+static double stiffest_modulus(const rw_track_def *d)
+{
+	double k = d->random.enabled ? d->random.hi : d->modulus;
+	for (int i = 0; i < d->segment_count && !d->random.enabled; i++)
+		k = fmax(k, d->segments[i].modulus);
+	if (d->joints.spacing > 0.0)
+		k *= fmax(1.0, fmax(d->joints.dip, d->joints.bar));
+	return k;
+}
+
+double rw_window_track_period(const rw_track_def *d)
+{
+	if (!d->layers.enabled) {
+		const rw_beam weak = rw_window_weakest_beam(d);
+		return 2.0 * M_PI * sqrt(weak.mass / weak.modulus);
+	}
+	return 2.0 * M_PI / rw_seats_top_frequency(d, stiffest_modulus(d));
+}
+
+static bool discrete_sleepers(const rw_track_def *d)
+{
+	return d->layers.enabled && d->layers.sleepers == RW_SLEEPERS_DISCRETE;
 }
 
 void rw_fe_limits(const rw_track *track, double max_speed, double h, double *h_max, double *dt_max)
@@ -157,12 +187,35 @@ void rw_fe_limits(const rw_track *track, double max_speed, double h, double *h_m
 	double hm = 0.25 * rw_beam_char_length(&weak);
 	if (track->def.random.enabled)
 		hm = fmin(hm, 0.5 * track->def.random.corr);
-	double dm = 2.0 * M_PI * sqrt(weak.mass / weak.modulus) / 8.0;
+	if (discrete_sleepers(&track->def)) /* a sleeper an element at most */
+		hm = fmin(hm, track->def.sleeper_spacing);
+	double dm = rw_window_track_period(&track->def) / 8.0;
 	double hh = h > 0.0 ? h : hm;
 	if (max_speed > 0.0)
 		dm = fmin(dm, hh / max_speed);
 	*h_max = hm;
 	*dt_max = dm;
+}
+
+/* On discrete sleepers: an automatic element made to divide the spacing
+ * d (k elements a bay, h no longer than asked), a given one when it does
+ * within 1e-9 (made exact); then the mesh has the sleepers on its nodes
+ * (its origin within an element of 0) and moves a bay at a time. A given
+ * element that does not divide the spacing keeps origin 0: the sleepers
+ * fall inside elements, a different place in each after a shift. */
+static void align_to_sleepers(rw_window *w, const rw_track_def *d, bool given)
+{
+	const double sp = d->sleeper_spacing, ratio = sp / w->h;
+	double k = given ? round(ratio) : ceil(ratio * (1.0 - 1e-12));
+	if (k < 1.0 || (given && !(fabs(ratio - k) <= 1e-9 * k)) || !(k <= RW_WINDOW_MAX_ELEMENTS))
+		return;
+	w->h = sp / k;
+	w->stride = (int)k;
+	const double off = d->layers.sleeper_offset, cell = floor(off / w->h);
+	w->origin = off - cell * w->h;
+	if (!(w->origin >= 0.0 && w->origin < w->h)) /* rounding at the edge of a cell */
+		w->origin = 0.0;
+	w->sleeper_node = (long)round((off - w->origin) / w->h);
 }
 
 rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window_reach *reach,
@@ -183,9 +236,18 @@ rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window
 	if (rnd->enabled)
 		h = fmin(h, rnd->corr / 4.0);
 	w->h = element > 0.0 ? element : h;
+	w->stride = 1;
+	w->sleeper_node = -1;
+	if (discrete_sleepers(&track->def))
+		align_to_sleepers(w, &track->def, element > 0.0);
 	double dt = step;
 	if (!(dt > 0.0)) {
+		/* 20 steps a period of the rail (and sleepers) on the support; on
+		 * layers at least the 8 of the limit of their highest mode, which
+		 * the vehicle's excitations barely reach (beam/README.md) */
 		dt = fmin(5e-4, 2.0 * M_PI * sqrt(weak.mass / weak.modulus) / 20.0);
+		if (track->def.layers.enabled)
+			dt = fmin(dt, rw_window_track_period(&track->def) / 8.0);
 		if (vmax > 0.0)
 			dt = fmin(dt, fmin(len / (40.0 * vmax), w->h / vmax));
 	}
@@ -199,15 +261,23 @@ rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window
 	w->extra_damping = rw_support_model_of(&track->def).shift;
 
 	const double span = w->sponge_back + behind + length + ahead + w->sponge_front;
-	/* compared before the conversion: a tiny element must not overflow it */
-	const double elems = ceil(span / w->h) + 2.0;
+	/* compared before the conversion: a tiny element must not overflow it;
+	 * the lead moves over a stride between shifts */
+	const double elems = ceil(span / w->h) + 1.0 + w->stride;
 	if (!(elems <= RW_WINDOW_MAX_ELEMENTS))
 		return RW_ERR_TOO_LARGE;
 	w->elems = (int)elems;
 	w->n = 2 * (w->elems + 1);
 	const double back = w->sponge_back + behind + length;
-	w->base = (long)floor((x - back) / w->h);
-	w->lead_at = back + w->h; /* shift once the lead is an element past this */
+	w->base = (long)floor((x - back - w->origin) / w->h);
+	w->lead_at = back + w->h; /* shift once the lead is a stride past this */
+	w->seats.on = track->def.layers.enabled;
+	w->seats.discrete = discrete_sleepers(&track->def);
+	w->seats.shared = w->uniform;
+	w->seats.cap = rw_seats_capacity(track, w->elems, w->h);
+	/* the seats look the same after a shift on uniform track, smeared or
+	 * on the nodes a bay apart */
+	w->invariant = w->uniform && (!w->seats.discrete || w->sleeper_node >= 0);
 	return RW_OK;
 }
 
@@ -250,12 +320,20 @@ rw_status rw_window_alloc(rw_window *w)
 		if (!w->quad)
 			return RW_ERR_NOMEM;
 	}
+	if (w->seats.on) {
+		const size_t cap = (size_t)w->seats.cap;
+		w->seats.seat = rw_alloc_zero(cap, sizeof *w->seats.seat);
+		w->seats.coef = rw_alloc_zero(w->seats.shared ? 1 : cap, sizeof *w->seats.coef);
+		if (!w->seats.seat || !w->seats.coef)
+			return RW_ERR_NOMEM;
+	}
 	window_sponge(w);
 	if (w->uniform)
 		compute_track_element(w, 0);
 	else
 		for (long e = w->base; e < w->base + w->elems; e++)
 			compute_track_element(w, e);
+	rw_seats_fill(w);
 	return RW_OK;
 }
 
@@ -263,16 +341,23 @@ void rw_window_free(rw_window *w)
 {
 	rw_free(w->mem);
 	rw_free(w->quad);
+	rw_free(w->seats.seat);
+	rw_free(w->seats.coef);
 	w->mem = NULL;
 	w->quad = NULL;
+	w->seats.seat = NULL;
+	w->seats.coef = NULL;
 }
 
 rw_status rw_window_shift(rw_window *w)
 {
-	w->base++;
-	if (w->uniform)
+	w->base += w->stride;
+	rw_seats_shift(w, w->stride, w->invariant);
+	if (w->invariant)
 		return RW_OK;
-	compute_track_element(w, w->base + w->elems - 1);
+	if (!w->uniform)
+		for (int k = w->stride; k > 0; k--)
+			compute_track_element(w, w->base + w->elems - k);
 	return rw_window_assemble(w, false);
 }
 

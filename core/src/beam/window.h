@@ -9,6 +9,7 @@
 
 #include "railwave/railwave.h"
 
+#include "beam/seats.h"
 #include "beam/structure.h"
 #include "beam/support_law.h"
 #include "numeric/band.h"
@@ -35,7 +36,13 @@ typedef struct rw_window {
 	double dt; /* s */
 	int elems;
 	int n;               /* degrees of freedom = 2 (elems + 1) */
-	long base;           /* global index of the first node: x0 = base h */
+	long base;           /* global index of the first node: x0 = origin + base h */
+	double origin;       /* m: the mesh's node i is at origin + i h (0 but on discrete
+	                        sleepers, which a mesh that divides their spacing has on nodes) */
+	int stride;          /* elements a shift moves the window: 1, or on such a mesh one
+	                        sleeper bay, so that the window looks the same after it */
+	long sleeper_node;   /* on such a mesh a global node with a sleeper on it, else -1 */
+	bool invariant;      /* the matrices are the same after a shift: the factor is kept */
 	double lead_at;      /* m from x0 where the leading load sits after a shift */
 	double sponge_back;  /* m */
 	double sponge_front; /* m */
@@ -55,6 +62,10 @@ typedef struct rw_window {
 	 * damping the step matrix carries, N s/m^2 (0 without friction). */
 	rw_support_quad *quad;
 	double extra_damping;
+
+	/* A layered support's rail seats (beam/seats.h); off on the Winkler
+	 * layer. */
+	rw_seats seats;
 } rw_window;
 
 /* Consistent nodal forces of point loads on the window. */
@@ -65,8 +76,16 @@ typedef struct rw_nodal {
 } rw_nodal;
 
 /* The softest, least damped beam the track offers: it sets the reach of
- * the response and so the window, the element and the step. */
+ * the response and so the window, the element and the step. On a layered
+ * support, its equivalent Winkler beam (rw_seats_equivalent_beam) at the
+ * softest modulus. */
 rw_beam rw_window_weakest_beam(const rw_track_def *d);
+/* The shortest natural period of the track at the longest wave, s: what
+ * the time step resolves (on the Winkler layer, of the weakest beam's
+ * rail on its foundation, 2 pi sqrt(m / k); on a layered support, of the
+ * highest mode of a sleeper bay's rail on its seat at the stiffest
+ * modulus, rw_seats_top_frequency). */
+double rw_window_track_period(const rw_track_def *d);
 
 /* How far the response to a load reaches (m, to where it has decayed to
  * what the window may cut off) ahead and behind, at every speed up to the
@@ -81,7 +100,10 @@ typedef struct rw_window_reach {
 
 /* Sizes the window for a vehicle `length` m long at speeds up to vmax
  * (m/s) on track, for the response's reach, with element h and step dt (0:
- * automatic), and places it with the leading load at x. RW_ERR_COARSE
+ * automatic), and places it with the leading load at x. On discrete
+ * sleepers an automatic element divides the spacing, and so does a given
+ * one within 1e-9 of doing so (it is then made to exactly): the mesh has
+ * the sleepers on its nodes and moves a bay at a time. RW_ERR_COARSE
  * when h or dt are beyond rw_fe_limits, RW_ERR_TOO_LARGE when it would
  * have too many elements. */
 rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window_reach *reach,
@@ -91,17 +113,21 @@ rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window
 rw_status rw_window_alloc(rw_window *w);
 void rw_window_free(rw_window *w);
 /* Assembles -2K, 4/dt M and K_eff and factors K_eff, or K alone when
- * static_only (for a static equilibrium). RW_ERR_RANGE when a pivot is not
- * positive. */
+ * static_only (for a static equilibrium); the rail seats condensed into
+ * them (beam/seats.h). RW_ERR_RANGE when a pivot is not positive. */
 rw_status rw_window_assemble(rw_window *w, bool static_only);
 /* Factors the static tangent K + T(u) of the nonlinear support m at the
  * field u at rest in place of the static K (after an assemble). */
 rw_status rw_window_factor_tangent(rw_window *w, const rw_support_model *m, const double *u);
-/* Moves the window one element ahead (the owner moves its state vectors
- * by one node); on a varying track, reassembles and refactors. */
+/* Moves the window `stride` elements ahead (the owner moves its state
+ * vectors by as many nodes, and its seats' states by the seats dropped,
+ * rw_seats_behind); unless it is invariant, reassembles and refactors. */
 rw_status rw_window_shift(rw_window *w);
 
-static inline double rw_window_x0(const rw_window *w) { return (double)w->base * w->h; }
+static inline double rw_window_x0(const rw_window *w)
+{
+	return w->origin + (double)w->base * w->h;
+}
 
 /* The ring's slot of a global element: one slot for all on uniform track. */
 static inline long rw_window_slot(const rw_window *w, long global_elem)
@@ -121,7 +147,7 @@ static inline const rw_support_quad *rw_window_quad(const rw_window *w, int e)
  * window must move ahead. */
 static inline bool rw_window_due(const rw_window *w, double x)
 {
-	return x - rw_window_x0(w) > w->lead_at + w->h;
+	return x - rw_window_x0(w) > w->lead_at + w->stride * w->h;
 }
 
 /* The element holding track position x and the local coordinate s in it;

@@ -27,7 +27,7 @@ bool rw_coupled_locate_wheels(rw_coupled_vehicle *cp, const rw_rail_state *rail,
 		int e;
 		double s;
 		if (!rw_window_locate(w, x + loads->wheels[j].offset, &e, &s) ||
-		    e >= w->elems - 1 || 2 * e < cp->zone[j] || 2 * e + 4 > cp->zone[j] + RW_ZONE)
+		    e >= w->elems - 1 || 2 * e < cp->zone[j] || 2 * e + 4 > cp->zone[j] + cp->zone_len)
 			return false;
 		cp->first[j] = 2 * e;
 		cp->at[j] = s * w->h;
@@ -84,10 +84,12 @@ static rw_status attach(rw_load_model *m, const rw_rail_state *rail)
 	const rw_window *win = rw_rail_state_window(rail);
 	const rw_loads *loads = rw_rail_state_loads(rail);
 	/* all or nothing: a failure leaves cp attached as it was */
-	const int n = win->n, slots = 6 * cp->nw + 8; /* two elements a wheel between shifts */
+	/* the stride's elements and one more a wheel between shifts (two
+	 * elements when the window moves one at a time) */
+	const int n = win->n, zone = RW_ZONE(win->stride), slots = 2 * (win->stride + 2) * cp->nw + 8;
 	const size_t vec = (size_t)n + 2 * RW_BAND_PAD;
 	rw_column *cols = rw_alloc_zero((size_t)slots, sizeof *cols);
-	double *col_mem = rw_alloc_array((size_t)slots * RW_ZONE * (size_t)cp->nw, sizeof *col_mem);
+	double *col_mem = rw_alloc_array((size_t)slots * (size_t)zone * (size_t)cp->nw, sizeof *col_mem);
 	int *slot_of = rw_alloc_array((size_t)n, sizeof *slot_of);
 	double *scratch = rw_alloc_zero(3 * vec, sizeof *scratch);
 	if (!cols || !col_mem || !slot_of || !scratch) {
@@ -98,12 +100,13 @@ static rw_status attach(rw_load_model *m, const rw_rail_state *rail)
 		return RW_ERR_NOMEM;
 	}
 	free_columns(cp);
+	cp->zone_len = zone;
 	cp->slots = slots;
 	cp->cols = cols;
 	cp->col_mem = col_mem;
 	cp->slot_of = slot_of;
 	for (int i = 0; i < cp->slots; i++)
-		cp->cols[i].val = cp->col_mem + (size_t)i * RW_ZONE * (size_t)cp->nw;
+		cp->cols[i].val = cp->col_mem + (size_t)i * (size_t)zone * (size_t)cp->nw;
 	for (int j = 0; j < cp->nw; j++) {
 		int e = (int)floor((win->lead_at + loads->wheels[j].offset) / win->h);
 		cp->zone[j] = 2 * (e - 2);

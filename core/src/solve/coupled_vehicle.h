@@ -39,15 +39,16 @@
 typedef struct rw_column {
 	int dof;     /* local degree of freedom; -1: empty */
 	long used;   /* for the least recently used slot */
-	double *val; /* RW_ZONE per wheel */
+	double *val; /* zone_len per wheel */
 } rw_column;
 
 /* A wheel's zone: the degrees of freedom of the elements it can stand on
  * between two shifts of the window (and one more each side), fixed in the
- * window's coordinates since the window keeps the leading wheel within an
- * element of the same place. Elements E - 2 .. E + 2 of the element E it
- * stands on after a shift. */
-#define RW_ZONE 12
+ * window's coordinates since the window keeps the leading wheel within a
+ * stride of the same place. Elements E - 2 .. E + stride + 1 of the
+ * element E it stands on after a shift: RW_ZONE(stride) degrees of
+ * freedom (12 when the window moves an element at a time). */
+#define RW_ZONE(stride) (2 * ((stride) + 5))
 
 typedef struct rw_coupled_vehicle {
 	rw_load_model model; /* first: the table */
@@ -99,6 +100,7 @@ typedef struct rw_coupled_vehicle {
 	double at[RW_MAX_WHEELS]; /* m: where in that element it stands */
 
 	/* the columns of A_r^-1, and scratch of the window's n */
+	int zone_len; /* RW_ZONE of the window's stride */
 	int slots;
 	rw_column *cols;
 	double *col_mem;

@@ -186,14 +186,14 @@ static const rw_column *get_column(rw_coupled_vehicle *cp, const rw_rail_state *
 	rw_column *c = &cp->cols[s];
 	if (c->dof >= 0)
 		cp->slot_of[c->dof] = -1;
-	const int n = win->n;
+	const int n = win->n, zone = cp->zone_len;
 	double *x = cp->scratch;
 	x[dof] = 1.0; /* the scratch is zero between uses */
 	rw_rail_state_solve(rail, x);
 	for (int j = 0; j < cp->nw; j++)
-		for (int i = 0; i < RW_ZONE; i++) {
+		for (int i = 0; i < zone; i++) {
 			int at = cp->zone[j] + i;
-			c->val[j * RW_ZONE + i] = at >= 0 && at < n ? x[at] : 0.0;
+			c->val[j * zone + i] = at >= 0 && at < n ? x[at] : 0.0;
 		}
 	memset(x, 0, (size_t)n * sizeof *x);
 	c->dof = dof;
@@ -206,7 +206,7 @@ static const rw_column *get_column(rw_coupled_vehicle *cp, const rw_rail_state *
  * columns of its step matrix's inverse. */
 static void step_compliance(rw_coupled_vehicle *cp, const rw_rail_state *rail)
 {
-	const int nw = cp->nw;
+	const int nw = cp->nw, zone = cp->zone_len;
 	const double *u = rw_rail_state_field(rail);
 	const rw_column *col[RW_MAX_WHEELS][4];
 	for (int k = 0; k < nw; k++)
@@ -216,7 +216,7 @@ static void step_compliance(rw_coupled_vehicle *cp, const rw_rail_state *rail)
 		cp->w0[j] = rw_shape_dot(cp->shape[j], u, cp->first[j]);
 		for (int k = 0; k < nw; k++) {
 			double g = 0.0;
-			const int at = j * RW_ZONE + cp->first[j] - cp->zone[j];
+			const int at = j * zone + cp->first[j] - cp->zone[j];
 			for (int b = 0; b < 4; b++) {
 				const double *c = col[k][b]->val + at;
 				double cb = cp->shape[j][0] * c[0] + cp->shape[j][1] * c[1] +

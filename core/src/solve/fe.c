@@ -48,6 +48,34 @@ static rw_status check_def(const rw_fe_def *d)
 	return RW_OK;
 }
 
+/* What the time domain cannot take of a track's structure: a layer's loss
+ * factor (hysteretic damping is the frequency domain's) and a nonlinear
+ * support law on a layered support (the laws act on the Winkler layer). */
+static rw_status check_structure(const rw_track_def *d)
+{
+	const rw_layers *l = &d->layers;
+	if (!l->enabled)
+		return RW_OK;
+	const struct {
+		const rw_layer *layer;
+		const char *name;
+	} layers[3] = {{&l->pad, "pad"}, {&l->ballast, "ballast"}, {&l->subgrade, "subgrade"}};
+	for (int i = 0; i < (l->ballast_mass > 0.0 ? 3 : 2); i++)
+		if (layers[i].layer->loss_factor > 0.0)
+			return rw_range("%s loss factor %g: the time domain needs viscous damping (give "
+			                "damping_kNs_per_m)",
+			                layers[i].name, layers[i].layer->loss_factor);
+	const rw_support *s = &d->support;
+	if (s->law != RW_SUPPORT_LINEAR || s->friction > 0.0)
+		return rw_range("support law %s%s on a layered track: the nonlinear laws act on the "
+		                "Winkler layer only (a linear support, no friction)",
+		                s->law == RW_SUPPORT_TENSIONLESS ? "tensionless"
+		                : s->law == RW_SUPPORT_HARDENING ? "hardening"
+		                                                 : "linear",
+		                s->friction > 0.0 ? " with friction" : "");
+	return RW_OK;
+}
+
 /* How far the steady response reaches at speed v, with at least 5 % of
  * critical damping assumed so an undamped design speed still gives a size. */
 static void steady_reach(const rw_beam *weak, double v, rw_window_reach *r)
@@ -118,6 +146,8 @@ static rw_status build(rw_fe **out, const rw_track *track, const rw_loads *loads
                        const rw_fe_def *def, const rw_fe *old, rw_load_model *m)
 {
 	rw_status st = loads->wheel_count <= 0 ? RW_ERR_NO_WHEELS : check_def(def);
+	if (st == RW_OK)
+		st = check_structure(&track->def);
 	rw_fe *fe = st == RW_OK ? rw_alloc_zero(1, sizeof *fe) : NULL;
 	if (st == RW_OK && !fe)
 		st = RW_ERR_NOMEM;

@@ -36,13 +36,16 @@ rw_status rw_rail_state_alloc(rw_rail_state *r)
 	double **vecs[7] = {&r->u, &r->vel, &r->y, &r->f, &r->qn, &r->qold, &r->g};
 	const int count = r->nonlinear ? 7 : 4;
 	const size_t mix = r->nonlinear ? rw_anderson_size(r->win.n, RW_SUPPORT_DEPTH) : 0;
-	r->mem = rw_alloc_zero((size_t)count * vec + mix, sizeof(double));
+	const size_t seat_doubles = sizeof(rw_seat_state) / sizeof(double);
+	const size_t seats = (size_t)r->win.seats.cap * seat_doubles;
+	r->mem = rw_alloc_zero((size_t)count * vec + mix + seats, sizeof(double));
 	if (!r->mem)
 		return RW_ERR_NOMEM;
 	for (int i = 0; i < count; i++)
 		*vecs[i] = r->mem + (size_t)i * vec + RW_BAND_PAD;
 	if (r->nonlinear)
 		rw_anderson_init(&r->mix, r->win.n, RW_SUPPORT_DEPTH, r->mem + (size_t)count * vec);
+	r->seat = seats > 0 ? (rw_seat_state *)(r->mem + (size_t)count * vec + mix) : NULL;
 	return RW_OK;
 }
 
@@ -51,6 +54,40 @@ void rw_rail_state_free(rw_rail_state *r)
 	rw_free(r->mem);
 	r->mem = NULL;
 	rw_window_free(&r->win);
+}
+
+/* The state of a seat of r at x from old's seats: the same seat's when
+ * old has one there (a sleeper, or a smeared seat on the same node),
+ * else the smeared seats' field between the two nodes around x, else at
+ * rest under the rail. */
+static void transfer_seat(rw_rail_state *r, int j, const rw_rail_state *old)
+{
+	const rw_seats *ns = &r->win.seats, *os = &old->win.seats;
+	const double x = ns->seat[j].x, tol = 1e-9 * r->win.h;
+	rw_seat_state *q = &r->seat[j];
+	memset(q, 0, sizeof *q);
+	for (int i = 0; i < os->count && os->discrete == ns->discrete; i++) {
+		const double xi = os->seat[i].x;
+		if (fabs(xi - x) <= tol) {
+			*q = old->seat[i];
+			return;
+		}
+		if (!os->discrete && i + 1 < os->count && xi < x && os->seat[i + 1].x > x) {
+			const double t = (x - xi) / (os->seat[i + 1].x - xi);
+			const rw_seat_state *a = &old->seat[i], *b = &old->seat[i + 1];
+			q->zs = a->zs + t * (b->zs - a->zs);
+			q->vs = a->vs + t * (b->vs - a->vs);
+			q->zb = a->zb + t * (b->zb - a->zb);
+			q->vb = a->vb + t * (b->vb - a->vb);
+			return;
+		}
+	}
+	const rw_seat_coef *c = &ns->coef[ns->seat[j].coef];
+	const double w = rw_seat_w(&ns->seat[j], r->u), v = rw_seat_w(&ns->seat[j], r->vel);
+	q->zs = c->rs * w;
+	q->vs = c->rs * v;
+	q->zb = c->rb * w;
+	q->vb = c->rb * v;
 }
 
 void rw_rail_state_transfer(rw_rail_state *r, const rw_rail_state *old)
@@ -69,6 +106,8 @@ void rw_rail_state_transfer(rw_rail_state *r, const rw_rail_state *old)
 	}
 	const int n = w->n;
 	r->u[n - 2] = r->u[n - 1] = r->vel[n - 2] = r->vel[n - 1] = 0.0;
+	for (int j = 0; j < w->seats.count; j++)
+		transfer_seat(r, j, old);
 }
 
 /* The nodal forces of the loads with the leading wheel at x. */
@@ -88,6 +127,12 @@ void rw_rail_state_begin(rw_rail_state *r)
 		rw_support_forces(&r->nl, &r->win, r->u, r->vel, r->qn);
 }
 
+rw_status rw_rail_state_set_dt(rw_rail_state *r, double dt)
+{
+	r->win.dt = dt;
+	return rw_window_assemble(&r->win, false);
+}
+
 void rw_rail_state_set_loads(rw_rail_state *r, const double *p, double x)
 {
 	for (int j = 0; j < r->loads.wheel_count; j++)
@@ -104,6 +149,8 @@ void rw_rail_state_rest(rw_rail_state *r, const rw_nodal *f)
 		if (f->idx[i] < n - 2) /* the clamped front node */
 			r->u[f->idx[i]] += f->val[i];
 	rw_twisted_solve(&r->win.tw, r->u);
+	if (r->seat)
+		rw_seats_rest(&r->win.seats, r->u, r->seat);
 }
 
 rw_status rw_rail_state_statics(rw_rail_state *r)
@@ -116,32 +163,35 @@ rw_status rw_rail_state_statics(rw_rail_state *r)
 	return RW_OK;
 }
 
-/* Drops the rearmost element and adds one ahead; the nodes are points of the
- * track, so the state just moves over by one node. */
+/* Drops the rearmost `stride` elements and adds as many ahead; the nodes
+ * are points of the track, so the state just moves over by as many nodes,
+ * and the seats' by the seats dropped. */
 static rw_status shift(rw_rail_state *r)
 {
-	const int n = r->win.n;
+	const int n = r->win.n, k = r->win.stride, dofs = 2 * k;
 	/* a nonlinear support: the remainder's forces as the new window's
 	 * elements give them, without the element dropped behind and with the
 	 * last one's on its front node, free from now on (the new element
 	 * ahead is at rest and adds nothing) */
 	double back[4] = {0.0}, front[4] = {0.0};
+	assert(!r->nonlinear || k == 1); /* a nonlinear support is the Winkler layer's */
 	if (r->nonlinear) {
 		rw_support_element_forces(&r->nl, &r->win, 0, r->u, r->vel, back);
 		rw_support_element_forces(&r->nl, &r->win, r->win.elems - 1, r->u, r->vel, front);
 	}
-	memmove(r->u, r->u + 2, (size_t)(n - 2) * sizeof(double));
-	memmove(r->vel, r->vel + 2, (size_t)(n - 2) * sizeof(double));
-	r->u[n - 2] = r->u[n - 1] = r->vel[n - 2] = r->vel[n - 1] = 0.0;
-	int k = 0;
+	memmove(r->u, r->u + dofs, (size_t)(n - dofs) * sizeof(double));
+	memmove(r->vel, r->vel + dofs, (size_t)(n - dofs) * sizeof(double));
+	memset(r->u + n - dofs, 0, (size_t)dofs * sizeof(double));
+	memset(r->vel + n - dofs, 0, (size_t)dofs * sizeof(double));
+	int kept = 0;
 	for (int i = 0; i < r->f0.count; i++) {
-		if (r->f0.idx[i] >= 2) {
-			r->f0.idx[k] = r->f0.idx[i] - 2;
-			r->f0.val[k] = r->f0.val[i];
-			k++;
+		if (r->f0.idx[i] >= dofs) {
+			r->f0.idx[kept] = r->f0.idx[i] - dofs;
+			r->f0.val[kept] = r->f0.val[i];
+			kept++;
 		}
 	}
-	r->f0.count = k;
+	r->f0.count = kept;
 	if (r->nonlinear) {
 		double *q = r->qn, *old = r->qold;
 		memmove(q, q + 2, (size_t)(n - 2) * sizeof(double));
@@ -154,11 +204,20 @@ static rw_status shift(rw_rail_state *r)
 		memmove(old, old + 2, (size_t)(n - 2) * sizeof(double));
 		old[n - 2] = old[n - 1] = 0.0;
 	}
-	return rw_window_shift(&r->win);
+	if (!r->seat)
+		return rw_window_shift(&r->win);
+	const int drop = rw_seats_behind(&r->win.seats, k), had = r->win.seats.count;
+	rw_status st = rw_window_shift(&r->win);
+	memmove(r->seat, r->seat + drop, (size_t)(had - drop) * sizeof *r->seat);
+	for (int j = had - drop; j < r->win.seats.count; j++)
+		memset(&r->seat[j], 0, sizeof r->seat[j]); /* at rest, as the rail ahead */
+	return st;
 }
 
 rw_status rw_rail_state_advance(rw_rail_state *r, double x1, double v1)
 {
+	if (r->seat)
+		rw_seats_after(&r->win.seats, r->u, r->seat, 2.0 / r->win.dt);
 	r->t += r->win.dt;
 	r->x = x1;
 	r->v = v1;
@@ -184,6 +243,8 @@ rw_status rw_rail_state_step(rw_rail_state *r, int steps)
 		wheel_forces(r, x1, &f1);
 		if (r->nonlinear)
 			rw_rail_state_support_predict(r, r->f);
+		if (r->seat)
+			rw_seats_before(&r->win.seats, r->u, r->seat, r->f);
 		for (int i = 0; i < f1.count; i++)
 			r->f[f1.idx[i]] += f1.val[i];
 		for (int i = 0; i < r->f0.count; i++)
@@ -203,6 +264,8 @@ rw_status rw_rail_state_step(rw_rail_state *r, int steps)
 				r->f[f1.idx[i]] = 0.0;
 			for (int i = 0; i < r->f0.count; i++)
 				r->f[r->f0.idx[i]] = 0.0;
+			if (r->seat)
+				rw_seats_clear(&r->win.seats, r->f);
 		}
 		r->f0.count = f1.count;
 		memcpy(r->f0.idx, f1.idx, (size_t)f1.count * sizeof f1.idx[0]);
@@ -218,11 +281,15 @@ void rw_rail_state_step_free(rw_rail_state *r)
 {
 	for (int i = 0; i < r->f0.count; i++)
 		r->f[r->f0.idx[i]] += r->f0.val[i];
+	if (r->seat)
+		rw_seats_before(&r->win.seats, r->u, r->seat, r->f);
 	const rw_twisted tw = r->win.tw; /* (as in rw_rail_state_step) */
 	rw_twisted_newmark(&tw, r->win.krow, r->win.mrow, r->u, r->vel, r->f, r->y,
 	                   2.0 / r->win.dt);
 	for (int i = 0; i < r->f0.count; i++)
 		r->f[r->f0.idx[i]] = 0.0;
+	if (r->seat)
+		rw_seats_clear(&r->win.seats, r->f);
 }
 
 void rw_rail_state_apply(rw_rail_state *r, double *y)
@@ -246,12 +313,63 @@ bool rw_rail_state_finite(const rw_rail_state *r)
 	return isfinite(sum);
 }
 
+double rw_rail_state_pad_force(const rw_rail_state *r, int j)
+{
+	return rw_seats_pad_force(&r->win.seats, j, r->seat, r->u, r->vel);
+}
+
+/* The seat (index) whose element holds x, first of them; -1 when none. */
+static int seat_near(const rw_seats *s, const rw_window *w, double x)
+{
+	int lo = 0, hi = s->count; /* the first seat at or beyond x - h */
+	while (lo < hi) {
+		const int mid = (lo + hi) / 2;
+		if (s->seat[mid].x < x - w->h)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	return lo < s->count ? lo : -1;
+}
+
+/* A smeared support's pads' force per metre at x (seats on the nodes
+ * around x, their states linear between them), N/m. */
+static double smeared_reaction(const rw_rail_state *r, double x, const rw_point *p)
+{
+	const rw_window *w = &r->win;
+	const rw_seats *s = &w->seats;
+	int e;
+	double t;
+	if (!rw_window_locate(w, x, &e, &t) || e >= s->count)
+		return 0.0;
+	const rw_seat_state *a = &r->seat[e], *b = e + 1 < s->count ? &r->seat[e + 1] : a;
+	const double zs = a->zs + t * (b->zs - a->zs), vs = a->vs + t * (b->vs - a->vs);
+	double rate[RW_EVAL_COUNT];
+	rw_window_interpolate(w, r->vel, x, rate);
+	const rw_seat_coef *c = &s->coef[s->seat[e].coef];
+	return (c->kp * (p->w - zs) + c->cp * (rate[RW_EVAL_W] - vs)) / w->track->def.sleeper_spacing;
+}
+
 void rw_rail_state_eval(const rw_rail_state *r, double x, rw_point *out)
 {
-	double lx[RW_MAX_WHEELS], lp[RW_MAX_WHEELS];
-	for (int j = 0; j < r->loads.wheel_count; j++) {
+	double lx[RW_MAX_WHEELS + 2], lp[RW_MAX_WHEELS + 2];
+	int count = r->loads.wheel_count;
+	for (int j = 0; j < count; j++) {
 		lx[j] = r->x + r->loads.wheels[j].offset;
 		lp[j] = r->loads.wheels[j].load;
 	}
-	rw_window_eval(&r->win, r->u, lx, lp, r->loads.wheel_count, x, out);
+	const rw_seats *s = &r->win.seats;
+	if (s->discrete && r->seat) {
+		/* a sleeper inside x's element is a point load on it, the pad's:
+		 * it is one of the two from x - h on (they are at least h apart) */
+		const int j = seat_near(s, &r->win, x);
+		for (int i = j; i >= 0 && i < s->count && i < j + 2; i++)
+			if (s->seat[i].n[0] != 1.0) { /* on a node it is in the field */
+				lx[count] = s->seat[i].x;
+				lp[count++] = -rw_rail_state_pad_force(r, i);
+			}
+	}
+	rw_window_eval(&r->win, r->u, lx, lp, count, x, out);
+	if (r->seat && !s->discrete)
+		out->reaction = smeared_reaction(r, x, out);
 }

@@ -32,6 +32,9 @@ typedef struct rw_rail_state {
 	double *mem;
 	double *u, *vel, *y, *f; /* padded vectors of the window's n: field, rate, scratch, loads */
 	rw_nodal f0;             /* the loads' nodal forces at the last step */
+	/* A layered support: its seats' states, in the order of the window's
+	 * seats (beam/seats.h); NULL on the Winkler layer. */
+	rw_seat_state *seat;
 
 	/* A nonlinear support (beam/support_law.h), when `nonlinear`: the
 	 * remainder's nodal forces the right-hand side holds for step n + 1
@@ -67,6 +70,10 @@ void rw_rail_state_transfer(rw_rail_state *r, const rw_rail_state *old);
 /* Ready to step, the step matrix assembled: the loads' nodal forces and a
  * nonlinear support's remainder at the present state. */
 void rw_rail_state_begin(rw_rail_state *r);
+/* Steps of dt from now on: the step matrix assembled and factored again
+ * (the state u, v carries over; a load model rebuilds what it derives
+ * from dt on its next step). */
+rw_status rw_rail_state_set_dt(rw_rail_state *r, double dt);
 
 /* -------------------------------------- under loads as given (constant) */
 
@@ -102,19 +109,21 @@ static inline void rw_rail_state_kinematics(const rw_rail_state *r, double dt, d
 void rw_rail_state_step_free(rw_rail_state *r);
 /* The response to the nodal forces y added to this step: y = A^-1 y (A
  * the step matrix), u += y, v += 2/dt y; y (a padded vector of the
- * window's n) is zero again on return. */
+ * window's n) is zero again on return. The rail seats follow the rail's
+ * whole increment when the step ends (rw_rail_state_advance). */
 void rw_rail_state_apply(rw_rail_state *r, double *y);
 /* y = the inverse of the window's factor (the step matrix, K, or the
  * static tangent) times y. */
 void rw_rail_state_solve(const rw_rail_state *r, double *y);
 /* The field at rest under the nodal forces f: u = K^-1 f, v = 0 (the
- * window's static factor). */
+ * window's static factor), and the rail seats at rest under it. */
 void rw_rail_state_rest(rw_rail_state *r, const rw_nodal *f);
 /* The loads p (N, one a wheel) the wheels put on the rail now, with the
  * leading one at x: what evaluation reads and the next step's F(n). */
 void rw_rail_state_set_loads(rw_rail_state *r, const double *p, double x);
-/* After a step: the clock, the leading wheel at x1 at speed v1, and the
- * window moved ahead while it is due. */
+/* After a step: the rail seats' increments from the rail's, the clock,
+ * the leading wheel at x1 at speed v1, and the window moved ahead while
+ * it is due. */
 rw_status rw_rail_state_advance(rw_rail_state *r, double x1, double v1);
 
 /* The nonlinear support in a model's step (rail_support.c): whether there
@@ -144,8 +153,13 @@ void rw_rail_state_statics_count(rw_rail_state *r, int iters);
 /* The largest |w| of a padded vector's deflection entries. */
 double rw_rail_state_peak(const rw_rail_state *r, const double *x);
 
-/* The field at track position x, with the loads inside their elements. */
+/* The field at track position x, with the loads inside their elements
+ * (and a discrete seat's pad force inside its), and on smeared seats the
+ * pads' force per metre (the reaction). */
 void rw_rail_state_eval(const rw_rail_state *r, double x, rw_point *out);
+/* The pad's force on the rail of the window's seat j, N (a whole seat's;
+ * positive against a downward rail). */
+double rw_rail_state_pad_force(const rw_rail_state *r, int j);
 /* False when the field holds a value that is not finite. */
 bool rw_rail_state_finite(const rw_rail_state *r);
 
