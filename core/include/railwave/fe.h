@@ -82,6 +82,25 @@ RW_API rw_status rw_fe_settle(rw_fe *fe);
  * (a larger time step or more damping is needed). */
 RW_API rw_status rw_fe_settle_need(const rw_fe *fe, double *t_min, double *steps,
                                    double *budget);
+/* Settling on discrete sleepers, where no steady state exists in the
+ * moving frame (the support passes under the wheels with period d / v):
+ * rw_fe_settle's least time, then steps of d / (v N), N a bay, so that the
+ * state repeats from bay to bay, one shorter step first putting the
+ * leading wheel's places through the asked one; it stops with the leading
+ * wheel at `fraction` of its bay (a share of the spacing past a sleeper,
+ * 0 <= fraction < 1: 0 over a sleeper, 0.5 at mid-span) once the peak
+ * under the wheels there changes by no more than 1e-6 of itself from one
+ * bay to the next (with irregularities it never does: at 3 times the
+ * least time past it), and the step is the window's again. At rest the
+ * wheel stays where it started: RW_OK when that is the place asked,
+ * RW_ERR_RANGE otherwise. On other tracks, rw_fe_settle (the field does
+ * not depend on where the wheel is). RW_ERR_RANGE for a fraction outside
+ * [0, 1). */
+RW_API rw_status rw_fe_settle_over(rw_fe *fe, double fraction);
+/* What rw_fe_settle_over needs, as rw_fe_settle_need: its least time
+ * includes the two bays it compares. */
+RW_API rw_status rw_fe_settle_over_need(const rw_fe *fe, double fraction, double *t_min,
+                                        double *steps, double *budget);
 
 RW_API void rw_fe_set_speed(rw_fe *fe, double target); /* m/s, ramps at def.accel */
 RW_API void rw_fe_set_accel(rw_fe *fe, double accel);  /* m/s^2 */
@@ -219,13 +238,37 @@ typedef struct rw_fe_view {
 } rw_fe_view;
 RW_API void rw_fe_view_get(const rw_fe *fe, rw_fe_view *out);
 
-/* The field at track position x (Hermite interpolation; zero outside). */
+/* The field at track position x (the elements' interpolation; zero
+ * outside): on smeared rail seats the pads' force per metre (reaction);
+ * on discrete ones the reaction is 0 and each sleeper's is
+ * rw_fe_sleepers'. */
 RW_API void rw_fe_eval(const rw_fe *fe, double x, rw_point *out);
 /* rw_field_fn over an rw_fe: xi relative to the leading wheel. */
 RW_API void rw_fe_field(const void *fe, double xi, rw_point *out);
 /* The window's extent relative to the leading wheel, inside the damping layers. */
 RW_API void rw_fe_extent(const rw_fe *fe, double *from, double *to);
+/* The field's metrics (rw_metrics_compute over the extent); on discrete
+ * sleepers the largest seat load is the largest of the sleepers' pad
+ * forces inside the extent, and the largest pressure that over the
+ * spacing. */
 RW_API rw_status rw_fe_metrics(const rw_fe *fe, rw_metrics *out);
+
+/* A sleeper under the rail (a rail seat: one rail, half a sleeper). */
+typedef struct rw_fe_sleeper {
+	double x;         /* m, on the track */
+	double rail_w;    /* m, the rail's deflection over it, downward */
+	double sleeper_w; /* m, the sleeper's */
+	double ballast_w; /* m, the ballast mass's (0 without one) */
+	double pad_force; /* N, the pad's force on the rail (positive against a downward rail):
+	                     the seat's load */
+} rw_fe_sleeper;
+/* The sleepers of a layered track inside the window's extent
+ * (rw_fe_extent), in order along the track: on discrete sleepers each
+ * one's own state; on smeared ones the seats' field at the sleepers'
+ * places (x = sleeper_offset + n * spacing), a whole seat's pad force.
+ * Returns how many there are (0 on the Winkler layer), writing at most
+ * cap of them. */
+RW_API int rw_fe_sleepers(const rw_fe *fe, rw_fe_sleeper *out, int cap);
 
 #ifdef __cplusplus
 }
