@@ -134,17 +134,26 @@ static void add_seat(rw_window *w, long id, int e, double s, double wt, bool uni
 	seat->first = 2 * e;
 	seat->wt = wt;
 	seat->x = rw_window_x0(w) + (e + s) * w->h;
+	seat->comp = 0.0;
 	if (s == 0.0) {
 		seat->n[0] = 1.0;
 		seat->n[1] = seat->n[2] = seat->n[3] = 0.0;
 	} else {
 		rw_window_shape(w, s, seat->n);
+		seat->comp = w->rail->deflection_inside(&w->track->def, w->h, s * w->h, 1.0, s * w->h);
 	}
 	if (uniform) {
 		seat->coef = 0;
 	} else {
 		seat->coef = ss->count;
 		rw_layers l = rw_track_layers_at(w->track, seat->x);
+		/* the pad in series with the rail's compliance inside the
+		 * element: exactly so at rest, its damping to first order in the
+		 * frequency (a spring k in series with k_p + i omega c_p is
+		 * k_p' + i omega c_p (k_p' / k_p)^2 + O(omega^2)) */
+		const double f = 1.0 / (1.0 + l.pad.stiffness * seat->comp);
+		l.pad.stiffness *= f;
+		l.pad.damping *= f * f;
 		ss->coef[ss->count] = rw_seat_coef_of(&l);
 		rw_seat_coef_step(&ss->coef[ss->count], w->dt);
 	}

@@ -6,7 +6,9 @@
  *
  * Discrete, a seat at each sleeper x_n = sleeper_offset + n d, on a node
  * when the element divides the spacing (the window then lays its mesh out
- * so), else inside an element through the rail's shapes; smeared, a seat
+ * so), else inside an element through the rail's shapes, its pad in series
+ * with the element's own compliance there (which the nodes' field does not
+ * hold: so the static field is exact, as on a node); smeared, a seat
  * at every node standing for h / d of a seat (h the element, d the
  * spacing), so that the support per metre is the seat's over the
  * spacing. The seat's layers at x are rw_track_layers_at(track, x).
@@ -49,6 +51,9 @@ typedef struct rw_seat {
 	double n[4]; /* the rail's shapes at the seat */
 	double wt;   /* the share of a whole seat: 1 discrete, h / d smeared */
 	double x;    /* m, on the track */
+	double comp; /* m/N: inside an element, the clamped element's own compliance at the
+	                seat (the rail's deflection there is N u - comp F under the pad's
+	                force F), which its pad has in series; 0 on a node */
 } rw_seat;
 
 /* A seat's state, and what its step keeps between the rail's solve and

@@ -273,7 +273,9 @@ rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window
 	w->lead_at = back + w->h; /* shift once the lead is a stride past this */
 	w->seats.on = track->def.layers.enabled;
 	w->seats.discrete = discrete_sleepers(&track->def);
-	w->seats.shared = w->uniform;
+	/* one set of layers for all on uniform track, but where the sleepers
+	 * lie inside elements, each at its own place in its element */
+	w->seats.shared = w->uniform && (!w->seats.discrete || w->sleeper_node >= 0);
 	w->seats.cap = rw_seats_capacity(track, w->elems, w->h);
 	/* the seats look the same after a shift on uniform track, smeared or
 	 * on the nodes a bay apart */

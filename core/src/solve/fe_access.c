@@ -52,10 +52,10 @@ static void discrete_sleeper(const rw_fe *fe, int j, rw_fe_sleeper *out)
 	const rw_rail_state *r = &fe->rail;
 	const rw_seat *seat = &r->win.seats.seat[j];
 	out->x = seat->x;
-	out->rail_w = rw_seat_w(seat, r->u);
+	out->pad_force = rw_rail_state_pad_force(r, j);
+	out->rail_w = rw_seat_w(seat, r->u) - seat->comp * out->pad_force;
 	out->sleeper_w = r->seat[j].zs;
 	out->ballast_w = r->seat[j].zb;
-	out->pad_force = rw_rail_state_pad_force(r, j);
 }
 
 /* The smeared seats' field at x, a whole seat's: their states linear
