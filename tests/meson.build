@@ -26,12 +26,20 @@ if cmocka_dep.found()
     'Hermite beam element' : 'core/test_element.c',
     'dense matrices' : 'core/test_dense.c',
     'Newton iteration' : 'core/test_newton.c',
+    'Timoshenko rail and Pasternak layer' : 'core/test_timoshenko.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
       dependencies : [core_private_dep, cmocka_dep])
     test(name, exe, timeout : 300)
   endforeach
+
+  # the track structure against tests/track/reference.py's values (stored
+  # in tests/data/track_reference.txt; 'track reference values' checks them)
+  test('track structure in the time domain',
+    executable('test_structure_fe', 'core/test_structure_fe.c',
+      dependencies : [core_private_dep, cmocka_dep]),
+    args : [files('data/track_reference.txt')], timeout : 600)
 
   # the stored hashes of two standard runs: see the test's head
   test('stored determinism hashes',
