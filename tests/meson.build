@@ -56,6 +56,11 @@ if cmocka_dep.found()
 endif
 
 if python.found()
+  # the values test_structure_fe reads are reference.py's (numpy and scipy:
+  # skipped without them)
+  test('track reference values', have_python ? py : python,
+    args : [files('track/reference_values.py'), 'check', files('data/track_reference.txt')],
+    timeout : 120)
   test('presets against the paper', python,
     args : [files('app/presets_test.py'), railwave_exe],
     timeout : 300)

@@ -445,6 +445,427 @@ static void smeared_seats_match_the_layered_steady_state(void **state)
 	}
 }
 
+
+/* Pads a hundred times stiffer than the ballast (1e10 N/m): the smeared
+ * seat is the sleeper's mass on the ballast, and the track the plain beam
+ * of section 1 with the rail's and the sleepers' mass per metre, the
+ * ballast's stiffness and damping over the spacing (its pads' compliance
+ * in series taken with it: the static modulus). At 150 m/s the settled
+ * field is the exact steady state of that beam (rw_steady, by residues)
+ * within 1 % of the peak (the solver's accuracy; 2e-3 found), while the
+ * soft pads' field of the test above differs from it by more. */
+static void rigid_pads_make_the_smeared_track_the_plain_beam(void **state)
+{
+	(void)state;
+	seat_numbers s = smeared_seat;
+	s.kp = 1e10;
+	const rw_track_def def = layered_def(s, 0.55, RW_SLEEPERS_SMEARED, RW_RAIL_EULER_BERNOULLI);
+	rw_track t = track_of(&def);
+	const double sp = def.sleeper_spacing, v = 150.0;
+	const rw_beam beam = {def.rail.ei, def.rail.mass + s.ms / sp, def.modulus, s.cb / sp};
+	rw_steady st;
+	assert_int_equal(rw_steady_init(&st, &beam, v), RW_OK);
+	rw_loads l = single_wheel();
+	rw_fe *fe = fe_on(&t, &l, v, 0.0, 0.0, 0.0);
+	assert_int_equal(rw_fe_settle(fe), RW_OK);
+	double err = 0.0, peak = 0.0, soft = 0.0;
+	for (int i = 0; i < 25; i++) {
+		const double xi = -6.0 + 0.5 * i;
+		rw_point a, b;
+		rw_fe_field(fe, xi, &a);
+		rw_steady_eval(&st, &l, xi, &b);
+		char name[64];
+		snprintf(name, sizeof name, "smeared-eb-at-%+.2f", xi);
+		err = fmax(err, fabs(a.w - b.w));
+		peak = fmax(peak, fabs(b.w));
+		soft = fmax(soft, fabs(WHEEL_LOAD * reference(name) - b.w));
+	}
+	print_message("rigid pads: off the plain beam's steady state by %.3e of the peak (soft "
+	              "pads: %.3e)\n",
+	              err / peak, soft / peak);
+	assert_true(err < 0.01 * peak);
+	assert_true(soft > 5.0 * err);
+	rw_fe_destroy(fe);
+}
+
+/* ----------------------------------------------- the coupled vehicle */
+
+/* The coupled locomotive A (three-axle bogies: statically indeterminate,
+ * its wheel loads depend on the rail's compliance) on a discrete
+ * Timoshenko track starts in static equilibrium: its wheels carry its
+ * weight (the rigid-track loads' sum, to 1e-9), shared otherwise than on
+ * rigid track (by a thousand times the contact's tolerance at least; 35 N
+ * of 115 kN found), and the rail's field is the constant loads' static field
+ * under those loads, to the contact's tolerance (1e-9 of the mean load:
+ * 1e-8 of the peak allowed), over the window. */
+static void coupled_vehicle_statics_are_the_constant_loads_on_discrete_sleepers(void **state)
+{
+	(void)state;
+	const rw_track_def def =
+	    layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+	rw_track t = track_of(&def);
+	rw_vehicle_def v = vehicle_a();
+	rw_coupling_def c = rw_coupling_default_def();
+	rw_fe_def d = rw_fe_default_def();
+	d.start = 1.234;
+	rw_fe *cfe;
+	assert_int_equal(rw_fe_create_coupled(&cfe, &t, &v, &c, &d), RW_OK);
+	rw_loads l = *rw_fe_loads(cfe), rigid;
+	rw_vehicle_static_loads(rw_fe_vehicle(cfe), &rigid);
+	double weight = 0.0, sum = 0.0, moved = 0.0;
+	for (int j = 0; j < l.wheel_count; j++) {
+		rw_wheel_state ws;
+		rw_fe_wheel_state(cfe, j, &ws);
+		l.wheels[j].load = ws.static_load;
+		weight += rigid.wheels[j].load;
+		sum += ws.static_load;
+		moved = fmax(moved, fabs(ws.static_load - rigid.wheels[j].load));
+	}
+	print_message("wheels carry %.6f of the weight; the most a load moved from rigid "
+	              "track's %.1f N\n",
+	              sum / weight, moved);
+	assert_close(sum, weight, 1e-9 * weight);
+	assert_true(moved > 1e3 * RW_CONTACT_TOL * weight / l.wheel_count);
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_OK);
+	double from, to, err = 0.0, peak = 0.0;
+	rw_fe_extent(fe, &from, &to);
+	for (double xi = from; xi <= to; xi += 0.05) {
+		rw_point a, b;
+		rw_fe_field(cfe, xi, &a);
+		rw_fe_field(fe, xi, &b);
+		err = fmax(err, fabs(a.w - b.w));
+		peak = fmax(peak, fabs(b.w));
+	}
+	print_message("coupled statics off the constant loads' by %.3e of the peak\n", err / peak);
+	assert_true(err < 1e-8 * peak);
+	rw_fe_destroy(fe);
+	rw_fe_destroy(cfe);
+}
+
+/* In each step the coupled vehicle finds the contact forces from the
+ * rail's compliance at the wheels, columns of the inverse of the condensed
+ * step matrix, and predicts the rail under each wheel; the rail then takes
+ * the forces and its seats follow. The prediction is the rail's
+ * deflection there after the step, within 1e-9 of the peak, over 0.5 s of
+ * locomotive D at 100 km/h on an FRA class 4 profile, on discrete and
+ * smeared seats under a Timoshenko rail: the seats' condensation is what
+ * the rail does. */
+static void coupled_contact_sees_the_rail_with_its_seats_moving(void **state)
+{
+	(void)state;
+	for (int kind = 0; kind < 2; kind++) {
+		const rw_track_def def =
+		    layered_def(discrete_seat, 0.55, kind ? RW_SLEEPERS_SMEARED : RW_SLEEPERS_DISCRETE,
+		                RW_RAIL_TIMOSHENKO);
+		rw_track t = track_of(&def);
+		rw_vehicle_def v = vehicle_d();
+		rw_coupling_def c = rw_coupling_default_def();
+		c.irregularity.track_class = 4;
+		c.irregularity.seed = 3;
+		rw_fe_def d = rw_fe_default_def();
+		d.speed = 100.0 / 3.6;
+		rw_fe *fe;
+		assert_int_equal(rw_fe_create_coupled(&fe, &t, &v, &c, &d), RW_OK);
+		double err = 0.0, peak = 0.0, fmin_ = HUGE_VAL, fmax_ = 0.0;
+		const int steps = (int)(0.5 / rw_fe_dt(fe));
+		for (int s = 0; s < steps; s++) {
+			assert_int_equal(rw_fe_step(fe, 1), RW_OK);
+			for (int j = 0; j < rw_fe_loads(fe)->wheel_count; j++) {
+				rw_wheel_state ws;
+				rw_point p;
+				rw_fe_wheel_state(fe, j, &ws);
+				rw_fe_eval(fe, rw_fe_position(fe) + rw_fe_loads(fe)->wheels[j].offset, &p);
+				err = fmax(err, fabs(ws.rail_w - p.w));
+				peak = fmax(peak, fabs(p.w));
+				fmin_ = fmin(fmin_, ws.force);
+				fmax_ = fmax(fmax_, ws.force);
+			}
+		}
+		print_message("%s: predicted rail under the wheels off by %.3e of the peak; contact "
+		              "forces %.1f to %.1f kN\n",
+		              kind ? "smeared" : "discrete", err / peak, 1e-3 * fmin_, 1e-3 * fmax_);
+		assert_true(err < 1e-9 * peak);
+		rw_fe_destroy(fe);
+	}
+}
+
+
+/* Zhai, Wang & Lin's three layers (a ballast mass on the subgrade under
+ * the sleeper; reference_values.py's smeared3) under a load at 90 m/s,
+ * half the critical speed of the track with its sleepers' and ballast's
+ * mass: the settled field against the wavenumber quadrature within 1e-3
+ * of the peak (the automatic discretisation; the two-mass seats found
+ * within 1e-4 above). */
+static void three_layer_seats_match_their_steady_state(void **state)
+{
+	(void)state;
+	rw_track_def def = rw_track_default_def();
+	def.sleeper_spacing = 0.6;
+	def.layers.enabled = true;
+	def.layers.pad = (rw_layer){65e6, 75e3, 0.0};
+	def.layers.sleeper_mass = 125.5;
+	def.layers.ballast = (rw_layer){137.75e6, 58.8e3, 0.0};
+	def.layers.ballast_mass = 531.4;
+	def.layers.subgrade = (rw_layer){77.5e6, 31.15e3, 0.0};
+	def.layers.sleepers = RW_SLEEPERS_SMEARED;
+	def.modulus = rw_layers_modulus(&def.layers, def.sleeper_spacing);
+	rw_track t = track_of(&def);
+	rw_loads l = single_wheel();
+	rw_fe *fe = fe_on(&t, &l, 90.0, 0.0, 0.0, 0.0);
+	assert_int_equal(rw_fe_settle(fe), RW_OK);
+	double err = 0.0, peak = 0.0;
+	for (int i = 4; i < 29; i++) {
+		const double xi = -8.0 + 0.5 * i;
+		char name[64];
+		snprintf(name, sizeof name, "smeared3-eb-at-%+.2f", xi);
+		const double want = WHEEL_LOAD * reference(name);
+		rw_point a;
+		rw_fe_field(fe, xi, &a);
+		err = fmax(err, fabs(a.w - want));
+		peak = fmax(peak, fabs(want));
+	}
+	print_message("three layers at 90 m/s: off %.3e of the peak\n", err / peak);
+	assert_true(err < 1e-3 * peak);
+	rw_fe_destroy(fe);
+}
+
+/* ------------------------------------------ the sleepers, the metrics */
+
+/* At rest over a sleeper on discrete seats: every sleeper's pad carries
+ * its seat's static stiffness times the rail over it, and the sleeper sits
+ * at kp / (kp + kb) of the rail; together they carry the load, to the
+ * window's reach (1e-4); the metrics' largest seat load is that of the
+ * sleeper under the wheel, the static discrete track's k_s w(0) within
+ * the solver's static accuracy (2e-5), the pressure it over the spacing.
+ * On smeared seats the reaction, the pads' force per metre, integrates to
+ * the load likewise. */
+static void sleepers_carry_the_load_and_give_the_seat_load(void **state)
+{
+	(void)state;
+	const rw_track_def def =
+	    layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+	rw_track t = track_of(&def);
+	rw_loads l = single_wheel();
+	rw_fe *fe = fe_on(&t, &l, 0.0, 1.1, 0.0, 0.0);
+	rw_fe_sleeper sl[512];
+	const int n = rw_fe_sleepers(fe, sl, 512);
+	assert_true(n > 10 && n <= 512);
+	const double ks = discrete_seat.kp * discrete_seat.kb / (discrete_seat.kp + discrete_seat.kb);
+	double sum = 0.0, most = 0.0;
+	for (int i = 0; i < n; i++) {
+		assert_close(sl[i].pad_force, ks * sl[i].rail_w, 1e-9 * WHEEL_LOAD);
+		assert_close(sl[i].sleeper_w,
+		             sl[i].rail_w * discrete_seat.kp / (discrete_seat.kp + discrete_seat.kb),
+		             1e-12);
+		assert_close(sl[i].ballast_w, 0.0, 0.0);
+		assert_close(remainder(sl[i].x, 0.55), 0.0, 1e-9);
+		sum += sl[i].pad_force;
+		most = fmax(most, sl[i].pad_force);
+	}
+	print_message("%d sleepers carry %.8f of the load\n", n, sum / WHEEL_LOAD);
+	assert_close(sum, WHEEL_LOAD, 1e-4 * WHEEL_LOAD);
+	rw_metrics m;
+	assert_int_equal(rw_fe_metrics(fe, &m), RW_OK);
+	const double want = ks * WHEEL_LOAD * reference("discrete-timoshenko-load-sleeper-at-0.000");
+	print_message("largest seat load %.2f N, static discrete track's %.2f N\n",
+	              m.max_seat_load, want);
+	assert_close(m.max_seat_load, most, 0.0);
+	assert_close(m.max_seat_load, want, 2e-5 * want);
+	assert_close(m.max_pressure, m.max_seat_load / 0.55, 1e-12 * m.max_pressure);
+	rw_fe_destroy(fe);
+
+	const rw_track_def sdef =
+	    layered_def(smeared_seat, 0.55, RW_SLEEPERS_SMEARED, RW_RAIL_EULER_BERNOULLI);
+	rw_track st = track_of(&sdef);
+	fe = fe_on(&st, &l, 0.0, 1.1, 0.0, 0.0);
+	double from, to, q = 0.0;
+	rw_fe_extent(fe, &from, &to);
+	const double dx = 0.01;
+	for (double xi = from; xi <= to; xi += dx) {
+		rw_point p;
+		rw_fe_field(fe, xi, &p);
+		q += p.reaction * dx;
+	}
+	print_message("smeared: the reaction integrates to %.8f of the load\n", q / WHEEL_LOAD);
+	assert_close(q, WHEEL_LOAD, 1e-4 * WHEEL_LOAD);
+	rw_fe_destroy(fe);
+}
+
+/* ------------------------------------------------------------ settling */
+
+/* Where x is in its bay of 0.55 m (sleepers at n * 0.55), in [0, 1). */
+static double bay_place(double x)
+{
+	const double f = x / 0.55 - floor(x / 0.55);
+	return f < 1.0 ? f : 0.0;
+}
+
+/* Settling on discrete sleepers at 100 km/h stops with the wheel where it
+ * is asked, to 1e-9 of the spacing, mid-span and over a sleeper, and puts
+ * the window's step back; the field there repeats from bay to bay (a
+ * second settling, its least time and its bays later, leaves w under the
+ * wheel within 1e-6 of itself a bay run); deeper at mid-span than over a
+ * sleeper. Its
+ * budget counts the two bays. At rest it is the static field where the
+ * wheel stands, or a refusal; a place outside [0, 1) is refused. On
+ * smeared seats it is rw_fe_settle. */
+static void settling_over_a_sleeper_or_at_mid_span(void **state)
+{
+	(void)state;
+	const rw_track_def def =
+	    layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+	rw_track t = track_of(&def);
+	rw_loads l = single_wheel();
+	rw_fe *fe = fe_on(&t, &l, 100.0 / 3.6, 0.0, 0.0, 0.0);
+	const double dt = rw_fe_dt(fe);
+	double t1, s1, b1, t2, s2, b2;
+	assert_int_equal(rw_fe_settle_need(fe, &t1, &s1, &b1), RW_OK);
+	assert_int_equal(rw_fe_settle_over_need(fe, 0.5, &t2, &s2, &b2), RW_OK);
+	assert_close(t2, t1 + 2.0 * 0.55 / (100.0 / 3.6), 1e-12 * t2);
+	assert_true(s2 > s1 && b2 == b1);
+	rw_point p;
+	double w[3], at_t[3];
+	const double places[3] = {0.5, 0.0, 0.0};
+	for (int i = 0; i < 3; i++) {
+		assert_int_equal(rw_fe_settle_over(fe, places[i]), RW_OK);
+		at_t[i] = rw_fe_time(fe);
+		const double at = bay_place(rw_fe_position(fe));
+		print_message("settled at %.12f of the bay (asked %.1f), t %.3f s\n", at, places[i],
+		              rw_fe_time(fe));
+		assert_close(fmin(fabs(at - places[i]), 1.0 - fabs(at - places[i])), 0.0, 1e-9);
+		assert_close(rw_fe_dt(fe), dt, 0.0);
+		rw_fe_eval(fe, rw_fe_position(fe), &p);
+		w[i] = p.w;
+	}
+	print_message("w at mid-span %.9e, over a sleeper %.9e, again %.9e\n", w[0], w[1], w[2]);
+	assert_true(w[0] > w[1]);
+	const double bays = (at_t[2] - at_t[1]) / (0.55 / (100.0 / 3.6));
+	assert_close(w[2], w[1], 1e-6 * bays * w[1]);
+	assert_int_equal(rw_fe_settle_over(fe, 1.0), RW_ERR_RANGE);
+	assert_int_equal(rw_fe_settle_over(fe, -0.1), RW_ERR_RANGE);
+	assert_non_null(strstr(rw_status_why(RW_ERR_RANGE), "place in the sleeper bay"));
+	rw_fe_destroy(fe);
+
+	fe = fe_on(&t, &l, 0.0, 0.55 * 7 + 0.275, 0.0, 0.0);
+	assert_int_equal(rw_fe_settle_over(fe, 0.5), RW_OK);
+	assert_int_equal(rw_fe_settle_over(fe, 0.0), RW_ERR_RANGE);
+	rw_fe_destroy(fe);
+
+	const rw_track_def sdef =
+	    layered_def(smeared_seat, 0.55, RW_SLEEPERS_SMEARED, RW_RAIL_EULER_BERNOULLI);
+	rw_track st = track_of(&sdef);
+	rw_fe *a = fe_on(&st, &l, 30.0, 0.0, 0.0, 0.0), *b = fe_on(&st, &l, 30.0, 0.0, 0.0, 0.0);
+	assert_int_equal(rw_fe_settle(a), RW_OK);
+	assert_int_equal(rw_fe_settle_over(b, 0.5), RW_OK);
+	assert_close(rw_fe_time(a), rw_fe_time(b), 0.0);
+	rw_point pa, pb;
+	rw_fe_field(a, 0.0, &pa);
+	rw_fe_field(b, 0.0, &pb);
+	assert_close(pa.w, pb.w, 0.0);
+	rw_fe_destroy(a);
+	rw_fe_destroy(b);
+}
+
+/* The coupled vehicle settles over a sleeper too (no irregularity: the
+ * field repeats), its step the window's after. */
+static void coupled_vehicle_settles_over_a_sleeper(void **state)
+{
+	(void)state;
+	const rw_track_def def =
+	    layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+	rw_track t = track_of(&def);
+	rw_vehicle_def v = quarter_car();
+	rw_coupling_def c = rw_coupling_default_def();
+	rw_fe_def d = rw_fe_default_def();
+	d.speed = 80.0 / 3.6;
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create_coupled(&fe, &t, &v, &c, &d), RW_OK);
+	const double dt = rw_fe_dt(fe);
+	assert_int_equal(rw_fe_settle_over(fe, 0.0), RW_OK);
+	assert_close(remainder(rw_fe_position(fe), 0.55), 0.0, 1e-9 * 0.55);
+	assert_close(rw_fe_dt(fe), dt, 0.0);
+	rw_wheel_state ws;
+	rw_fe_wheel_state(fe, 0, &ws);
+	print_message("quarter car over a sleeper at 80 km/h: contact force %.1f N of %.1f\n",
+	              ws.force, ws.static_load);
+	assert_close(ws.force, ws.static_load, 0.05 * ws.static_load);
+	assert_int_equal(rw_fe_step(fe, 100), RW_OK);
+	rw_fe_destroy(fe);
+}
+
+/* ------------------------------------------------------------ refusals */
+
+/* What the time domain cannot take is refused, naming it: a layer's loss
+ * factor (hysteretic damping is the frequency domain's), a nonlinear law
+ * or a friction on layers; an element longer than the sleeper spacing; a
+ * step beyond an eighth of the period of the pads' resonance, which
+ * rw_fe_limits gives: the higher root of the two-mass chain's (a bay's
+ * rail on the pad over the sleeper on the ballast) characteristic
+ * equation m1 m2 w^4 - (m1 (kp + kb) + m2 kp) w^2 + kp kb = 0. */
+static void what_the_time_domain_cannot_take_is_refused(void **state)
+{
+	(void)state;
+	rw_loads l = single_wheel();
+	rw_fe_def d = rw_fe_default_def();
+	rw_fe *fe = NULL;
+	const char *names[3] = {"pad loss factor", "ballast loss factor", "subgrade loss factor"};
+	for (int i = 0; i < 3; i++) {
+		rw_track_def def = layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE,
+		                               RW_RAIL_EULER_BERNOULLI);
+		def.layers.ballast_mass = 400.0;
+		def.layers.subgrade = (rw_layer){80e6, 30e3, 0.0};
+		def.modulus = rw_layers_modulus(&def.layers, def.sleeper_spacing);
+		rw_layer *y[3] = {&def.layers.pad, &def.layers.ballast, &def.layers.subgrade};
+		y[i]->loss_factor = 0.2;
+		rw_track t = track_of(&def);
+		assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_ERR_RANGE);
+		assert_null(fe);
+		print_message("%s\n", rw_status_why(RW_ERR_RANGE));
+		assert_non_null(strstr(rw_status_why(RW_ERR_RANGE), names[i]));
+	}
+	rw_track_def def =
+	    layered_def(discrete_seat, 0.55, RW_SLEEPERS_SMEARED, RW_RAIL_EULER_BERNOULLI);
+	def.support.law = RW_SUPPORT_TENSIONLESS;
+	rw_track t = track_of(&def);
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_ERR_RANGE);
+	assert_non_null(strstr(rw_status_why(RW_ERR_RANGE), "tensionless"));
+	def.support.law = RW_SUPPORT_LINEAR;
+	def.support.friction = 500.0;
+	t = track_of(&def);
+	rw_vehicle_def v = vehicle_d();
+	rw_coupling_def c = rw_coupling_default_def();
+	assert_int_equal(rw_fe_create_coupled(&fe, &t, &v, &c, &d), RW_ERR_RANGE);
+	assert_non_null(strstr(rw_status_why(RW_ERR_RANGE), "friction"));
+
+	def = layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+	t = track_of(&def);
+	double hmax, dtmax;
+	rw_fe_limits(&t, 0.0, 0.0, &hmax, &dtmax);
+	const double m1 = def.rail.mass * 0.55, m2 = discrete_seat.ms, kp = discrete_seat.kp,
+	             kb = discrete_seat.kb;
+	const double bb = m1 * (kp + kb) + m2 * kp, top = sqrt((bb + sqrt(bb * bb - 4.0 * m1 * m2 * kp * kb)) / (2.0 * m1 * m2));
+	print_message("pads' resonance %.1f Hz: step limit %.4g ms, element limit %.3f m\n",
+	              top / (2.0 * M_PI), 1e3 * dtmax, hmax);
+	assert_close(dtmax, 2.0 * M_PI / top / 8.0, 1e-12 * dtmax);
+	assert_true(hmax <= 0.55);
+	d.element = 0.6;
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_ERR_COARSE);
+	d.element = 0.0;
+	d.dt = 1.01 * dtmax;
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_ERR_COARSE);
+	d.dt = 0.99 * dtmax;
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_OK);
+	/* an automatic element divides the spacing; so does a given one within
+	 * 1e-9 of it, made exact */
+	assert_close(0.55 / rw_fe_element(fe), round(0.55 / rw_fe_element(fe)), 1e-12);
+	rw_fe_destroy(fe);
+	d.element = 0.55 / 6.0 * (1.0 + 1e-10);
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_OK);
+	assert_close(rw_fe_element(fe), 0.55 / 6.0, 1e-17);
+	rw_fe_destroy(fe);
+}
+
 int main(int argc, char **argv)
 {
 	if (argc < 2) {
@@ -458,6 +879,14 @@ int main(int argc, char **argv)
 	    cmocka_unit_test(slow_load_over_discrete_sleepers_follows_the_static_field),
 	    cmocka_unit_test(load_at_speed_ripples_at_the_sleeper_passing_frequency),
 	    cmocka_unit_test(smeared_seats_match_the_layered_steady_state),
+	    cmocka_unit_test(rigid_pads_make_the_smeared_track_the_plain_beam),
+	    cmocka_unit_test(coupled_vehicle_statics_are_the_constant_loads_on_discrete_sleepers),
+	    cmocka_unit_test(coupled_contact_sees_the_rail_with_its_seats_moving),
+	    cmocka_unit_test(three_layer_seats_match_their_steady_state),
+	    cmocka_unit_test(sleepers_carry_the_load_and_give_the_seat_load),
+	    cmocka_unit_test(settling_over_a_sleeper_or_at_mid_span),
+	    cmocka_unit_test(coupled_vehicle_settles_over_a_sleeper),
+	    cmocka_unit_test(what_the_time_domain_cannot_take_is_refused),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

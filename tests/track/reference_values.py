@@ -21,6 +21,11 @@ The tracks (SI), as the C test builds them:
   smeared: pads 60e6 N/m and 30e3 N s/m, sleeper 135 kg, ballast 20e6 N/m
     and 40e3 N s/m per seat over 0.55 m; a unit load moving at 150 m/s,
     the deflection per newton at xi = -8 .. 6 m every 0.5 m
+  smeared3 (Zhai, Wang & Lin 2004's three layers, PHYSICS.md section 5):
+    pads 65e6 N/m and 75e3 N s/m, sleeper 125.5 kg, ballast 137.75e6 N/m
+    and 58.8e3 N s/m, ballast mass 531.4 kg, subgrade 77.5e6 N/m and
+    31.15e3 N s/m per seat over 0.6 m, on the R65 Euler-Bernoulli rail; a
+    unit load at 90 m/s, at the same places
 """
 import sys
 
@@ -31,6 +36,9 @@ SPACING = 0.55
 DISCRETE_SEAT = dict(kp=150e6, kb=60e6)
 SMEARED_SEAT = dict(kp=60e6, cp=30e3, ms=135.0, kb=20e6, cb=40e3)
 SPEED = 150.0
+ZHAI_SEAT = dict(kp=65e6, cp=75e3, ms=125.5, kb=137.75e6, cb=58.8e3, mb=531.4, kf=77.5e6,
+                 cf=31.15e3)
+ZHAI_SPACING, ZHAI_SPEED = 0.6, 90.0
 XI = [-8.0 + 0.5 * i for i in range(29)]
 
 
@@ -54,6 +62,11 @@ def compute():
         for xi in XI:
             w = R.smeared_moving(rail, support, SPEED, [(0.0, 1.0)], xi)
             out.append(("smeared-" + rname, "smeared-%s-at-%+.2f" % (rname, xi), w))
+        if rname == "eb":
+            zhai = lambda omega: R.seat_stiffness(ZHAI_SEAT, omega) / ZHAI_SPACING
+            for xi in XI:
+                w = R.smeared_moving(rail, zhai, ZHAI_SPEED, [(0.0, 1.0)], xi)
+                out.append(("smeared3-eb", "smeared3-eb-at-%+.2f" % xi, w))
     return out
 
 
