@@ -59,6 +59,29 @@ static rw_track varied_nonlinear_track(void)
 	return t;
 }
 
+/* A layered track (pads, sleepers, ballast) of the kind given on the
+ * Timoshenko rail; varied: jointed, so that every seat has its own layers
+ * (and, discrete, with an element that does not divide the spacing, each
+ * sleeper inside an element). */
+static rw_track layered_track(rw_sleepers kind, bool varied)
+{
+	rw_track_def d = rw_track_default_def();
+	d.rail_model = RW_RAIL_TIMOSHENKO;
+	d.layers.enabled = true;
+	d.layers.pad = (rw_layer){150e6, 30e3, 0.0};
+	d.layers.sleeper_mass = 135.0;
+	d.layers.ballast = (rw_layer){30e6, 50e3, 0.0};
+	d.layers.sleepers = kind;
+	d.modulus = rw_layers_modulus(&d.layers, d.sleeper_spacing);
+	if (varied)
+		d.joints.spacing = 25.0;
+	rw_track t;
+	rw_status st = rw_track_init(&t, &d);
+	if (st != RW_OK)
+		fail_msg("layered track: %s", rw_status_why(st));
+	return t;
+}
+
 static rw_fe_def quick_def(void)
 {
 	rw_fe_def d = rw_fe_default_def();
@@ -212,6 +235,31 @@ static int fe_create_nonlinear(void)
 	return st;
 }
 
+/* The solver on layered tracks: the window's seats (shared layers, or one
+ * set a seat) and their states. */
+static int create_layered(rw_sleepers kind, bool varied, double element)
+{
+	rw_track t = layered_track(kind, varied);
+	rw_loads l = single_wheel();
+	rw_fe_def d = quick_def();
+	d.element = element;
+	rw_fe *fe = (rw_fe *)&d;
+	oom_arm();
+	rw_status st = rw_fe_create(&fe, &t, &l, &d);
+	oom_disarm();
+	if (st != RW_OK)
+		assert_null(fe);
+	rw_fe_destroy(fe);
+	return st;
+}
+
+static int fe_create_discrete(void) { return create_layered(RW_SLEEPERS_DISCRETE, false, 0.0); }
+static int fe_create_discrete_varied(void)
+{
+	return create_layered(RW_SLEEPERS_DISCRETE, true, 0.1);
+}
+static int fe_create_smeared_varied(void) { return create_layered(RW_SLEEPERS_SMEARED, true, 0.0); }
+
 /* rw_fe_create_coupled of v on t with the rough coupling; a refusal
  * returns no solver. */
 static int create_coupled_on(const rw_track *t, const rw_vehicle_def *v)
@@ -231,6 +279,15 @@ static int create_coupled_on(const rw_track *t, const rw_vehicle_def *v)
 static int fe_create_coupled(void)
 {
 	rw_track t = jointed_track(25.0);
+	rw_vehicle_def v = vehicle_d();
+	return create_coupled_on(&t, &v);
+}
+
+/* On discrete sleepers the window moves a bay at a time: the vehicle's
+ * contact zones and columns cover it. */
+static int fe_create_coupled_discrete(void)
+{
+	rw_track t = layered_track(RW_SLEEPERS_DISCRETE, false);
 	rw_vehicle_def v = vehicle_d();
 	return create_coupled_on(&t, &v);
 }
@@ -300,6 +357,23 @@ static int fe_set_track(void)
 	return st;
 }
 
+/* The coupled solver from the Winkler layer onto discrete sleepers: the
+ * rail's field carried over, the seats started from it. */
+static int fe_set_track_layered(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_fe *fe = coupled_fe(&t);
+	assert_int_equal(rw_fe_step(fe, 20), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	rw_track other = layered_track(RW_SLEEPERS_DISCRETE, true);
+	oom_arm();
+	rw_status st = rw_fe_set_track(fe, &other);
+	oom_disarm();
+	check_left_as_it_was(fe, &before, st);
+	rw_fe_destroy(fe);
+	return st;
+}
+
 static int fe_set_coupling(void)
 {
 	rw_track t = jointed_track(25.0);
@@ -352,6 +426,28 @@ static int fe_settle_coupled(void)
 	return st;
 }
 
+/* Settling over a sleeper asks for the coupled vehicle's modes first, as
+ * rw_fe_settle. */
+static int fe_settle_over_coupled(void)
+{
+	rw_track t = layered_track(RW_SLEEPERS_DISCRETE, false);
+	rw_vehicle_def v = quarter_car();
+	rw_coupling_def c = rw_coupling_default_def();
+	rw_fe_def d = quick_def();
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create_coupled(&fe, &t, &v, &c, &d), RW_OK);
+	fe_snapshot before = snapshot(fe);
+	oom_arm();
+	rw_status st = rw_fe_settle_over(fe, 0.5);
+	oom_disarm();
+	if (st != RW_OK) {
+		fe_snapshot now = snapshot(fe);
+		assert_close(now.t, before.t, 0.0); /* refused before any step */
+	}
+	rw_fe_destroy(fe);
+	return st;
+}
+
 static void every_create_returns_nomem_and_frees_all(void **state)
 {
 	(void)state;
@@ -363,6 +459,10 @@ static void every_create_returns_nomem_and_frees_all(void **state)
 	CHECK(fe_create_nonlinear);
 	CHECK(fe_create_coupled);
 	CHECK(fe_create_coupled_nonlinear);
+	CHECK(fe_create_discrete);
+	CHECK(fe_create_discrete_varied);
+	CHECK(fe_create_smeared_varied);
+	CHECK(fe_create_coupled_discrete);
 }
 
 static void every_rebuild_returns_nomem_and_changes_nothing(void **state)
@@ -374,6 +474,8 @@ static void every_rebuild_returns_nomem_and_changes_nothing(void **state)
 	CHECK(fe_set_coupling);
 	CHECK(fe_set_coupling_off);
 	CHECK(fe_settle_coupled);
+	CHECK(fe_set_track_layered);
+	CHECK(fe_settle_over_coupled);
 }
 
 /* The time step allocates nothing (house rule), through window shifts, a
@@ -391,6 +493,49 @@ static void stepping_allocates_nothing(void **state)
 	oom_arm();
 	while (rw_fe_position(fe) < x0 + 10.0 * h)
 		assert_int_equal(rw_fe_step(fe, 10), RW_OK);
+	oom_disarm();
+	assert_int_equal(atomic_load(&oom.calls), 0);
+	rw_set_allocator(NULL, NULL);
+	rw_fe_destroy(fe);
+}
+
+/* Nor on rail seats, discrete (the window a bay at a time, the factor
+ * kept) and inside elements on varied track (refactored at every shift),
+ * under the coupled vehicle; nor settling over a sleeper, which changes
+ * the step twice and back. */
+static void stepping_on_seats_allocates_nothing(void **state)
+{
+	(void)state;
+	for (int varied = 0; varied < 2; varied++) {
+		rw_track t = layered_track(RW_SLEEPERS_DISCRETE, varied);
+		rw_vehicle_def v = quarter_car();
+		rw_coupling_def c = rw_coupling_default_def();
+		rw_fe_def d = quick_def();
+		d.element = varied ? 0.1 : 0.0;
+		rw_fe *fe;
+		assert_int_equal(rw_fe_create_coupled(&fe, &t, &v, &c, &d), RW_OK);
+		rw_set_allocator(oom_alloc, NULL);
+		atomic_store(&oom.calls, 0);
+		atomic_store(&oom.fail_at, 1);
+		atomic_store(&oom.failed, 0);
+		const double x0 = rw_fe_position(fe);
+		oom_arm();
+		while (rw_fe_position(fe) < x0 + 3.0)
+			assert_int_equal(rw_fe_step(fe, 10), RW_OK);
+		oom_disarm();
+		assert_int_equal(atomic_load(&oom.calls), 0);
+		rw_set_allocator(NULL, NULL);
+		rw_fe_destroy(fe);
+	}
+	rw_track t = layered_track(RW_SLEEPERS_DISCRETE, false);
+	rw_loads l = single_wheel();
+	rw_fe_def d = quick_def();
+	rw_fe *fe;
+	assert_int_equal(rw_fe_create(&fe, &t, &l, &d), RW_OK);
+	rw_set_allocator(oom_alloc, NULL);
+	atomic_store(&oom.calls, 0);
+	oom_arm();
+	assert_int_equal(rw_fe_settle_over(fe, 0.5), RW_OK);
 	oom_disarm();
 	assert_int_equal(atomic_load(&oom.calls), 0);
 	rw_set_allocator(NULL, NULL);
@@ -475,6 +620,7 @@ int main(void)
 	    cmocka_unit_test(every_create_returns_nomem_and_frees_all),
 	    cmocka_unit_test(every_rebuild_returns_nomem_and_changes_nothing),
 	    cmocka_unit_test(stepping_allocates_nothing),
+	    cmocka_unit_test(stepping_on_seats_allocates_nothing),
 	    cmocka_unit_test(inits_and_metrics_allocate_nothing),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
