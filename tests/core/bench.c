@@ -8,13 +8,24 @@
  *   3. the exact solver on a 4000-point profile under an 8-axle vehicle;
  *   4. the coupled vehicle: locomotive D's masses at 100 km/h on the same
  *      track with an FRA class 4 profile, Hertz contact, element 0.1 m, the
- *      automatic dt, 200 m: coupled steps per second and real-time factor. */
+ *      automatic dt, 200 m: coupled steps per second and real-time factor;
+ *   5. the same vehicle and profile on the track's structure (issue 17): R65
+ *      on concrete sleepers (pads 150 MN/m and 30 kN s/m, 135 kg a rail seat,
+ *      ballast 50 kN s/m and its stiffness scaled to the summer 24 MPa, 0.55
+ *      m), smeared or discrete, Euler-Bernoulli or Timoshenko, against
+ *      today's track: the step's cost, the automatic element and step and
+ *      the real-time factor (target 20 on the discrete Timoshenko track).
+ * `bench --steps CASE` runs 2000 steps of a case alone, for callgrind
+ * (solve/README.md): CASE is constant, coupled, tensionless-constant,
+ * tensionless-coupled (today's track, element 0.1 m, dt 0.5 ms) or
+ * discrete-timoshenko (case 5's, automatic element and step). */
 #include "numeric/band.h"
 #include "railwave/railwave.h"
 #include "config/vehicle_ini.h"
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 static double now(void)
@@ -35,49 +46,183 @@ static rw_loads preset(const char *name)
 	return d.loads;
 }
 
-/* The coupled vehicle: best of three 200 m runs. */
-static void coupled_case(void)
+static rw_vehicle_def locomotive_d(void)
 {
-	rw_track_def d = rw_track_default_def();
-	rw_track t;
-	rw_track_init(&t, &d);
 	vehicle_desc v;
 	char err[256];
 	if (!vehicle_load("D", &v, err, sizeof err) || !v.has_masses) {
 		fprintf(stderr, "bench: vehicle D: %s\n", v.has_masses ? err : "no masses");
 		exit(1);
 	}
+	return v.body_def;
+}
+
+static rw_coupling_def fra4(void)
+{
 	rw_coupling_def c = rw_coupling_default_def();
 	c.irregularity.track_class = 4;
 	c.irregularity.seed = 1;
+	return c;
+}
+
+/* A coupled run: best of three of 200 m at 100 km/h, from its start. */
+typedef struct coupled_figures {
+	double step, dt, h; /* s a step, s, m */
+	int steps, nodes;
+} coupled_figures;
+
+static coupled_figures coupled_run(const rw_track *t, double element, double dt)
+{
+	const rw_vehicle_def v = locomotive_d();
+	const rw_coupling_def c = fra4();
 	rw_fe_def fd = rw_fe_default_def();
 	fd.speed = 100 / 3.6;
-	fd.element = 0.1;
-	double best = 1e30, dt = 0.0;
-	int steps = 0, nodes = 0;
+	fd.element = element;
+	fd.dt = dt;
+	coupled_figures f = {1e30, 0.0, 0.0, 0, 0};
 	for (int r = 0; r < 3; r++) {
 		rw_fe *fe;
-		if (rw_fe_create_coupled(&fe, &t, &v.body_def, &c, &fd) != RW_OK)
+		rw_status st = rw_fe_create_coupled(&fe, t, &v, &c, &fd);
+		if (st != RW_OK) {
+			fprintf(stderr, "bench: %s\n", rw_status_why(st));
 			exit(1);
-		dt = rw_fe_dt(fe);
-		steps = (int)(200.0 / fd.speed / dt);
+		}
+		f.dt = rw_fe_dt(fe);
+		f.h = rw_fe_element(fe);
+		f.steps = (int)(200.0 / fd.speed / f.dt);
 		double t0 = now();
-		for (int done = 0; done < steps; done += 1000)
-			if (rw_fe_step(fe, steps - done < 1000 ? steps - done : 1000) != RW_OK)
+		for (int done = 0; done < f.steps; done += 1000)
+			if (rw_fe_step(fe, f.steps - done < 1000 ? f.steps - done : 1000) != RW_OK)
 				exit(1);
-		double per = (now() - t0) / steps;
-		best = per < best ? per : best;
+		double per = (now() - t0) / f.steps;
+		f.step = per < f.step ? per : f.step;
 		rw_fe_view view;
 		rw_fe_view_get(fe, &view);
-		nodes = view.nodes;
+		f.nodes = view.nodes;
 		rw_fe_destroy(fe);
 	}
+	return f;
+}
+
+/* The coupled vehicle: best of three 200 m runs. */
+static void coupled_case(void)
+{
+	rw_track_def d = rw_track_default_def();
+	rw_track t;
+	rw_track_init(&t, &d);
+	const coupled_figures f = coupled_run(&t, 0.1, 0.0);
 	printf("coupled case: locomotive D's masses (8 wheelsets, 20 degrees of freedom), FRA4 "
 	       "profile, Hertz contact, same track, 100 km/h, element 0.1 m, automatic dt %.3g "
 	       "ms, 200 m (%d steps, %d nodes)\n",
-	       1e3 * dt, steps, nodes);
-	printf("  coupled steps per second:     %.0f\n", 1.0 / best);
-	printf("  real-time factor (one core):  %.1f (target 30)\n", dt / best);
+	       1e3 * f.dt, f.steps, f.nodes);
+	printf("  coupled steps per second:     %.0f\n", 1.0 / f.step);
+	printf("  real-time factor (one core):  %.1f (target 30)\n", f.dt / f.step);
+}
+
+/* R65 on concrete sleepers (issue 17's preset): pads 150 MN/m, 135 kg a
+ * rail seat, ballast scaled to the summer 24 MPa, 0.55 m. */
+static rw_track concrete_sleepers(rw_sleepers kind, rw_rail_model rail)
+{
+	rw_track_def d = rw_track_default_def(); /* 24 MPa, 0.55 m */
+	d.rail_model = rail;
+	d.layers.enabled = true;
+	d.layers.pad = (rw_layer){150e6, 30e3, 0.0};
+	d.layers.sleeper_mass = 135.0;
+	d.layers.ballast = (rw_layer){60e6, 50e3, 0.0}; /* scaled to d.modulus */
+	d.layers.sleepers = kind;
+	rw_track t;
+	rw_status st = rw_track_init(&t, &d);
+	if (st != RW_OK) {
+		fprintf(stderr, "bench: %s\n", rw_status_why(st));
+		exit(1);
+	}
+	return t;
+}
+
+/* The track's structure against today's track, locomotive D and FRA4 at
+ * 100 km/h: each with its automatic element and step, and today's at the
+ * layered tracks' step too (the step's cost at the same dt). */
+static void structure_case(void)
+{
+	rw_track_def d = rw_track_default_def();
+	rw_track today, timo;
+	rw_track_init(&today, &d);
+	d.rail_model = RW_RAIL_TIMOSHENKO;
+	rw_track_init(&timo, &d);
+	const struct {
+		const char *name;
+		rw_track track;
+	} cases[] = {
+	    {"today's: Euler-Bernoulli on Winkler", today},
+	    {"Timoshenko on Winkler", timo},
+	    {"Euler-Bernoulli on smeared sleepers",
+	     concrete_sleepers(RW_SLEEPERS_SMEARED, RW_RAIL_EULER_BERNOULLI)},
+	    {"Timoshenko on smeared sleepers", concrete_sleepers(RW_SLEEPERS_SMEARED, RW_RAIL_TIMOSHENKO)},
+	    {"Euler-Bernoulli on discrete sleepers",
+	     concrete_sleepers(RW_SLEEPERS_DISCRETE, RW_RAIL_EULER_BERNOULLI)},
+	    {"Timoshenko on discrete sleepers",
+	     concrete_sleepers(RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO)},
+	};
+	printf("track structure: locomotive D, FRA4, Hertz, 100 km/h, 200 m; R65 on concrete "
+	       "sleepers (pads 150 MN/m, 135 kg a seat, ballast scaled to 24 MPa, 0.55 m); "
+	       "automatic element and step\n");
+	printf("  %-38s %8s %8s %6s %9s %6s\n", "track", "h (m)", "dt (ms)", "nodes", "step (us)",
+	       "RTF");
+	double layered_dt = 0.0, base = 0.0;
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const coupled_figures f = coupled_run(&cases[i].track, 0.0, 0.0);
+		if (i == 0)
+			base = f.step;
+		if (i == sizeof cases / sizeof cases[0] - 1)
+			layered_dt = f.dt;
+		printf("  %-38s %8.4f %8.3f %6d %9.2f %6.1f  (step x%.2f of today's)\n",
+		       cases[i].name, f.h, 1e3 * f.dt, f.nodes, 1e6 * f.step, f.dt / f.step,
+		       f.step / base);
+	}
+	const coupled_figures f = coupled_run(&today, 0.0, layered_dt);
+	printf("  %-38s %8.4f %8.3f %6d %9.2f %6.1f  (today's track at the sleepers' step)\n",
+	       "today's, at the same step", f.h, 1e3 * f.dt, f.nodes, 1e6 * f.step, f.dt / f.step);
+	printf("  target: a real-time factor of at least 20 on discrete sleepers under a "
+	       "Timoshenko rail\n");
+}
+
+/* 2000 steps of a named case alone, for callgrind (--toggle-collect=rw_fe_step). */
+static int steps_only(const char *name)
+{
+	rw_track_def d = rw_track_default_def();
+	if (strncmp(name, "tensionless-", 12) == 0) {
+		d.support.law = RW_SUPPORT_TENSIONLESS;
+		name += 12;
+	}
+	rw_track t;
+	rw_track_init(&t, &d);
+	rw_fe_def fd = rw_fe_default_def();
+	fd.speed = 100 / 3.6;
+	fd.element = 0.1;
+	fd.dt = 5e-4;
+	rw_fe *fe = NULL;
+	const rw_vehicle_def v = locomotive_d();
+	const rw_coupling_def c = fra4();
+	rw_status st;
+	if (strcmp(name, "constant") == 0) {
+		rw_loads l = preset("D");
+		st = rw_fe_create(&fe, &t, &l, &fd);
+	} else if (strcmp(name, "coupled") == 0) {
+		st = rw_fe_create_coupled(&fe, &t, &v, &c, &fd);
+	} else if (strcmp(name, "discrete-timoshenko") == 0) {
+		rw_track s = concrete_sleepers(RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+		fd.element = fd.dt = 0.0;
+		st = rw_fe_create_coupled(&fe, &s, &v, &c, &fd);
+	} else {
+		fprintf(stderr, "bench: no case %s\n", name);
+		return 2;
+	}
+	if (st != RW_OK || rw_fe_step(fe, 2000) != RW_OK) {
+		fprintf(stderr, "bench: %s\n", rw_status_why(st));
+		return 1;
+	}
+	rw_fe_destroy(fe);
+	return 0;
 }
 
 /* Best of three 200 m runs; returns the step time in seconds. */
@@ -197,8 +342,10 @@ static void exact_profile(void)
 	       points, v.wheel_count, 1e3 * t_profile, 1e3 * t_metrics, sink == 0.0 ? " ?" : "");
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+	if (argc == 3 && strcmp(argv[1], "--steps") == 0)
+		return steps_only(argv[2]);
 	int nodes = 0;
 	double step = standard_case(&nodes);
 	double twisted, plain = floor_time(2 * nodes, &twisted);
@@ -208,5 +355,6 @@ int main(void)
 	       1e6 * step, 2 * nodes, 1e6 * twisted, step / twisted, 1e6 * plain, step / plain);
 	exact_profile();
 	coupled_case();
+	structure_case();
 	return 0;
 }

@@ -69,6 +69,8 @@ typedef struct rw_seat_state {
 typedef struct rw_seats {
 	bool on;       /* a layered support */
 	bool discrete; /* else smeared */
+	bool on_nodes; /* every seat on a node (smeared, or sleepers on a mesh dividing
+	                  their spacing): its shapes 1, 0, 0, 0 */
 	int count;     /* seats in the window, in its order */
 	int cap;
 	rw_seat *seat;
@@ -121,24 +123,47 @@ static inline double rw_seat_w(const rw_seat *s, const double *u)
 	return s->n[0] * q[0] + s->n[1] * q[1] + s->n[2] * q[2] + s->n[3] * q[3];
 }
 
+/* A seat's increment with the rail at w held, and its share of the
+ * rail's right-hand side (over its weight). */
+static inline double rw_seat_before(const rw_seat_coef *c, rw_seat_state *q, double w)
+{
+	const double b1 = -2.0 * (c->kp * (q->zs - w) + c->kb * (q->zs - q->zb)) + c->c4ms * q->vs;
+	const double b2 = -2.0 * (c->kb * (q->zb - q->zs) + c->kf * q->zb) + c->c4mb * q->vb;
+	q->w0 = w;
+	q->y1 = c->g11 * b1 + c->g12 * b2;
+	q->y2 = c->g12 * b1 + c->g22 * b2;
+	return 2.0 * c->kp * q->zs + c->ap * q->y1;
+}
+
+/* A seat's increment after the rail's, now at w; c2 = 2 / dt. */
+static inline void rw_seat_after(const rw_seat_coef *c, rw_seat_state *q, double w, double c2)
+{
+	const double dw = c->ap * (w - q->w0);
+	const double d1 = q->y1 + c->g11 * dw, d2 = q->y2 + c->g12 * dw;
+	q->zs += d1;
+	q->vs = c2 * d1 - q->vs;
+	q->zb += d2;
+	q->vb = c2 * d2 - q->vb;
+}
+
 /* Before the rail's step: each seat's increment with the rail held and
  * its share of the rail's right-hand side, added into f (the padded
- * vector of the loads); rw_seats_clear zeroes those entries again. */
+ * vector of the loads); rw_seats_clear zeroes those entries again. Seats
+ * on nodes read and load their node's w alone. */
 static inline void rw_seats_before(const rw_seats *s, const double *u, rw_seat_state *st,
                                    double *f)
 {
+	if (s->on_nodes) {
+		for (int j = 0; j < s->count; j++) {
+			const rw_seat *seat = &s->seat[j];
+			const int i = seat->first;
+			f[i] += seat->wt * rw_seat_before(&s->coef[seat->coef], &st[j], u[i]);
+		}
+		return;
+	}
 	for (int j = 0; j < s->count; j++) {
 		const rw_seat *seat = &s->seat[j];
-		const rw_seat_coef *c = &s->coef[seat->coef];
-		rw_seat_state *q = &st[j];
-		const double w = rw_seat_w(seat, u);
-		const double b1 = -2.0 * (c->kp * (q->zs - w) + c->kb * (q->zs - q->zb)) + c->c4ms * q->vs;
-		const double b2 =
-		    -2.0 * (c->kb * (q->zb - q->zs) + c->kf * q->zb) + c->c4mb * q->vb;
-		q->w0 = w;
-		q->y1 = c->g11 * b1 + c->g12 * b2;
-		q->y2 = c->g12 * b1 + c->g22 * b2;
-		const double g = seat->wt * (2.0 * c->kp * q->zs + c->ap * q->y1);
+		const double g = seat->wt * rw_seat_before(&s->coef[seat->coef], &st[j], rw_seat_w(seat, u));
 		double *fe = f + seat->first;
 		for (int a = 0; a < 4; a++)
 			fe[a] += g * seat->n[a];
@@ -158,17 +183,13 @@ static inline void rw_seats_clear(const rw_seats *s, double *f)
 static inline void rw_seats_after(const rw_seats *s, const double *u, rw_seat_state *st,
                                   double c2)
 {
-	for (int j = 0; j < s->count; j++) {
-		const rw_seat *seat = &s->seat[j];
-		const rw_seat_coef *c = &s->coef[seat->coef];
-		rw_seat_state *q = &st[j];
-		const double dw = c->ap * (rw_seat_w(seat, u) - q->w0);
-		const double d1 = q->y1 + c->g11 * dw, d2 = q->y2 + c->g12 * dw;
-		q->zs += d1;
-		q->vs = c2 * d1 - q->vs;
-		q->zb += d2;
-		q->vb = c2 * d2 - q->vb;
+	if (s->on_nodes) {
+		for (int j = 0; j < s->count; j++)
+			rw_seat_after(&s->coef[s->seat[j].coef], &st[j], u[s->seat[j].first], c2);
+		return;
 	}
+	for (int j = 0; j < s->count; j++)
+		rw_seat_after(&s->coef[s->seat[j].coef], &st[j], rw_seat_w(&s->seat[j], u), c2);
 }
 
 /* The seats at rest under the rail's static field u. */

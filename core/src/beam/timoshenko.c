@@ -165,22 +165,33 @@ static void eval(const rw_track_def *d, const double q[4], double s, double h,
 
 /* A point load p at a inside a clamped element [0, h]: the element cut at
  * a into two, each exact (the IIE solves the unloaded static equations),
- * their common node (w_a, psi_a) solved from its two equations, and the
- * field of the part x lies in. A load at a node adds nothing. */
-static void load_inside(const rw_track_def *d, double h, double a, double p, double x,
-                        double out[RW_EVAL_COUNT])
+ * their common node (w_a, psi_a) solved from its two equations (the left
+ * part's right node and the right part's left node of Przemieniecki's
+ * stiffness); false for a load at a node, which adds nothing. */
+static bool inside_node(const rw_track_def *d, double h, double a, double p, double *wa,
+                        double *psia)
 {
 	const double b = h - a;
 	if (!(a > 0.0 && b > 0.0))
-		return;
+		return false;
 	const double ei = d->rail.ei, g = shear_length2(d);
-	double k1[16], k2[16];
-	stiffness(ei, g, a, k1);
-	stiffness(ei, g, b, k2);
-	/* the left part's right node and the right part's left node */
-	const double k11 = k1[10] + k2[0], k12 = k1[11] + k2[1], k22 = k1[15] + k2[5];
+	const double c1 = ei / (a * (a * a + 12.0 * g)), c2 = ei / (b * (b * b + 12.0 * g));
+	const double k11 = 12.0 * (c1 + c2), k12 = 6.0 * (b * c2 - a * c1);
+	const double k22 = c1 * (4.0 * a * a + 12.0 * g) + c2 * (4.0 * b * b + 12.0 * g);
 	const double det = k11 * k22 - k12 * k12;
-	const double wa = p * k22 / det, psia = -p * k12 / det;
+	*wa = p * k22 / det;
+	*psia = -p * k12 / det;
+	return true;
+}
+
+/* The field of the part x lies in. */
+static void load_inside(const rw_track_def *d, double h, double a, double p, double x,
+                        double out[RW_EVAL_COUNT])
+{
+	double wa, psia;
+	if (!inside_node(d, h, a, p, &wa, &psia))
+		return;
+	const double g = shear_length2(d), b = h - a;
 	if (x <= a) {
 		const double q[4] = {0.0, 0.0, wa, psia};
 		iie_add(12.0 * g / (a * a), a, q, x / a, out);
@@ -190,11 +201,18 @@ static void load_inside(const rw_track_def *d, double h, double a, double p, dou
 	}
 }
 
+/* Its deflection alone: the w shapes of the part x lies in. */
 static double deflection_inside(const rw_track_def *d, double h, double a, double p, double x)
 {
-	double acc[RW_EVAL_COUNT] = {0.0};
-	load_inside(d, h, a, p, x, acc);
-	return acc[RW_EVAL_W];
+	double wa, psia, n[4];
+	if (!inside_node(d, h, a, p, &wa, &psia))
+		return 0.0;
+	if (x <= a) {
+		shape(d, x / a, a, n);
+		return n[2] * wa + n[3] * psia;
+	}
+	shape(d, (x - a) / (h - a), h - a, n);
+	return n[0] * wa + n[1] * psia;
 }
 
 const rw_rail_ops rw_timoshenko = {
