@@ -14,11 +14,16 @@
  *      ballast 50 kN s/m and its stiffness scaled to the summer 24 MPa, 0.55
  *      m), smeared or discrete, Euler-Bernoulli or Timoshenko, against
  *      today's track: the step's cost, the automatic element and step and
- *      the real-time factor (target 20 on the discrete Timoshenko track).
+ *      the real-time factor (target 20 on the discrete Timoshenko track);
+ *   6. the alternative to condensing the rail seats into the rail's band:
+ *      their degrees of freedom in it (a generic band solve of each width).
  * `bench --steps CASE` runs 2000 steps of a case alone, for callgrind
  * (solve/README.md): CASE is constant, coupled, tensionless-constant,
- * tensionless-coupled (today's track, element 0.1 m, dt 0.5 ms) or
- * discrete-timoshenko (case 5's, automatic element and step). */
+ * tensionless-coupled, timoshenko (coupled; today's track, element 0.1 m,
+ * dt 0.5 ms) or smeared, smeared-timoshenko, discrete, discrete-timoshenko
+ * (case 5's coupled runs, automatic element and step), discrete-inside,
+ * discrete-timoshenko-inside (element 0.1 m, which does not divide the
+ * spacing: sleepers inside elements, refactored at every shift). */
 #include "numeric/band.h"
 #include "railwave/railwave.h"
 #include "config/vehicle_ini.h"
@@ -186,6 +191,87 @@ static void structure_case(void)
 	       "Timoshenko rail\n");
 }
 
+/* The alternative to condensing the seats: their degrees of freedom in the
+ * rail's band. One generic banded L D L^T solve and product (as in
+ * floor_time, but of any half-bandwidth b) on the discrete track's window
+ * (561 nodes, 93 seats): the rail alone (b 3), a seat's sleeper after its
+ * node (b 4: an element's w and the next node's rotation are 4 apart),
+ * a ballast mass too (b 5); and smeared, a seat each node (510). */
+static double band_time(int n, int b)
+{
+	const int w = b + 1;
+	const size_t cells = (size_t)n * (size_t)w;
+	double *a = calloc(cells, sizeof *a), *l = calloc(cells, sizeof *l);
+	double *d = calloc((size_t)n, sizeof *d), *x = calloc((size_t)n, sizeof *x);
+	double *y = calloc((size_t)n, sizeof *y);
+	if (!a || !l || !d || !x || !y)
+		exit(1);
+	for (int i = 0; i < n; i++) { /* diagonally dominant, so positive definite */
+		a[i * w] = 4.0 + b;
+		for (int k = 1; k <= b && i - k >= 0; k++)
+			a[i * w + k] = -1.0 / k;
+	}
+	for (int i = 0; i < n; i++) {
+		double s = a[i * w];
+		for (int k = 1; k <= b && i - k >= 0; k++) {
+			double v = a[i * w + k];
+			for (int m = k + 1; m <= b && i - m >= 0; m++)
+				v -= l[i * w + m] * l[(i - k) * w + m - k] * d[i - m];
+			l[i * w + k] = v / d[i - k];
+			s -= l[i * w + k] * l[i * w + k] * d[i - k];
+		}
+		d[i] = s;
+	}
+	for (int i = 0; i < n; i++)
+		x[i] = 1.0;
+	const int reps = 20000;
+	double best = 1e30;
+	for (int r = 0; r < 3; r++) {
+		double t0 = now();
+		for (int rep = 0; rep < reps; rep++) {
+			for (int i = 0; i < n; i++) {
+				double s = a[i * w] * x[i];
+				for (int k = 1; k <= b; k++) {
+					if (i - k >= 0)
+						s += a[i * w + k] * x[i - k];
+					if (i + k < n)
+						s += a[(i + k) * w + k] * x[i + k];
+				}
+				y[i] = s;
+			}
+			for (int i = 0; i < n; i++)
+				for (int k = 1; k <= b && i - k >= 0; k++)
+					y[i] -= l[i * w + k] * y[i - k];
+			for (int i = 0; i < n; i++)
+				y[i] /= d[i];
+			for (int i = n - 1; i >= 0; i--)
+				for (int k = 1; k <= b && i + k < n; k++)
+					y[i] -= l[(i + k) * w + k] * y[i + k];
+			x[0] += 1e-30 * y[0];
+		}
+		double t = (now() - t0) / reps;
+		best = t < best ? t : best;
+	}
+	free(a);
+	free(l);
+	free(d);
+	free(x);
+	free(y);
+	return best;
+}
+
+static void band_alternative(void)
+{
+	const double rail = band_time(1122, 3), smeared = band_time(1020, 3);
+	printf("the seats in the band instead (a generic band solve and product):\n");
+	printf("  discrete, 561 nodes: rail alone %.2f us; a sleeper each seat %.2f us (x%.2f); "
+	       "and a ballast mass %.2f us (x%.2f)\n",
+	       1e6 * rail, 1e6 * band_time(1122 + 93, 4), band_time(1122 + 93, 4) / rail,
+	       1e6 * band_time(1122 + 186, 5), band_time(1122 + 186, 5) / rail);
+	printf("  smeared, 510 nodes: rail alone %.2f us; a sleeper each node %.2f us (x%.2f)\n",
+	       1e6 * smeared, 1e6 * band_time(1020 + 510, 4), band_time(1020 + 510, 4) / smeared);
+}
+
 /* 2000 steps of a named case alone, for callgrind (--toggle-collect=rw_fe_step). */
 static int steps_only(const char *name)
 {
@@ -209,9 +295,18 @@ static int steps_only(const char *name)
 		st = rw_fe_create(&fe, &t, &l, &fd);
 	} else if (strcmp(name, "coupled") == 0) {
 		st = rw_fe_create_coupled(&fe, &t, &v, &c, &fd);
-	} else if (strcmp(name, "discrete-timoshenko") == 0) {
-		rw_track s = concrete_sleepers(RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
-		fd.element = fd.dt = 0.0;
+	} else if (strcmp(name, "timoshenko") == 0) {
+		t.def.rail_model = RW_RAIL_TIMOSHENKO;
+		rw_track_init(&t, &t.def);
+		st = rw_fe_create_coupled(&fe, &t, &v, &c, &fd);
+	} else if (strncmp(name, "smeared", 7) == 0 || strncmp(name, "discrete", 8) == 0) {
+		const rw_rail_model rail = strstr(name, "-timoshenko") ? RW_RAIL_TIMOSHENKO
+		                                                       : RW_RAIL_EULER_BERNOULLI;
+		rw_track s = concrete_sleepers(name[0] == 's' ? RW_SLEEPERS_SMEARED
+		                                              : RW_SLEEPERS_DISCRETE,
+		                               rail);
+		fd.element = strstr(name, "-inside") ? 0.1 : 0.0; /* 0.1: sleepers inside elements */
+		fd.dt = 0.0;
 		st = rw_fe_create_coupled(&fe, &s, &v, &c, &fd);
 	} else {
 		fprintf(stderr, "bench: no case %s\n", name);
@@ -356,5 +451,6 @@ int main(int argc, char **argv)
 	exact_profile();
 	coupled_case();
 	structure_case();
+	band_alternative();
 	return 0;
 }
