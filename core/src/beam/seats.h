@@ -71,6 +71,7 @@ typedef struct rw_seats {
 	bool discrete; /* else smeared */
 	bool on_nodes; /* every seat on a node (smeared, or sleepers on a mesh dividing
 	                  their spacing): its shapes 1, 0, 0, 0 */
+	bool two;      /* a ballast mass: two masses a seat */
 	int count;     /* seats in the window, in its order */
 	int cap;
 	rw_seat *seat;
@@ -146,6 +147,38 @@ static inline void rw_seat_after(const rw_seat_coef *c, rw_seat_state *q, double
 	q->vb = c2 * d2 - q->vb;
 }
 
+/* The common seats, one mass each on nodes with the same layers (uniform
+ * track): the layers read once, in registers for the loop. */
+static inline bool rw_seats_plain(const rw_seats *s) { return s->on_nodes && s->shared && !s->two; }
+
+static inline void rw_seats_before_plain(const rw_seats *s, const double *u, rw_seat_state *st,
+                                         double *f)
+{
+	const double kp = s->coef[0].kp, kb = s->coef[0].kb, c4ms = s->coef[0].c4ms;
+	const double g11 = s->coef[0].g11, ap = s->coef[0].ap;
+	for (int j = 0; j < s->count; j++) {
+		const int i = s->seat[j].first;
+		rw_seat_state *q = &st[j];
+		const double w = u[i];
+		const double b1 = -2.0 * (kp * (q->zs - w) + kb * q->zs) + c4ms * q->vs;
+		q->w0 = w;
+		q->y1 = g11 * b1;
+		f[i] += s->seat[j].wt * (2.0 * kp * q->zs + ap * q->y1);
+	}
+}
+
+static inline void rw_seats_after_plain(const rw_seats *s, const double *u, rw_seat_state *st,
+                                        double c2)
+{
+	const double g11ap = s->coef[0].g11 * s->coef[0].ap;
+	for (int j = 0; j < s->count; j++) {
+		rw_seat_state *q = &st[j];
+		const double d1 = q->y1 + g11ap * (u[s->seat[j].first] - q->w0);
+		q->zs += d1;
+		q->vs = c2 * d1 - q->vs;
+	}
+}
+
 /* Before the rail's step: each seat's increment with the rail held and
  * its share of the rail's right-hand side, added into f (the padded
  * vector of the loads); rw_seats_clear zeroes those entries again. Seats
@@ -153,6 +186,10 @@ static inline void rw_seat_after(const rw_seat_coef *c, rw_seat_state *q, double
 static inline void rw_seats_before(const rw_seats *s, const double *u, rw_seat_state *st,
                                    double *f)
 {
+	if (rw_seats_plain(s)) {
+		rw_seats_before_plain(s, u, st, f);
+		return;
+	}
 	if (s->on_nodes) {
 		for (int j = 0; j < s->count; j++) {
 			const rw_seat *seat = &s->seat[j];
@@ -172,6 +209,11 @@ static inline void rw_seats_before(const rw_seats *s, const double *u, rw_seat_s
 
 static inline void rw_seats_clear(const rw_seats *s, double *f)
 {
+	if (s->on_nodes) {
+		for (int j = 0; j < s->count; j++)
+			f[s->seat[j].first] = 0.0;
+		return;
+	}
 	for (int j = 0; j < s->count; j++) {
 		double *fe = f + s->seat[j].first;
 		fe[0] = fe[1] = fe[2] = fe[3] = 0.0;
@@ -183,6 +225,10 @@ static inline void rw_seats_clear(const rw_seats *s, double *f)
 static inline void rw_seats_after(const rw_seats *s, const double *u, rw_seat_state *st,
                                   double c2)
 {
+	if (rw_seats_plain(s)) {
+		rw_seats_after_plain(s, u, st, c2);
+		return;
+	}
 	if (s->on_nodes) {
 		for (int j = 0; j < s->count; j++)
 			rw_seat_after(&s->coef[s->seat[j].coef], &st[j], u[s->seat[j].first], c2);

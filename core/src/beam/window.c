@@ -274,6 +274,7 @@ rw_status rw_window_lay_out(rw_window *w, const rw_track *track, const rw_window
 	w->seats.on = track->def.layers.enabled;
 	w->seats.discrete = discrete_sleepers(&track->def);
 	w->seats.on_nodes = !w->seats.discrete || w->sleeper_node >= 0;
+	w->seats.two = track->def.layers.ballast_mass > 0.0;
 	/* one set of layers for all on uniform track, but where the sleepers
 	 * lie inside elements, each at its own place in its element */
 	w->seats.shared = w->uniform && (!w->seats.discrete || w->sleeper_node >= 0);
