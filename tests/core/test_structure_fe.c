@@ -250,14 +250,40 @@ static double at_rest(const rw_track *t, double x, double vmax)
 	return p.w;
 }
 
+/* w under a load moving at v, settled over a sleeper, as it passes nine
+ * places from there to the next sleeper (between the steps around each,
+ * linearly), into w[9]; the places into x[9]. */
+static void moving_over_a_bay(const rw_track *t, double v, double *x, double *w)
+{
+	rw_loads l = single_wheel();
+	rw_fe *fe = fe_on(t, &l, v, 0.0, 0.0, 0.0);
+	assert_int_equal(rw_fe_settle_over(fe, 0.0), RW_OK);
+	const double x0 = rw_fe_position(fe);
+	double prev_x = x0, prev_w;
+	rw_point p;
+	rw_fe_eval(fe, x0, &p);
+	prev_w = p.w;
+	for (int k = 0; k <= 8; k++) {
+		x[k] = x0 + k * 0.55 / 8.0;
+		while (rw_fe_position(fe) < x[k]) {
+			prev_x = rw_fe_position(fe);
+			prev_w = p.w;
+			assert_int_equal(rw_fe_step(fe, 1), RW_OK);
+			rw_fe_eval(fe, rw_fe_position(fe), &p);
+		}
+		const double x1 = rw_fe_position(fe);
+		w[k] = x1 > prev_x ? prev_w + (p.w - prev_w) * (x[k] - prev_x) / (x1 - prev_x) : p.w;
+	}
+	rw_fe_destroy(fe);
+}
+
 /* A load moving at 2 m/s over discrete sleepers (a thousandth of the
  * track's critical speed: its dynamic amplification below 1e-5) follows
  * the static field at each place in a bay: at nine places from a sleeper
- * to the next, w under the load (between the steps around each place,
- * linearly; the wheel moves 0.3 mm a step) is the solver's own static
- * field there within 1e-4 of it, and over a sleeper and at mid-span the
- * static discrete track's (reference.py) within 2e-5 (the window reaches
- * to 1e-4 of the field), on both rails. */
+ * to the next, w under the load (the wheel moves 0.7 mm a step) is the
+ * solver's own static field there within 1e-4 of it, and over a sleeper
+ * and at mid-span the static discrete track's (reference.py) within 2e-5
+ * (the window reaches to 1e-4 of the field), on both rails. */
 static void slow_load_over_discrete_sleepers_follows_the_static_field(void **state)
 {
 	(void)state;
@@ -265,30 +291,13 @@ static void slow_load_over_discrete_sleepers_follows_the_static_field(void **sta
 		const rw_rail_model model = rail ? RW_RAIL_TIMOSHENKO : RW_RAIL_EULER_BERNOULLI;
 		const rw_track_def def = layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE, model);
 		rw_track t = track_of(&def);
-		const double v = 2.0, d = 0.55;
-		rw_loads l = single_wheel();
-		rw_fe *fe = fe_on(&t, &l, v, 0.0, 0.0, 0.0);
-		assert_int_equal(rw_fe_settle_over(fe, 0.0), RW_OK);
-		const double x0 = rw_fe_position(fe);
-		double prev_x = x0, prev_w;
-		rw_point p;
-		rw_fe_eval(fe, x0, &p);
-		prev_w = p.w;
+		double x[9], w[9];
+		moving_over_a_bay(&t, 2.0, x, w);
 		for (int k = 0; k <= 8; k++) {
-			const double xk = x0 + k * d / 8.0;
-			while (rw_fe_position(fe) < xk) {
-				prev_x = rw_fe_position(fe);
-				prev_w = p.w;
-				assert_int_equal(rw_fe_step(fe, 1), RW_OK);
-				rw_fe_eval(fe, rw_fe_position(fe), &p);
-			}
-			const double x1 = rw_fe_position(fe);
-			const double w = x1 > prev_x ? prev_w + (p.w - prev_w) * (xk - prev_x) / (x1 - prev_x)
-			                             : p.w;
-			const double ws = at_rest(&t, xk, v);
+			const double ws = at_rest(&t, x[k], 2.0);
 			print_message("%s, %.4f of the bay: moving %.9e, static %.9e (off %.1e)\n",
-			              rail_name(model), k / 8.0, w, ws, fabs(w - ws) / ws);
-			assert_close(w, ws, 1e-4 * ws);
+			              rail_name(model), k / 8.0, w[k], ws, fabs(w[k] - ws) / ws);
+			assert_close(w[k], ws, 1e-4 * ws);
 			if (k % 4 == 0) {
 				char name[96];
 				snprintf(name, sizeof name, "discrete-%s-load-%s-at-%.3f", rail_name(model),
@@ -297,8 +306,39 @@ static void slow_load_over_discrete_sleepers_follows_the_static_field(void **sta
 				assert_close(ws, want, 2e-5 * want);
 			}
 		}
-		rw_fe_destroy(fe);
 	}
+}
+
+/* Where the ballast softens (to 70 % of its modulus from 1.2 m on: each
+ * sleeper its own layers, the window refactored at every bay) the static
+ * field under the load rises by 13 % over the bay, and the moving load's
+ * lags it: the damping's force c v w' is first order in the speed, so at
+ * 2 m/s its deflection stays below the static one by twice as much as at
+ * 1 m/s (within 20 %; the uniform track's 3e-5 the noise), by at most
+ * 1e-3. */
+static void moving_load_lags_the_static_field_where_the_support_changes(void **state)
+{
+	(void)state;
+	rw_track_def def = layered_def(discrete_seat, 0.55, RW_SLEEPERS_DISCRETE, RW_RAIL_TIMOSHENKO);
+	def.segment_count = 1;
+	def.segments[0] = (rw_segment){.x = 1.2, .modulus = 0.7 * def.modulus, .damping = -1.0};
+	rw_track t = track_of(&def);
+	double x2[9], w2[9], x1[9], w1[9];
+	moving_over_a_bay(&t, 2.0, x2, w2);
+	moving_over_a_bay(&t, 1.0, x1, w1);
+	double lo = HUGE_VAL, hi = 0.0;
+	for (int k = 0; k <= 8; k++) {
+		assert_close(x1[k], x2[k], 1e-9);
+		const double ws = at_rest(&t, x2[k], 2.0), d2 = ws - w2[k], d1 = ws - w1[k];
+		print_message("at %.3f m: static %.9e, below it at 2 m/s by %.2e, at 1 m/s by %.2e "
+		              "(ratio %.2f)\n",
+		              x2[k], ws, d2 / ws, d1 / ws, d2 / d1);
+		assert_true(d2 > 0.0 && d2 < 1e-3 * ws);
+		assert_close(d2 / d1, 2.0, 0.4);
+		lo = fmin(lo, ws);
+		hi = fmax(hi, ws);
+	}
+	assert_true(hi / lo > 1.1);
 }
 
 /* At 100 km/h the load feels the sleepers pass at v / d, 50.5 Hz: the
@@ -877,6 +917,7 @@ int main(int argc, char **argv)
 	    cmocka_unit_test(static_discrete_track_is_the_long_finite_tracks),
 	    cmocka_unit_test(discrete_track_tends_to_winkler_as_the_sleepers_close_up),
 	    cmocka_unit_test(slow_load_over_discrete_sleepers_follows_the_static_field),
+	    cmocka_unit_test(moving_load_lags_the_static_field_where_the_support_changes),
 	    cmocka_unit_test(load_at_speed_ripples_at_the_sleeper_passing_frequency),
 	    cmocka_unit_test(smeared_seats_match_the_layered_steady_state),
 	    cmocka_unit_test(rigid_pads_make_the_smeared_track_the_plain_beam),
