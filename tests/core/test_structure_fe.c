@@ -906,6 +906,68 @@ static void what_the_time_domain_cannot_take_is_refused(void **state)
 	rw_fe_destroy(fe);
 }
 
+
+/* A rebuild onto the same track (as a season key does with the modulus
+ * unchanged) carries the rail's field and its seats' states over: every
+ * sleeper in both windows moving (40 m/s) the same after it as before, to
+ * the bit (the rail under it to rounding: 1e-12 of a millimetre), on
+ * discrete and smeared seats; onto a track of stiffer
+ * ballast it goes on from there, the seats from the old ones' states, the
+ * field soon the new track's (w under the load within 2e-3 of the settled
+ * one 1 s later, at 5 m/s: what is left of the change's transient). */
+static void a_rebuild_carries_the_seats_over(void **state)
+{
+	(void)state;
+	for (int kind = 0; kind < 2; kind++) {
+		const rw_track_def def =
+		    layered_def(discrete_seat, 0.55, kind ? RW_SLEEPERS_SMEARED : RW_SLEEPERS_DISCRETE,
+		                RW_RAIL_TIMOSHENKO);
+		rw_track t = track_of(&def);
+		rw_loads l = single_wheel();
+		rw_fe *fe = fe_on(&t, &l, 40.0, 0.0, 0.0, 0.0);
+		assert_int_equal(rw_fe_step(fe, 500), RW_OK);
+		static rw_fe_sleeper before[512], after[512];
+		const int nb = rw_fe_sleepers(fe, before, 512);
+		assert_int_equal(rw_fe_set_track(fe, &t), RW_OK);
+		const int na = rw_fe_sleepers(fe, after, 512);
+		assert_true(nb > 10 && nb <= 512 && na > 10 && na <= 512);
+		int same = 0;
+		for (int i = 0, j = 0; i < nb && j < na;) {
+			if (after[j].x < before[i].x - 1e-9) {
+				j++;
+			} else if (before[i].x < after[j].x - 1e-9) {
+				i++;
+			} else {
+				assert_close(after[j].sleeper_w, before[i].sleeper_w, 0.0);
+				assert_close(after[j].ballast_w, before[i].ballast_w, 0.0);
+				/* the rail's nodes read through the old window's
+				 * interpolation, to rounding */
+				assert_close(after[j].rail_w, before[i].rail_w, 1e-12 * 1e-3);
+				assert_close(after[j].pad_force, before[i].pad_force, 1e-9);
+				same++, i++, j++;
+			}
+		}
+		print_message("%s: %d sleepers the same after the rebuild\n", kind ? "smeared" : "discrete",
+		              same);
+		assert_true(same > 10);
+		rw_fe_set_speed(fe, 5.0);
+		rw_track_def stiff = def;
+		stiff.modulus *= 1.3;
+		rw_track ts = track_of(&stiff);
+		assert_int_equal(rw_fe_set_track(fe, &ts), RW_OK);
+		assert_int_equal(rw_fe_step(fe, (int)(1.0 / rw_fe_dt(fe))), RW_OK);
+		rw_fe *c = fe_on(&ts, &l, 5.0, rw_fe_position(fe), 0.0, 0.0);
+		assert_int_equal(rw_fe_settle_over(c, bay_place(rw_fe_position(fe))), RW_OK);
+		rw_point pb, pc;
+		rw_fe_field(fe, 0.0, &pb);
+		rw_fe_field(c, 0.0, &pc);
+		print_message("  onto stiffer ballast: %.6e, settled there %.6e\n", pb.w, pc.w);
+		assert_close(pb.w, pc.w, 2e-3 * pc.w);
+		rw_fe_destroy(fe);
+		rw_fe_destroy(c);
+	}
+}
+
 int main(int argc, char **argv)
 {
 	if (argc < 2) {
@@ -928,6 +990,7 @@ int main(int argc, char **argv)
 	    cmocka_unit_test(settling_over_a_sleeper_or_at_mid_span),
 	    cmocka_unit_test(coupled_vehicle_settles_over_a_sleeper),
 	    cmocka_unit_test(what_the_time_domain_cannot_take_is_refused),
+	    cmocka_unit_test(a_rebuild_carries_the_seats_over),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -56,17 +56,22 @@ void rw_rail_state_free(rw_rail_state *r)
 	rw_window_free(&r->win);
 }
 
-/* The state of a seat of r at x from old's seats: the same seat's when
- * old has one there (a sleeper, or a smeared seat on the same node),
- * else the smeared seats' field between the two nodes around x, else at
- * rest under the rail. */
-static void transfer_seat(rw_rail_state *r, int j, const rw_rail_state *old)
+/* The state of seat j of r from old's seats, from old's seat *from on
+ * (both in order along the track; *from moves on with j): the same seat's
+ * when old has one there (a sleeper, or a smeared seat on the same node),
+ * else the smeared seats' field between the two around it, else at rest
+ * under the rail. */
+static void transfer_seat(rw_rail_state *r, int j, const rw_rail_state *old, int *from)
 {
 	const rw_seats *ns = &r->win.seats, *os = &old->win.seats;
 	const double x = ns->seat[j].x, tol = 1e-9 * r->win.h;
 	rw_seat_state *q = &r->seat[j];
 	memset(q, 0, sizeof *q);
-	for (int i = 0; i < os->count && os->discrete == ns->discrete; i++) {
+	int i = *from;
+	while (i + 1 < os->count && os->seat[i + 1].x <= x + tol)
+		i++;
+	*from = i;
+	if (i < os->count && os->discrete == ns->discrete) {
 		const double xi = os->seat[i].x;
 		if (fabs(xi - x) <= tol) {
 			*q = old->seat[i];
@@ -106,8 +111,9 @@ void rw_rail_state_transfer(rw_rail_state *r, const rw_rail_state *old)
 	}
 	const int n = w->n;
 	r->u[n - 2] = r->u[n - 1] = r->vel[n - 2] = r->vel[n - 1] = 0.0;
+	int from = 0;
 	for (int j = 0; j < w->seats.count; j++)
-		transfer_seat(r, j, old);
+		transfer_seat(r, j, old, &from);
 }
 
 /* The nodal forces of the loads with the leading wheel at x. */
