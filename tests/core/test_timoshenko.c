@@ -237,6 +237,7 @@ static void point_load_inside_is_the_exact_clamped_beam(void **state)
 typedef struct exact {
 	double complex kappa[2];
 	double d2, d1, n1, n0, m1; /* m1: the moment's numerator over z */
+	double p1;                 /* the rotation's over i kappa: kGA (1 on Euler-Bernoulli) */
 } exact;
 
 static exact exact_of(const rw_track_def *d, bool timoshenko)
@@ -252,6 +253,7 @@ static exact exact_of(const rw_track_def *d, bool timoshenko)
 		e.n1 = ei;
 		e.n0 = kga;
 		e.m1 = ei * kga;
+		e.p1 = kga;
 	} else {
 		e.d2 = ei;
 		e.d1 = gp;
@@ -259,6 +261,7 @@ static exact exact_of(const rw_track_def *d, bool timoshenko)
 		e.n1 = 0.0;
 		e.n0 = 1.0;
 		e.m1 = ei;
+		e.p1 = 1.0;
 	}
 	const double complex disc = csqrt((double complex)(e.d1 * e.d1 - 4.0 * e.d2 * d0));
 	const double complex z[2] = {(-e.d1 + disc) / (2.0 * e.d2), (-e.d1 - disc) / (2.0 * e.d2)};
@@ -269,18 +272,21 @@ static exact exact_of(const rw_track_def *d, bool timoshenko)
 	return e;
 }
 
-static void exact_at(const exact *e, double P, double x, double *w, double *m)
+/* w, the moment and (for x >= 0) the rotation psi at x. */
+static void exact_at(const exact *e, double P, double x, double *w, double *m, double *psi)
 {
-	double complex sw = 0.0, sm = 0.0;
+	double complex sw = 0.0, sm = 0.0, sp = 0.0;
 	for (int j = 0; j < 2; j++) {
 		const double complex kp = e->kappa[j], z = kp * kp;
 		const double complex dd = 4.0 * e->d2 * kp * z + 2.0 * e->d1 * kp;
 		const double complex ex = cexp(J * kp * fabs(x));
 		sw += (e->n1 * z + e->n0) * ex / dd;
 		sm += e->m1 * z * ex / dd;
+		sp += J * kp * e->p1 * ex / dd;
 	}
 	*w = creal(J * P * sw);
 	*m = creal(J * P * sm);
+	*psi = creal(J * P * sp);
 }
 
 /* The window's static field of P at x on track, element h, reaching 30
@@ -310,11 +316,14 @@ static void window_field(const rw_track *track, double h, double x, double P, do
 }
 
 /* Against the closed form on 24 MPa, the load at a node: the error of w
- * under the load and 0.4 L away, and of the moment under it, from h =
- * L/5 to L/40. The element's shear strain is constant inside it, the
- * exact one varies with the foundation's load, so w converges as h^2 (the
- * bending as Hermite cubics', h^4, hidden behind it), the moment at a
- * node likewise: observed orders within 0.3 of 2 over each halving. */
+ * under the load and 0.4 L away, of the moment under it and of the
+ * section's rotation psi 0.4 L away (rw_point.rotation; not w', which the
+ * shear strain makes differ from it by some 10 % there), from h = L/5 to
+ * L/40. The element's shear strain is constant inside it, the exact one
+ * varies with the foundation's load, so w converges as h^2 (the bending
+ * as Hermite cubics', h^4, hidden behind it), the moment at a node and
+ * the rotation likewise: observed orders within 0.3 of 2 over each
+ * halving. */
 static void static_field_converges_to_the_exact_timoshenko_rail_at_order_two(void **state)
 {
 	(void)state;
@@ -322,10 +331,10 @@ static void static_field_converges_to_the_exact_timoshenko_rail_at_order_two(voi
 	const rw_beam b = rw_track_beam_at(&t, 0.0);
 	const double L = rw_beam_char_length(&b), P = WHEEL_LOAD;
 	const exact ex = exact_of(&t.def, true);
-	double w0, m0, wq, mq;
-	exact_at(&ex, P, 0.0, &w0, &m0);
-	exact_at(&ex, P, 0.4 * L, &wq, &mq);
-	double err[4][3];
+	double w0, m0, wq, mq, p0_, pq_;
+	exact_at(&ex, P, 0.0, &w0, &m0, &p0_);
+	exact_at(&ex, P, 0.4 * L, &wq, &mq, &pq_);
+	double err[4][4];
 	for (int k = 0; k < 4; k++) {
 		const double h = L / (5.0 * pow(2.0, k));
 		rw_point p0, pq;
@@ -333,10 +342,14 @@ static void static_field_converges_to_the_exact_timoshenko_rail_at_order_two(voi
 		err[k][0] = fabs(p0.w - w0) / w0;
 		err[k][1] = fabs(pq.w - wq) / w0;
 		err[k][2] = fabs(-t.def.rail.ei * p0.curvature - m0) / m0;
-		print_message("h = L/%-3.0f w0 off %.3e, w(0.4 L) off %.3e, M0 off %.3e\n", L / h,
-		              err[k][0], err[k][1], err[k][2]);
+		err[k][3] = fabs(pq.rotation - pq_) / fabs(pq_);
+		print_message("h = L/%-3.0f w0 off %.3e, w(0.4 L) off %.3e, M0 off %.3e, psi(0.4 L) "
+		              "off %.3e (w' there %.3e of psi)\n",
+		              L / h, err[k][0], err[k][1], err[k][2], err[k][3],
+		              fabs(pq.dw - pq.rotation) / fabs(pq_));
+		assert_true(fabs(pq.dw - pq.rotation) > 0.01 * fabs(pq_));
 	}
-	for (int q = 0; q < 3; q++)
+	for (int q = 0; q < 4; q++)
 		for (int k = 1; k < 4; k++) {
 			const double order = log2(err[k - 1][q] / err[k][q]);
 			print_message("quantity %d, h = L/%.0f: observed order %.2f\n", q,
@@ -344,7 +357,7 @@ static void static_field_converges_to_the_exact_timoshenko_rail_at_order_two(voi
 			assert_true(fabs(order - 2.0) <= 0.3);
 		}
 	/* and the finest is within (h/L)^2 of the peak */
-	for (int q = 0; q < 3; q++)
+	for (int q = 0; q < 4; q++)
 		assert_true(err[3][q] <= pow(1.0 / 40.0, 2.0));
 }
 
@@ -397,9 +410,9 @@ static void pasternak_layer_converges_to_its_closed_form(void **state)
 		const rw_beam b = rw_track_beam_at(&t, 0.0);
 		const double L = rw_beam_char_length(&b), P = WHEEL_LOAD;
 		const exact ex = exact_of(&t.def, timo), ex0 = exact_of(&plain.def, timo);
-		double w0, m0, w00, m00;
-		exact_at(&ex, P, 0.0, &w0, &m0);
-		exact_at(&ex0, P, 0.0, &w00, &m00);
+		double w0, m0, w00, m00, psi;
+		exact_at(&ex, P, 0.0, &w0, &m0, &psi);
+		exact_at(&ex0, P, 0.0, &w00, &m00, &psi);
 		double err[3];
 		for (int k = 0; k < 3; k++) {
 			const double h = L / (5.0 * pow(2.0, k));
@@ -420,6 +433,66 @@ static void pasternak_layer_converges_to_its_closed_form(void **state)
 	}
 }
 
+
+/* A damping acting on w (the support's friction's share of the step
+ * matrix) takes the pattern of w's shapes, not the mass matrix's, which
+ * carries the rotary inertia: the integral of N_a N_b against 5-point
+ * Gauss, and the Euler-Bernoulli mass over m as the shear stiffens (1e6
+ * times the rail's: within 1e-5); and a Timoshenko rail on a support with
+ * 1 kN/m of friction at 100 km/h steps as the Euler-Bernoulli one does
+ * (solve/README.md's iterations: at most 8 a step over 0.1 s), w under
+ * the load within their static difference (4 %). */
+static void friction_damping_takes_the_pattern_of_w(void **state)
+{
+	(void)state;
+	rw_track t = timoshenko_track(24e6, 0.0, RW_RAIL_TIMOSHENKO);
+	static const double gx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+	                             0.5384693101056831, 0.9061798459386640};
+	static const double gw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+	                             0.4786286704993665, 0.2369268850561891};
+	const double h = 0.1;
+	double g[16], want[16] = {0.0};
+	rw_timoshenko.w_gram(&t.def, h, g);
+	for (int q = 0; q < 5; q++) {
+		double n[4];
+		rw_timoshenko.shape(&t.def, 0.5 + 0.5 * gx[q], h, n);
+		for (int a = 0; a < 16; a++)
+			want[a] += 0.5 * h * gw[q] * n[a / 4] * n[a % 4];
+	}
+	for (int a = 0; a < 16; a++)
+		assert_close(g[a], want[a], 1e-15 * h);
+	rw_track_def stiff = t.def;
+	stiff.shear_modulus *= 1e6;
+	double k[16], m[16];
+	rw_timoshenko.w_gram(&stiff, h, g);
+	rw_euler_bernoulli.matrices(&stiff, h, k, m);
+	for (int a = 0; a < 16; a++)
+		assert_close(g[a], m[a] / stiff.rail.mass, 1e-5 * h);
+	double wf[2];
+	for (int rail = 0; rail < 2; rail++) {
+		rw_track f = timoshenko_track(24e6, 0.0, rail ? RW_RAIL_TIMOSHENKO : RW_RAIL_EULER_BERNOULLI);
+		f.def.support.friction = 1e3;
+		assert_int_equal(rw_track_init(&f, &f.def), RW_OK);
+		rw_loads l = single_wheel();
+		rw_fe_def d = rw_fe_default_def();
+		d.speed = 100.0 / 3.6;
+		rw_fe *fe;
+		assert_int_equal(rw_fe_create(&fe, &f, &l, &d), RW_OK);
+		assert_int_equal(rw_fe_step(fe, (int)(0.1 / rw_fe_dt(fe))), RW_OK);
+		rw_fe_stats st;
+		rw_fe_stats_get(fe, &st);
+		rw_point p;
+		rw_fe_eval(fe, rw_fe_position(fe), &p);
+		wf[rail] = p.w;
+		print_message("%s with friction: %.2f iterations a step (most %d), w %.6e\n",
+		              rail ? "Timoshenko" : "Euler-Bernoulli",
+		              (double)st.support_iters / (double)st.support_steps, st.support_most, p.w);
+		assert_true(st.support_most <= 8);
+		rw_fe_destroy(fe);
+	}
+	assert_close(wf[1], wf[0], 0.04 * wf[0]);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -430,6 +503,7 @@ int main(void)
 	    cmocka_unit_test(static_field_converges_to_the_exact_timoshenko_rail_at_order_two),
 	    cmocka_unit_test(timoshenko_rail_tends_to_euler_bernoulli_as_the_shear_stiffens),
 	    cmocka_unit_test(pasternak_layer_converges_to_its_closed_form),
+	    cmocka_unit_test(friction_damping_takes_the_pattern_of_w),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
