@@ -29,12 +29,20 @@ if cmocka_dep.found()
     'polynomial roots and matrix exponential' : 'core/test_poly.c',
     'receptance, resonances and P2' : 'core/test_receptance.c',
     'exact steady state of the track structure' : 'core/test_steady_track.c',
+    'Timoshenko rail and Pasternak layer' : 'core/test_timoshenko.c',
   }
   foreach name, src : core_tests
     exe = executable(src.replace('core/', '').replace('.c', ''), src,
       dependencies : [core_private_dep, cmocka_dep])
     test(name, exe, timeout : 300)
   endforeach
+
+  # the track structure against tests/track/reference.py's values (stored
+  # in tests/data/track_reference.txt; 'track reference values' checks them)
+  test('track structure in the time domain',
+    executable('test_structure_fe', 'core/test_structure_fe.c',
+      dependencies : [core_private_dep, cmocka_dep]),
+    args : [files('data/track_reference.txt')], timeout : 600)
 
   # the stored hashes of two standard runs: see the test's head
   test('stored determinism hashes',
@@ -56,6 +64,11 @@ if cmocka_dep.found()
 endif
 
 if python.found()
+  # the values test_structure_fe reads are reference.py's (numpy and scipy:
+  # skipped without them)
+  test('track reference values', have_python ? py : python,
+    args : [files('track/reference_values.py'), 'check', files('data/track_reference.txt')],
+    timeout : 120)
   test('presets against the paper', python,
     args : [files('app/presets_test.py'), railwave_exe],
     timeout : 300)
