@@ -70,12 +70,17 @@ void num_explain(num_result r, const num_spec *spec, char *buf, size_t cap)
 		snprintf(buf, cap, "%s", why);
 		return;
 	}
+	char range[96];
+	num_range(spec, range, sizeof range);
+	snprintf(buf, cap, "%s (expected %s)", why, range);
+}
+
+void num_range(const num_spec *spec, char *buf, size_t cap)
+{
 	if (spec->lo_open)
-		snprintf(buf, cap, "%s (expected %s, greater than %g up to %g)", why, spec->unit,
-		         spec->lo, spec->hi);
+		snprintf(buf, cap, "%s, greater than %g up to %g", spec->unit, spec->lo, spec->hi);
 	else
-		snprintf(buf, cap, "%s (expected %s, %g to %g)", why, spec->unit, spec->lo,
-		         spec->hi);
+		snprintf(buf, cap, "%s, %g to %g", spec->unit, spec->lo, spec->hi);
 }
 
 int text_split(const char *text, char sep, char *buf, size_t buf_cap, char **fields, int cap)

@@ -48,6 +48,10 @@ typedef enum num_result {
 num_result num_parse(const char *text, const num_spec *spec, double *out);
 /* "not a number (expected km/h, 0 to 10000)" and the like, into buf. */
 void num_explain(num_result r, const num_spec *spec, char *buf, size_t cap);
+/* What spec allows, "km/h, 0 to 10000" (or "MN/m, greater than 0 up to
+ * 10000"): the words of num_explain's parentheses, for a message about a
+ * value that is missing or too large for what else was given. */
+void num_range(const num_spec *spec, char *buf, size_t cap);
 /* Splits text at sep into at most cap fields, in place in buf (a copy).
  * Returns the number of fields, or -1 when there are more than cap or
  * text is longer than the buffer. Empty fields are kept (and rejected by
