@@ -54,6 +54,7 @@ app_presets_src = files(
   'config/assets.c',
   'config/vehicle_ini.c',
   'config/track_ini.c',
+  'config/track_structure.c',
 )
 
 # The batch commands: options, diagnostics, output, scenarios, commands.

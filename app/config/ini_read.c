@@ -37,6 +37,14 @@ bool ini_doc_error(ini_doc *doc, const char *fmt, ...)
 	return false;
 }
 
+int ini_doc_section_line(const ini_doc *doc, const char *section)
+{
+	for (int i = 0; i < doc->section_count; i++)
+		if (strncmp(doc->sections[i], section, sizeof doc->sections[i] - 1) == 0)
+			return doc->section_lines[i];
+	return 0;
+}
+
 bool ini_doc_number(ini_doc *doc, const char *name, const char *value, const struct num_spec *spec,
                     double *out)
 {

@@ -59,6 +59,9 @@ struct ini_doc {
 	ini_seen_key keys[INI_SEEN_KEYS];
 };
 
+/* The line the section [section] began on; 0 when it has not (yet). */
+int ini_doc_section_line(const ini_doc *doc, const char *section);
+
 /* Records the first error at the current line; returns false. */
 bool ini_doc_error(ini_doc *doc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Parses a number value with num_parse, recording the error. */

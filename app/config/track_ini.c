@@ -3,6 +3,7 @@
 
 #include "config/assets.h"
 #include "config/ini_read.h"
+#include "config/track_structure.h"
 #include "cli/numbers.h"
 #include "railwave/alloc.h"
 #include "railwave/units.h"
@@ -25,7 +26,7 @@ typedef struct track_parse {
 	bool has_ei, has_rail_mass, has_w_foot, has_w_head, has_modulus, has_damping, has_added,
 	    has_sleeper;
 	double ei, rail_mass, w_foot, w_head, modulus, damping, added, sleeper;
-	int modulus_line;
+	int season_line, modulus_line, damping_line;
 	int segment_count;
 	rw_segment segments[RW_MAX_SEGMENTS]; /* SI */
 	int segment_lines[RW_MAX_SEGMENTS];
@@ -34,6 +35,7 @@ typedef struct track_parse {
 	bool in_random, has_lo, has_hi, has_corr, has_seed;
 	double lo, hi, corr;
 	uint64_t seed;
+	track_structure_parse structure; /* [rail], [pad], [sleeper], ... */
 } track_parse;
 
 static const num_spec NUM_BAR_LENGTH = {"m", 0.0, 10.0, false};
@@ -53,6 +55,7 @@ static bool track_season(ini_doc *doc, void *target, const ini_key *k, const cha
 	(void)k;
 	track_parse *p = target;
 	p->season = rw_season_find(value);
+	p->season_line = doc->line;
 	return p->season
 	           ? true
 	           : ini_doc_error(doc, "season '%s': unknown (expected summer or winter)", value);
@@ -63,6 +66,14 @@ static bool track_modulus(ini_doc *doc, void *target, const ini_key *k, const ch
 {
 	track_parse *p = target;
 	p->modulus_line = doc->line;
+	return ini_key_number(doc, target, k, value);
+}
+
+/* The damping, and its line for a refusal on a layered track. */
+static bool track_damping(ini_doc *doc, void *target, const ini_key *k, const char *value)
+{
+	track_parse *p = target;
+	p->damping_line = doc->line;
 	return ini_key_number(doc, target, k, value);
 }
 
@@ -108,7 +119,8 @@ static const ini_key track_keys[] = {
     OWN("track", "season", track_season),
     {"track", "modulus_MPa", track_modulus, offsetof(track_parse, modulus),
      offsetof(track_parse, has_modulus), &NUM_MODULUS, 0},
-    NUMBER("track", "damping_kNs_per_m2", damping, has_damping, &NUM_DAMPING),
+    {"track", "damping_kNs_per_m2", track_damping, offsetof(track_parse, damping),
+     offsetof(track_parse, has_damping), &NUM_DAMPING, 0},
     NUMBER("track", "added_mass_kg_per_m", added, has_added, &NUM_ADDED_MASS),
     NUMBER("track", "sleeper_spacing_m", sleeper, has_sleeper, &NUM_SLEEPER),
     NUMBER("joints", "spacing_m", spacing, has_spacing, &NUM_JOINT_SPACING),
@@ -159,6 +171,36 @@ static bool track_key_segment(ini_doc *doc, track_parse *p, const char *name, co
 	return true;
 }
 
+/* The sections of a track file, in the order a refusal lists them: these,
+ * then the structure's (TRACK_STRUCTURE_SECTIONS). */
+static const char *const TRACK_SECTIONS[] = {"track", "segments", "joints", "random", NULL};
+
+static bool track_section_in(const char *const *names, const char *section)
+{
+	for (; *names; names++)
+		if (strcmp(*names, section) == 0)
+			return true;
+	return false;
+}
+
+/* "[track], [segments], ... or [support]", from the two lists. */
+static void track_sections_text(char *buf, size_t cap)
+{
+	const char *const *lists[2] = {TRACK_SECTIONS, TRACK_STRUCTURE_SECTIONS};
+	int total = 0, n = 0;
+	for (int l = 0; l < 2; l++)
+		for (const char *const *s = lists[l]; *s; s++)
+			total++;
+	size_t len = 0;
+	buf[0] = '\0';
+	for (int l = 0; l < 2; l++)
+		for (const char *const *s = lists[l]; *s && len < cap; s++, n++) {
+			const char *sep = n == 0 ? "" : n == total - 1 ? " or " : ", ";
+			int w = snprintf(buf + len, cap - len, "%s[%s]", sep, *s);
+			len = w > 0 ? len + (size_t)w : len;
+		}
+}
+
 static bool track_handler(ini_doc *doc, void *user, const char *section, const char *name,
                           const char *value)
 {
@@ -168,17 +210,15 @@ static bool track_handler(ini_doc *doc, void *user, const char *section, const c
 	const bool joints = strcmp(section, "joints") == 0, random = strcmp(section, "random") == 0;
 	p->in_joints |= joints;
 	p->in_random |= random;
-	if (strcmp(section, "track") == 0 || joints || random)
+	if (track_section_in(TRACK_SECTIONS, section))
 		return ini_key_read(doc, track_keys, p, section, name, value);
+	if (track_section_in(TRACK_STRUCTURE_SECTIONS, section))
+		return track_structure_key(doc, &p->structure, section, name, value);
+	char expected[200];
+	track_sections_text(expected, sizeof expected);
 	if (section[0] == '\0')
-		return ini_doc_error(
-		    doc,
-		    "'%s' outside a section (expected [track], [segments], [joints] "
-		    "or [random])",
-		    name);
-	return ini_doc_error(
-	    doc, "unknown section [%s] (expected [track], [segments], [joints] or [random])",
-	    section);
+		return ini_doc_error(doc, "'%s' outside a section (expected %s)", name, expected);
+	return ini_doc_error(doc, "unknown section [%s] (expected %s)", section, expected);
 }
 
 bool track_modulus_in_season(const rw_season *season, double modulus, char *err, size_t cap)
@@ -238,6 +278,52 @@ static bool track_apply_track(const track_parse *p, track_desc *out, char *err, 
 		d->added_mass = p->added;
 	if (p->has_sleeper)
 		d->sleeper_spacing = p->sleeper;
+	return true;
+}
+
+/* The layers' damping acts on a layered track, not the Winkler layer's: a
+ * damping of [track] or of a segment is refused. */
+static bool track_layered_damping(const track_parse *p, char *err, size_t cap)
+{
+	static const char *const why =
+	    "the layers' damping acts: give damping_kNs_per_m in [pad] and [ballast]";
+	if (p->has_damping) {
+		snprintf(err, cap,
+		         "line %d: damping_kNs_per_m2 with [pad], [sleeper] and [ballast]: %s",
+		         p->damping_line, why);
+		return false;
+	}
+	for (int i = 0; i < p->segment_count; i++)
+		if (p->segments[i].damping >= 0.0) {
+			snprintf(
+			    err, cap,
+			    "line %d: a segment's damping with [pad], [sleeper] and [ballast]: "
+			    "%s",
+			    p->segment_lines[i], why);
+			return false;
+		}
+	return true;
+}
+
+/* [rail], [pad], [sleeper], [ballast], [subgrade], [pasternak] and
+ * [support]. A layered track's modulus is its layers' own static modulus
+ * unless the file gives a season or modulus_MPa (the core then scales the
+ * ballast to it); its Winkler damping does not act (0). */
+static bool track_apply_structure(const track_parse *p, track_desc *out, char *err, size_t cap)
+{
+	rw_track_def *d = &out->def;
+	if (!track_structure_apply(&p->structure, d, &out->lines, err, cap))
+		return false;
+	out->lines.modulus = p->has_modulus ? p->modulus_line : p->season ? p->season_line : 0;
+	if (!d->layers.enabled)
+		return true;
+	if (!track_layered_damping(p, err, cap))
+		return false;
+	d->damping = 0.0;
+	if (!out->lines.modulus) {
+		d->modulus = rw_layers_modulus(&d->layers, d->sleeper_spacing);
+		snprintf(out->season, sizeof out->season, "%s", "custom");
+	}
 	return true;
 }
 
@@ -301,7 +387,8 @@ static bool track_build(track_parse *p, track_desc *out, char *err, size_t cap)
 	snprintf(out->name, sizeof out->name, "%s", p->name);
 	snprintf(out->description, sizeof out->description, "%s", p->description);
 	snprintf(out->source, sizeof out->source, "%s", p->source);
-	return track_apply_track(p, out, err, cap) && track_apply_variation(p, out, err, cap);
+	return track_apply_track(p, out, err, cap) && track_apply_structure(p, out, err, cap) &&
+	       track_apply_variation(p, out, err, cap);
 }
 
 config_status track_load(const char *spec, track_desc *out, char *err, size_t cap)

@@ -1,12 +1,16 @@
-/* railwave app: tracks from preset or user INI files: [track], and a
- * varying track's [segments], [joints] and [random] (the file format is
- * in config/README.md; the keys are track_ini.c's table). What a file
- * leaves out keeps the value of rw_track_default_def().
+/* railwave app: tracks from preset or user INI files: [track], a varying
+ * track's [segments], [joints] and [random], and the track's structure,
+ * [rail], [pad], [sleeper], [ballast], [subgrade], [pasternak] and
+ * [support] (config/track_structure.h). The file format is in
+ * config/README.md; the keys are track_ini.c's and track_structure.c's
+ * tables. What a file leaves out keeps the value of
+ * rw_track_default_def().
  */
 #ifndef RAILWAVE_APP_TRACK_INI_H
 #define RAILWAVE_APP_TRACK_INI_H
 
 #include "config/ini_read.h"
+#include "config/track_structure.h"
 #include "railwave/railwave.h"
 
 #include <stdbool.h>
@@ -18,6 +22,7 @@ typedef struct track_desc {
 	char description[160];
 	char source[240];
 	char season[16]; /* the season whose modulus the track uses, or "custom" */
+	track_lines lines; /* where the file gave what later refusals name */
 } track_desc;
 
 /* Loads a preset (name, case-insensitive) or a file (see
