@@ -65,6 +65,7 @@ app_cmd_src = app_presets_src + files(
   'cli/signals.c',
   'cli/render_loader.c',
   'config/scenario.c',
+  'config/scenario_structure.c',
   'config/scenario_options.c',
   'config/scenario_run.c',
   'config/scenario_file.c',

@@ -181,6 +181,9 @@ int modes_parse(int argc, char **argv, modes_opts *o, bool *help, diag *d)
 {
 	memset(o, 0, sizeof *o);
 	scenario_opts_init(&o->scn);
+	/* P2 on the track's dynamic stiffness, the frequency domain: a layer's
+	 * loss factor is an input there */
+	o->scn.frequency_domain = true;
 	o->vmin = MODES_DEFAULT_VMIN_KMH;
 	o->vmax = MODES_DEFAULT_VMAX_KMH;
 	o->harmonics = MODES_DEFAULT_HARMONICS;

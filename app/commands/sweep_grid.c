@@ -88,6 +88,12 @@ static int sweep_foundations(const sweep_opts *o, const scenario *base, sweep_gr
 			snprintf(f->season, sizeof f->season, "%s", s->name);
 			f->modulus = s->modulus;
 		}
+		/* a layered track's ballast is scaled to each: its pads must allow it */
+		char item[2200];
+		snprintf(item, sizeof item, "%s '%s': item %d", what, list, i + 1);
+		int rc = scenario_check_pads(base, f->modulus, item, d);
+		if (rc)
+			return rc;
 	}
 	g->foundation_count = n;
 	return EXIT_OK;
@@ -197,6 +203,8 @@ rw_status sweep_track(const sweep_grid *g, int foundation, uint64_t seed, rw_tra
  * FE would run the whole of its step budget and then not settle. */
 int sweep_check_undamped(const sweep_grid *g, diag *d)
 {
+	if (scenario_layers_damped(&g->base->track))
+		return EXIT_OK; /* the layers' damping acts, not the Winkler layer's */
 	for (long k = 0; k < g->unit_count; k += g->realisations) {
 		const sweep_case *c = &g->cases[k];
 		rw_track_def def;

@@ -42,6 +42,7 @@ static int scenario_track(const phys_opts *o, scenario *s, diag *d)
 	bool is_file = o->track && assets_is_file_spec(o->track);
 	scenario_copy(s->track_name, sizeof s->track_name, is_file ? o->track : t->name);
 	scenario_copy(s->season, sizeof s->season, t->season);
+	s->track_lines = t->lines;
 	rw_free(t);
 	return EXIT_OK;
 }
@@ -64,6 +65,8 @@ static int scenario_rail(const phys_opts *o, scenario *s, diag *d)
 		s->track.rail.w_foot = rw_cm3_to_m3(o->w_foot);
 	if (o->has_w_head)
 		s->track.rail.w_head = rw_cm3_to_m3(o->w_head);
+	if (o->has_rail_model)
+		s->track.rail_model = o->rail_model;
 	return EXIT_OK;
 }
 
@@ -75,6 +78,24 @@ static int scenario_set_season(scenario *s, const char *what, const char *name, 
 		                  name);
 	s->track.modulus = season->modulus;
 	scenario_copy(s->season, sizeof s->season, season->name);
+	return EXIT_OK;
+}
+
+/* A layered track: --sleepers places its rail seats; its modulus is its
+ * layers' own static modulus over the (final) spacing unless a season or
+ * a modulus is given, by the options or the file; its Winkler damping does
+ * not act (0; --damping is refused by scenario_check_structure). */
+static int scenario_structure(const phys_opts *o, scenario *s)
+{
+	rw_track_def *t = &s->track;
+	if (!t->layers.enabled)
+		return EXIT_OK;
+	if (o->has_sleepers)
+		t->layers.sleepers = o->sleepers;
+	if (!o->season && !o->has_modulus && !s->track_lines.modulus)
+		t->modulus = rw_layers_modulus(&t->layers, t->sleeper_spacing);
+	if (!o->has_damping)
+		t->damping = 0.0;
 	return EXIT_OK;
 }
 
@@ -105,7 +126,7 @@ static int scenario_foundation(const phys_opts *o, scenario *s, diag *d)
 		s->track.added_mass = o->added_mass;
 	if (o->has_sleeper)
 		s->track.sleeper_spacing = o->sleeper;
-	return EXIT_OK;
+	return scenario_structure(o, s);
 }
 
 /* One "A:B" pair of numbers from a list option; item is 1-based. */
@@ -189,7 +210,7 @@ static int scenario_vehicle(const phys_opts *o, scenario *s, diag *d)
 	                             d);
 }
 
-int scenario_resolve(const phys_opts *o, scenario *out, diag *d)
+int scenario_resolve_values(const phys_opts *o, scenario *out, diag *d)
 {
 	memset(out, 0, sizeof *out);
 	int rc = scenario_track(o, out, d);
@@ -205,6 +226,24 @@ int scenario_resolve(const phys_opts *o, scenario *out, diag *d)
 	out->element = o->has_element ? o->element : 0.0;
 	out->dt = o->has_dt ? o->dt : 0.0;
 	return EXIT_OK;
+}
+
+/* The values, what their combination refuses, and the pads against the
+ * modulus the track asks of them. */
+static int scenario_resolve_in(const phys_opts *o, bool frequency_domain, scenario *s, diag *d)
+{
+	int rc = scenario_resolve_values(o, s, d);
+	if (!rc)
+		rc = scenario_check_structure(o, s, frequency_domain, d);
+	return rc;
+}
+
+int scenario_resolve(const phys_opts *o, scenario *s, diag *d)
+{
+	int rc = scenario_resolve_in(o, false, s, d);
+	if (!rc)
+		rc = scenario_check_modulus(o, s, d);
+	return rc;
 }
 
 static int scenario_segment_cmp(const void *a, const void *b)
@@ -316,6 +355,16 @@ double scenario_min_modulus(const rw_track_def *t)
 		k = fmin(k, t->segments[i].modulus);
 	if (t->joints.spacing > 0.0)
 		k *= fmin(1.0, fmin(t->joints.dip, t->joints.bar));
+	return k;
+}
+
+double scenario_max_modulus(const rw_track_def *t)
+{
+	double k = t->random.enabled ? t->random.hi : t->modulus;
+	for (int i = 0; i < t->segment_count && !t->random.enabled; i++)
+		k = fmax(k, t->segments[i].modulus);
+	if (t->joints.spacing > 0.0)
+		k *= fmax(1.0, fmax(t->joints.dip, t->joints.bar));
 	return k;
 }
 
@@ -471,9 +520,11 @@ static int scenario_apply_model(scenario *s, const scenario_opts *o, diag *d)
 
 int scenario_build(const scenario_opts *o, scenario *s, diag *d)
 {
-	int rc = scenario_resolve(&o->phys, s, d);
+	int rc = scenario_resolve_in(&o->phys, o->frequency_domain, s, d);
 	if (!rc)
 		rc = scenario_apply_variation(s, &o->var, d);
+	if (!rc)
+		rc = scenario_check_modulus(&o->phys, s, d);
 	if (!rc)
 		rc = scenario_apply_model(s, o, d);
 	return rc;

@@ -17,6 +17,7 @@
 #include "config/model_options.h"
 #include "config/rail_profile.h"
 #include "config/scenario_options.h"
+#include "config/track_structure.h"
 #include "config/vehicle_ini.h"
 #include "railwave/railwave.h"
 
@@ -28,6 +29,7 @@ typedef struct scenario {
 	rw_track_def track;
 	char track_name[64]; /* preset name or file */
 	char season[16];     /* "summer", "winter" or "custom" */
+	track_lines track_lines; /* where the track file gave what a refusal names */
 	vehicle_desc vehicle;
 	char vehicle_spec[64]; /* the preset name or file the vehicle came from, or "loads" */
 	double speed;          /* m/s */
@@ -49,9 +51,35 @@ typedef struct scenario {
 int scenario_build(const scenario_opts *o, scenario *s, diag *d);
 void scenario_free(scenario *s);
 
-/* The physical options alone (the explorer; a scenario file's values one
- * by one): scenario_build's first step. s holds nothing to free. */
+/* The physical options alone (the explorer): scenario_build's first step,
+ * for the time domain (a layer's loss factor refused). s holds nothing to
+ * free. */
 int scenario_resolve(const phys_opts *o, scenario *s, diag *d);
+/* Each value of the physical options applied, without what only their
+ * combination refuses (--sleepers on the Winkler layer, --damping on a
+ * layered track, ...): a scenario file's values checked one by one. */
+int scenario_resolve_values(const phys_opts *o, scenario *s, diag *d);
+
+/* What only a combination of the physical options and the track refuses,
+ * each naming the option and the file's key and line: --sleepers on the
+ * Winkler layer, --damping on a layered track, --sleepers discrete under a
+ * shear layer, an --element longer than a bay of discrete sleepers; and,
+ * unless frequency_domain, a layer's loss factor (the time domain and the
+ * moving steady state need viscous damping). */
+int scenario_check_structure(const phys_opts *o, const scenario *s, bool frequency_domain, diag *d);
+/* A layered track's pads against every modulus the track reaches (the
+ * option's or file's that set it, then the segments', joints' and random
+ * field's): scenario_check_pads for each. */
+int scenario_check_modulus(const phys_opts *o, const scenario *s, diag *d);
+
+/* A layered track's pads against a static modulus (Pa) the track is to
+ * have: refused (exit 2) when a rail seat's static stiffness, modulus
+ * times the spacing, is not below the pads', naming what (the option or
+ * item that asks for the modulus) and the pads' key and line. */
+int scenario_check_pads(const scenario *s, double modulus, const char *what, diag *d);
+/* True when t is a layered track with some damping in its layers (viscous
+ * or hysteretic): its Winkler damping is 0 and does not act. */
+bool scenario_layers_damped(const rw_track_def *t);
 
 /* Loads a vehicle for --vehicle/--vehicles (what names the option) and
  * applies --axle-load when has_axle_load. */
@@ -88,6 +116,8 @@ int scenario_couple_vehicle(const char *spec, const scenario_opts *o, vehicle_de
 /* The smallest modulus anywhere on the track, Pa: hardening starts below
  * it (--support-k0; the explorer's share of it). */
 double scenario_min_modulus(const rw_track_def *t);
+/* The largest, likewise (a layered track's pads must allow it). */
+double scenario_max_modulus(const rw_track_def *t);
 
 /* "exact" | "fe" */
 int scenario_parse_method(const char *what, const char *arg, scenario_method *out, diag *d);

@@ -80,7 +80,7 @@ static int scenario_file_words(const char *path, const char *command, const scen
 		                   &e);
 		if (!rc) {
 			scenario alone;
-			rc = scenario_resolve(&phys, &alone, &e);
+			rc = scenario_resolve_values(&phys, &alone, &e);
 		}
 		if (rc) {
 			/* "--speed '1e9': ..." names the option: here it is a key */

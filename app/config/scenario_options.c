@@ -2,6 +2,7 @@
 #include "config/scenario_options.h"
 
 #include "cli/numbers.h"
+#include "config/track_structure.h"
 #include "railwave/limits.h"
 
 #include <string.h>
@@ -15,10 +16,39 @@ void scenario_opts_init(scenario_opts *o)
 	irregularity_opts_init(&o->irr);
 }
 
+static int rail_model_store(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                            diag *d)
+{
+	(void)s;
+	(void)w;
+	phys_opts *o = target;
+	if (!track_rail_model_find(arg, &o->rail_model))
+		return diag_usage(d, "--rail-model '%s': unknown rail model (expected %s or %s)",
+		                  arg, track_rail_model_name(RW_RAIL_EULER_BERNOULLI),
+		                  track_rail_model_name(RW_RAIL_TIMOSHENKO));
+	o->has_rail_model = true;
+	return EXIT_OK;
+}
+
+static int sleepers_store(void *target, const opt_spec *s, const char *arg, const opt_words *w,
+                          diag *d)
+{
+	(void)s;
+	(void)w;
+	phys_opts *o = target;
+	if (!track_sleepers_find(arg, &o->sleepers))
+		return diag_usage(d, "--sleepers '%s': unknown placing (expected %s or %s)", arg,
+		                  track_sleepers_name(RW_SLEEPERS_SMEARED),
+		                  track_sleepers_name(RW_SLEEPERS_DISCRETE));
+	o->has_sleepers = true;
+	return EXIT_OK;
+}
+
 /* The order of phys_help. */
 const opt_spec PHYS_OPTIONS[] = {
     OPT_TEXT("track", phys_opts, track, "a track preset or an INI file"),
     OPT_TEXT("rail", phys_opts, rail, "R65 or UIC60"),
+    OPT_CUSTOM("rail-model", rail_model_store),
     OPT_NUMBER("ei", phys_opts, ei, has_ei, &NUM_EI),
     OPT_NUMBER("rail-mass", phys_opts, rail_mass, has_rail_mass, &NUM_RAIL_MASS),
     OPT_NUMBER("w-foot", phys_opts, w_foot, has_w_foot, &NUM_SECTION_MODULUS),
@@ -28,6 +58,7 @@ const opt_spec PHYS_OPTIONS[] = {
     OPT_NUMBER("modulus", phys_opts, modulus, has_modulus, &NUM_MODULUS),
     OPT_NUMBER("damping", phys_opts, damping, has_damping, &NUM_DAMPING),
     OPT_NUMBER("sleeper-spacing", phys_opts, sleeper, has_sleeper, &NUM_SLEEPER),
+    OPT_CUSTOM("sleepers", sleepers_store),
     OPT_TEXT("vehicle", phys_opts, vehicle, "a vehicle preset or an INI file"),
     OPT_NUMBER("axle-load", phys_opts, axle_load, has_axle_load, &NUM_AXLE_LOAD),
     OPT_TEXT("loads", phys_opts, loads, "OFFSET_M:LOAD_KN,..."),
@@ -56,9 +87,16 @@ int scenario_opt_groups(scenario_opts *o, opt_group out[4])
 void phys_help(FILE *f)
 {
 	fputs("Track and rail:\n"
-	      "  --track NAME|FILE      track preset (default, soft, transition, jointed) or\n"
-	      "                         an INI file; default: default\n"
+	      "  --track NAME|FILE      track preset (default, soft, transition, jointed,\n"
+	      "                         concrete, concrete-timoshenko, zhai) or an INI file;\n"
+	      "                         default: default\n"
 	      "  --rail R65|UIC60       rail preset; default: the track's (R65)\n"
+	      "  --rail-model euler-bernoulli|timoshenko\n"
+	      "                         the rail as a beam: bending only, or with shear and\n"
+	      "                         rotary inertia (the track's [rail] shear_modulus_GPa,\n"
+	      "                         default 81, shear_coefficient, default 0.4, and\n"
+	      "                         area_cm2, default the rail's); default: the track's\n"
+	      "                         (euler-bernoulli)\n"
 	      "  --ei MN*m^2            rail bending stiffness (overrides the rail's)\n"
 	      "  --rail-mass KG/M       rail mass per metre (overrides the rail's)\n"
 	      "  --w-foot CM^3          section modulus to the foot edge (overrides the rail's)\n"
@@ -67,9 +105,17 @@ void phys_help(FILE *f)
 	      "  --season summer|winter foundation modulus of paper Table 1; alone it gives\n"
 	      "                         the season's default (the lower end of its range)\n"
 	      "  --modulus MPA          foundation modulus per rail; with --season it must lie\n"
-	      "                         in the season's range, alone it is a custom value\n"
-	      "  --damping KN*S/M^2     viscous damping per metre of rail; default 30\n"
+	      "                         in the season's range, alone it is a custom value;\n"
+	      "                         on a layered track (pads, sleepers, ballast) the\n"
+	      "                         static modulus, default the layers' own, which a\n"
+	      "                         season or a modulus sets by scaling the ballast\n"
+	      "  --damping KN*S/M^2     viscous damping per metre of rail; default 30 (not on\n"
+	      "                         a layered track: the layers' damping acts)\n"
 	      "  --sleeper-spacing M    for the load on one rail seat; default 0.55\n"
+	      "  --sleepers smeared|discrete\n"
+	      "                         a layered track's rail seats spread over the sleeper\n"
+	      "                         spacing, or one at each sleeper; default: the track's\n"
+	      "                         (smeared)\n"
 	      "Vehicle and speed:\n"
 	      "  --vehicle A|C|D|single|FILE  vehicle preset or INI file; default A\n"
 	      "  --axle-load KN         sets every axle of the vehicle to this load\n"

@@ -14,6 +14,7 @@
 #include "cli/options.h"
 #include "config/irregularity.h"
 #include "config/model_options.h"
+#include "railwave/railwave.h"
 
 #include <stdbool.h>
 #include <stdio.h>
@@ -31,6 +32,9 @@ typedef struct phys_opts {
 	bool has_ei, has_rail_mass, has_w_foot, has_w_head, has_added_mass, has_modulus,
 	    has_damping;
 	bool has_sleeper, has_axle_load, has_speed, has_element, has_dt;
+	bool has_rail_model, has_sleepers;
+	rw_rail_model rail_model; /* --rail-model */
+	rw_sleepers sleepers;     /* --sleepers (a layered track's) */
 	double ei;         /* MN m^2 */
 	double rail_mass;  /* kg/m */
 	double w_foot;     /* cm^3 */
@@ -60,12 +64,18 @@ typedef struct scenario_opts {
 	variation_opts var;
 	model_opts model;
 	irregularity_opts irr;
+	/* not an option: set by a command of the frequency domain (modes, and
+	 * receptance to come), which takes a layer's loss factor; every other
+	 * command solves in the time domain or for the moving steady state,
+	 * which refuse it */
+	bool frequency_domain;
 } scenario_opts;
 
 void phys_opts_init(phys_opts *o);
 void scenario_opts_init(scenario_opts *o);
 
-/* --track, --rail, --ei, ... --dt, in the order of phys_help. */
+/* --track, --rail, --rail-model, --ei, ... --dt, in the order of
+ * phys_help. */
 extern const opt_spec PHYS_OPTIONS[];
 /* --modulus-profile, --joints, --random-stiffness. */
 extern const opt_spec VARIATION_OPTIONS[];

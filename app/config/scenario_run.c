@@ -108,6 +108,8 @@ rw_status scenario_fe_step(rw_fe *fe, long n)
 static int scenario_check_undamped(const scenario *s, const rw_track *track, double start,
                                    double length, diag *d)
 {
+	if (scenario_layers_damped(&s->track))
+		return EXIT_OK; /* the layers' damping acts, not the Winkler layer's */
 	/* the trailing wheels start a vehicle length behind the leading one */
 	double from = start - rw_loads_length(&s->vehicle.loads);
 	double span = length + (start - from);
