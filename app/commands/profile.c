@@ -232,6 +232,11 @@ static int profile_solve(const profile_opts *o, scenario *s, profile_result *res
 		    "needs a linear support without friction (give --method fe)",
 		    model_law_name(s->track.support.law),
 		    s->track.support.friction > 0.0 ? " and --support-friction" : "");
+	if (o->method == METHOD_EXACT && s->track.layers.enabled &&
+	    s->track.layers.sleepers == RW_SLEEPERS_DISCRETE)
+		return diag_usage(d, "profile --method exact with discrete sleepers: a discrete "
+		                     "track has no steady state in the moving frame (give --method "
+		                     "fe, or --sleepers smeared)");
 	rw_beam beam = rw_track_beam_at(&track, 0.0);
 	rw_steady steady;
 	rw_status st = rw_steady_init(&steady, &beam, s->speed);

@@ -178,8 +178,11 @@ static void render_sidecar(textbuf *tb, const render_opts *o, const scenario *s,
 	textbuf_json_string(tb, s->vehicle.loads.name);
 	textbuf_printf(tb, ",\n  \"season\": ");
 	textbuf_json_string(tb, s->season);
+	/* the track's structure, for a layered or Timoshenko track only */
+	textbuf_printf(tb, ",\n");
+	report_structure_json(tb, s, "  ");
 	textbuf_printf(tb,
-	               ",\n  \"exaggeration\": %.9g,\n  \"px_per_m\": %.9g,\n"
+	               "  \"exaggeration\": %.9g,\n  \"px_per_m\": %.9g,\n"
 	               "  \"rail_rest_y_px\": %.9g,\n  \"slow_motion\": %.9g,\n"
 	               "  \"frame_interval_s\": %.9g,\n",
 	               frames ? rows[0].info.exaggeration : 0.0,

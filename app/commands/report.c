@@ -135,21 +135,51 @@ static void report_vehicle_json(textbuf *tb, const scenario *s, const char *in)
 	textbuf_printf(tb, "],\n");
 }
 
+bool report_track_plain(const rw_track_def *t)
+{
+	return t->rail_model == RW_RAIL_EULER_BERNOULLI && !t->layers.enabled &&
+	       !(t->pasternak > 0.0);
+}
+
+/* What the rail rests on: "viscoelastic Winkler foundation" (the words of
+ * the model before the track's structure), "... Pasternak foundation"
+ * under a shear layer, or the layers and where the seats are. */
+static void report_support_text(const rw_track_def *t, char *text, size_t cap)
+{
+	const rw_support *sp = &t->support;
+	const rw_layers *l = &t->layers;
+	char law[32];
+	snprintf(law, sizeof law, "%s%s",
+	         sp->law == RW_SUPPORT_LINEAR ? "viscoelastic" : model_law_name(sp->law),
+	         sp->law == RW_SUPPORT_LINEAR ? "" : " viscoelastic");
+	const char *friction = sp->friction > 0.0 ? " with dry friction" : "";
+	if (!l->enabled) {
+		snprintf(text, cap, "%s %s foundation%s", law,
+		         t->pasternak > 0.0 ? "Pasternak" : "Winkler", friction);
+		return;
+	}
+	snprintf(text, cap, "%s layered support (pads, sleepers, ballast%s) %s%s%s", law,
+	         l->ballast_mass > 0.0 ? ", ballast mass, subgrade" : "",
+	         l->sleepers == RW_SLEEPERS_DISCRETE ? "at discrete sleepers"
+	                                             : "smeared over the sleeper spacing",
+	         t->pasternak > 0.0 ? " with a shear layer" : "", friction);
+}
+
 const char *report_model_text(const scenario *s, char *text, size_t cap)
 {
-	if (s->model == MODEL_LOADS && s->track.support.law == RW_SUPPORT_LINEAR &&
-	    s->track.support.friction == 0.0)
+	const rw_track_def *t = &s->track;
+	if (s->model == MODEL_LOADS && t->support.law == RW_SUPPORT_LINEAR &&
+	    t->support.friction == 0.0 && report_track_plain(t))
 		return REPORT_MODEL; /* as before the coupled model, byte for byte */
-	const rw_support *sp = &s->track.support;
-	snprintf(text, cap, "%s on Euler-Bernoulli beam on %s%s Winkler foundation%s",
+	char support[192];
+	report_support_text(t, support, sizeof support);
+	snprintf(text, cap, "%s on %s beam on %s",
 	         s->model == MODEL_VEHICLE
 	             ? (s->coupling.contact == RW_CONTACT_HERTZ
 	                    ? "coupled vehicle (masses and springs) with Hertz contact"
 	                    : "coupled vehicle (masses and springs) with linearised contact")
 	             : "constant moving loads",
-	         sp->law == RW_SUPPORT_LINEAR ? "viscoelastic" : model_law_name(sp->law),
-	         sp->law == RW_SUPPORT_LINEAR ? "" : " viscoelastic",
-	         sp->friction > 0.0 ? " with dry friction" : "");
+	         t->rail_model == RW_RAIL_TIMOSHENKO ? "Timoshenko" : "Euler-Bernoulli", support);
 	return text;
 }
 
@@ -246,6 +276,62 @@ static void report_model_json(textbuf *tb, const scenario *s, const char *in)
 		textbuf_printf(tb, "%s\"irregularity_points\": %d,\n", in, ir->profile_count);
 }
 
+/* One layer of a rail seat as used: NAME_stiffness_MN_per_m and its damping
+ * (NAME_damping_kNs_per_m, or NAME_loss_factor where it has one). */
+static void report_layer_json(textbuf *tb, const char *in, const char *name, const rw_layer *y)
+{
+	char key[48];
+	snprintf(key, sizeof key, "%s_stiffness_MN_per_m", name);
+	report_key_number(tb, in, key, track_n_to_mn(y->stiffness));
+	if (y->loss_factor > 0.0) {
+		snprintf(key, sizeof key, "%s_loss_factor", name);
+		report_key_number(tb, in, key, y->loss_factor);
+	} else {
+		snprintf(key, sizeof key, "%s_damping_kNs_per_m", name);
+		report_key_number(tb, in, key, rw_ns_to_kns(y->damping));
+	}
+}
+
+void report_structure_json(textbuf *tb, const scenario *s, const char *in)
+{
+	const rw_track_def *t = &s->track;
+	if (t->rail_model == RW_RAIL_TIMOSHENKO) {
+		report_key_string(tb, in, "rail_model", track_rail_model_name(t->rail_model));
+		report_key_number(tb, in, "shear_modulus_GPa", track_pa_to_gpa(t->shear_modulus));
+		report_key_number(tb, in, "shear_coefficient", t->shear_coefficient);
+		report_key_number(tb, in, "rail_area_cm2", track_m2_to_cm2(t->rail.area));
+	}
+	if (t->pasternak > 0.0)
+		report_key_number(tb, in, "pasternak_shear_MN", track_n_to_mn(t->pasternak));
+	const rw_layers *l = &t->layers;
+	if (!l->enabled)
+		return;
+	/* the layers as the track uses them at its modulus: the ballast (and
+	 * subgrade) scaled to it; the scenario has checked that the pads allow it */
+	rw_layers used;
+	if (rw_layers_scaled(l, t->sleeper_spacing, t->modulus, &used) != RW_OK)
+		used = *l;
+	report_key_string(tb, in, "sleepers", track_sleepers_name(l->sleepers));
+	if (l->sleepers == RW_SLEEPERS_DISCRETE)
+		report_key_number(tb, in, "sleeper_offset_m", l->sleeper_offset);
+	report_layer_json(tb, in, "pad", &used.pad);
+	report_key_number(tb, in, "sleeper_mass_kg", used.sleeper_mass);
+	report_layer_json(tb, in, "ballast", &used.ballast);
+	if (l->ballast_mass > 0.0) {
+		report_key_number(tb, in, "ballast_mass_kg", used.ballast_mass);
+		report_layer_json(tb, in, "subgrade", &used.subgrade);
+	}
+	report_key_number(tb, in, "layers_modulus_MPa",
+	                  rw_pa_to_mpa(rw_layers_modulus(l, t->sleeper_spacing)));
+	if (used.ballast.stiffness != l->ballast.stiffness) {
+		report_key_number(tb, in, "ballast_scaled_from_MN_per_m",
+		                  track_n_to_mn(l->ballast.stiffness));
+		if (l->ballast_mass > 0.0)
+			report_key_number(tb, in, "subgrade_scaled_from_MN_per_m",
+			                  track_n_to_mn(l->subgrade.stiffness));
+	}
+}
+
 void report_inputs_json(textbuf *tb, const scenario *s, scenario_method method, double element,
                         double dt, const char *indent)
 {
@@ -264,6 +350,7 @@ void report_inputs_json(textbuf *tb, const scenario *s, scenario_method method, 
 	report_key_number(tb, in, "modulus_MPa", rw_pa_to_mpa(t->modulus));
 	report_key_number(tb, in, "damping_kNs_per_m2", rw_ns_to_kns(t->damping));
 	report_key_number(tb, in, "sleeper_spacing_m", t->sleeper_spacing);
+	report_structure_json(tb, s, in);
 	report_vehicle_json(tb, s, in);
 	report_model_json(tb, s, in);
 	report_key_number(tb, in, "speed_kmh", rw_ms_to_kmh(s->speed));

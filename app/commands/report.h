@@ -16,10 +16,25 @@
 	"constant moving loads on Euler-Bernoulli beam on viscoelastic Winkler foundation"
 
 /* Which model produced a figure: REPORT_MODEL for constant loads on a
- * linear support, else a sentence naming the coupled vehicle, its contact
- * and the support's law (written into text, REPORT_MODEL_TEXT_CAP). */
-#define REPORT_MODEL_TEXT_CAP 200
+ * linear support of today's track (report_track_plain), else a sentence
+ * naming the coupled vehicle, its contact, the rail's model and what it
+ * rests on: the support's law, a shear layer, the layers and their
+ * sleepers (written into text, REPORT_MODEL_TEXT_CAP). */
+#define REPORT_MODEL_TEXT_CAP 256
 const char *report_model_text(const scenario *s, char *text, size_t cap);
+/* True for the track before its structure: an Euler-Bernoulli rail on the
+ * Winkler layer, no shear layer. Its reports gain nothing. */
+bool report_track_plain(const rw_track_def *t);
+/* The track's structure as "key": value lines of the inputs (each followed
+ * by ",\n"), none for a plain track: a Timoshenko rail's rail_model,
+ * shear_modulus_GPa, shear_coefficient, rail_area_cm2; a shear layer's
+ * pasternak_shear_MN; a layered track's sleepers (and sleeper_offset_m when
+ * discrete), each layer as used (pad_, ballast_, subgrade_ stiffness_MN_per_m
+ * and damping_kNs_per_m or loss_factor; sleeper_mass_kg, ballast_mass_kg),
+ * layers_modulus_MPa (the layers' own static modulus, as given) and, when a
+ * season or a modulus scaled them, ballast_scaled_from_MN_per_m (and
+ * subgrade_scaled_from_MN_per_m): the stiffness the file gave. */
+void report_structure_json(textbuf *tb, const scenario *s, const char *indent);
 
 /* The coupled model's irregularities in a few words ("FRA class 4 profile
  * (seed 1), 2 wheel harmonics"; "smooth track and wheels"), for a plot. */

@@ -330,6 +330,11 @@ static int sweep_build_grid(const sweep_opts *o, const scenario *base, sweep_gri
 		    "needs a linear support without friction (give --method fe)",
 		    model_law_name(base->track.support.law),
 		    base->track.support.friction > 0.0 ? " and --support-friction" : "");
+	if (base->model != MODEL_VEHICLE && o->method == METHOD_EXACT && !o->has_realisations &&
+	    base->track.layers.enabled && base->track.layers.sleepers == RW_SLEEPERS_DISCRETE)
+		return diag_usage(d, "sweep --method exact with discrete sleepers: a discrete "
+		                     "track has no steady state in the moving frame (give --method "
+		                     "fe, or --sleepers smeared)");
 	g->base = base;
 	g->method = base->model == MODEL_VEHICLE || o->has_realisations ? METHOD_FE : o->method;
 	g->distance = o->has_distance ? o->distance : SWEEP_DEFAULT_DISTANCE;

@@ -15,7 +15,17 @@
 static void sweep_plot_subtitle(const sweep_grid *g, char *sub, size_t cap)
 {
 	const rw_track_def *t = &g->base->track;
-	if (g->base->model == MODEL_VEHICLE) {
+	if (!report_track_plain(t)) {
+		/* a Timoshenko rail, a shear layer, the layers: the model's sentence
+		 * names them; the layers' damping is their own */
+		char model[REPORT_MODEL_TEXT_CAP], over[64] = "";
+		if (g->base->model == MODEL_VEHICLE)
+			snprintf(over, sizeof over, "; extremes over %g m after the lead-in",
+			         g->distance);
+		snprintf(sub, cap, "%s; rail %s, added mass %g kg/m%s",
+		         report_model_text(g->base, model, sizeof model), t->rail.name,
+		         t->added_mass, over);
+	} else if (g->base->model == MODEL_VEHICLE) {
 		snprintf(sub, cap,
 		         "coupled vehicle (masses and springs), %s contact, %s support; rail %s, "
 		         "damping %g kN\xc2\xb7s/m\xc2\xb2; extremes over %g m after the lead-in",
