@@ -18,6 +18,9 @@ asset_files = files(
   '../assets/tracks/soft.ini',
   '../assets/tracks/transition.ini',
   '../assets/tracks/jointed.ini',
+  '../assets/tracks/concrete.ini',
+  '../assets/tracks/concrete-timoshenko.ini',
+  '../assets/tracks/zhai.ini',
 )
 
 assets_c = custom_target('assets_data.c',

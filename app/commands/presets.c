@@ -4,6 +4,7 @@
 #include "commands/commands.h"
 #include "cli/options.h"
 #include "cli/output.h"
+#include "commands/report.h"
 #include "config/track_ini.h"
 #include "railwave/units.h"
 #include "config/vehicle_ini.h"
@@ -47,6 +48,38 @@ static void presets_seasons(textbuf *tb)
 	}
 }
 
+/* A track's structure under its row: the Timoshenko rail's numbers, the
+ * shear layer, the layers per rail seat as the file gives them. */
+static void presets_structure(textbuf *tb, const rw_track_def *t)
+{
+	if (t->rail_model == RW_RAIL_TIMOSHENKO)
+		textbuf_printf(
+		    tb,
+		    "      rail: Timoshenko, shear modulus %g GPa, shear coefficient %g, "
+		    "area %g cm^2\n",
+		    track_pa_to_gpa(t->shear_modulus), t->shear_coefficient,
+		    track_m2_to_cm2(t->rail.area));
+	if (t->pasternak > 0.0)
+		textbuf_printf(tb, "      shear layer (Pasternak): %g MN\n",
+		               track_n_to_mn(t->pasternak));
+	const rw_layers *l = &t->layers;
+	if (!l->enabled)
+		return;
+	textbuf_printf(tb,
+	               "      layers per rail seat, %s: pad %g MN/m, %g kN*s/m; sleeper %g kg; "
+	               "ballast %g MN/m, %g kN*s/m",
+	               l->sleepers == RW_SLEEPERS_DISCRETE ? "at discrete sleepers" : "smeared",
+	               track_n_to_mn(l->pad.stiffness), rw_ns_to_kns(l->pad.damping),
+	               l->sleeper_mass, track_n_to_mn(l->ballast.stiffness),
+	               rw_ns_to_kns(l->ballast.damping));
+	if (l->ballast_mass > 0.0)
+		textbuf_printf(tb, ", mass %g kg; subgrade %g MN/m, %g kN*s/m", l->ballast_mass,
+		               track_n_to_mn(l->subgrade.stiffness),
+		               rw_ns_to_kns(l->subgrade.damping));
+	textbuf_printf(tb, "; static modulus %.4g MPa at %g m\n",
+	               rw_pa_to_mpa(rw_layers_modulus(l, t->sleeper_spacing)), t->sleeper_spacing);
+}
+
 static int presets_tracks(textbuf *tb, diag *d)
 {
 	textbuf_printf(tb,
@@ -68,11 +101,26 @@ static int presets_tracks(textbuf *tb, diag *d)
 		if (st != RW_OK)
 			return diag_fail(d, "built-in track '%s': %s", a->name, rw_status_why(st));
 		rw_beam beam = rw_track_beam_at(&track, 0.0);
-		textbuf_printf(tb, "  %-11s %-6s %8g %10g %10g %9.1f %8s  %s\n", a->name,
-		               t.def.rail.name, rw_pa_to_mpa(t.def.modulus),
-		               rw_ns_to_kns(t.def.damping), t.def.added_mass,
-		               rw_ms_to_kmh(rw_beam_critical_speed(&beam)),
-		               rw_track_is_uniform(&track) ? "yes" : "no", t.description);
+		/* a name longer than its column on a line of its own, as the helps
+		 * put a long option */
+		if (strlen(a->name) > 11)
+			textbuf_printf(tb, "  %s\n", a->name);
+		textbuf_printf(tb, "  %-11s %-6s %8.4g", strlen(a->name) > 11 ? "" : a->name,
+		               t.def.rail.name, rw_pa_to_mpa(t.def.modulus));
+		/* a layered track's damping is its layers'; v_cr is that of the
+		 * Euler-Bernoulli beam on the Winkler layer only */
+		if (t.def.layers.enabled)
+			textbuf_printf(tb, " %10s", "layers");
+		else
+			textbuf_printf(tb, " %10g", rw_ns_to_kns(t.def.damping));
+		textbuf_printf(tb, " %10g", t.def.added_mass);
+		if (report_track_plain(&t.def))
+			textbuf_printf(tb, " %9.1f", rw_ms_to_kmh(rw_beam_critical_speed(&beam)));
+		else
+			textbuf_printf(tb, " %9s", "-");
+		textbuf_printf(tb, " %8s  %s\n", rw_track_is_uniform(&track) ? "yes" : "no",
+		               t.description);
+		presets_structure(tb, &t.def);
 	}
 	return EXIT_OK;
 }
