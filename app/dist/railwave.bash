@@ -144,6 +144,8 @@ _railwave_values()
     --season) _railwave_words "$(_railwave_presets seasons)" ;;
     --seasons) _railwave_list "$(_railwave_presets seasons)" ;;
     --rail) _railwave_words "$(_railwave_presets rails)" ;;
+    --rail-model) _railwave_words 'euler-bernoulli timoshenko' ;;
+    --sleepers) _railwave_words 'smeared discrete' ;;
     --method) _railwave_words 'exact fe' ;;
     --model) _railwave_words 'loads vehicle' ;;
     --contact) _railwave_words 'hertz linear' ;;

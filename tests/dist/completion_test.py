@@ -127,6 +127,8 @@ class Completion(unittest.TestCase):
         self.assertCompletes("railwave sweep --contact ", ["hertz", "linear"])
         self.assertCompletes("railwave profile --support ",
                              ["linear", "tensionless", "hardening"])
+        self.assertCompletes("railwave run --rail-model ", ["euler-bernoulli", "timoshenko"])
+        self.assertCompletes("railwave profile --sleepers ", ["smeared", "discrete"])
         self.assertCompletes("railwave run --track-class FRA", ["FRA1", "FRA2", "FRA3", "FRA4",
                                                                  "FRA5", "FRA6"])
 
@@ -135,8 +137,8 @@ class Completion(unittest.TestCase):
         self.assertCompletes("railwave profile --vehicle ",
                              ["A", "C", "D", "single", "quarter", "track.ini", "frames"])
         self.assertCompletes("railwave run --track ",
-                             ["default", "soft", "transition", "jointed", "track.ini",
-                              "frames"])
+                             ["default", "soft", "transition", "jointed", "concrete",
+                              "concrete-timoshenko", "zhai", "track.ini", "frames"])
         if self.has_tui:
             self.assertCompletes("railwave tui --scenario ", ["track.ini", "frames"])
 
