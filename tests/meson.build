@@ -67,6 +67,7 @@ if python.found()
     'files the commands write' : 'app/cli_output_files_test.py',
     'files the commands read' : 'app/cli_input_files_test.py',
     'vehicle files with masses' : 'app/cli_vehicle_test.py',
+    'track structure on the command line' : 'app/cli_track_structure_test.py',
   }
   foreach name, src : cli_tests
     test(name, meson_python,

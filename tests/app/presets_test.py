@@ -88,6 +88,28 @@ class PresetsAgainstPaperRange(unittest.TestCase):
             self.assertLess(abs(w_fe - w_ex), 0.01 * w_ex, (r, ex))
 
 
+class LayeredPresetsAgainstTheirRanges(unittest.TestCase):
+    """The layered presets' static moduli (pads and ballast, and subgrade, in
+    series over the sleeper spacing: the modulus a sweep of the track alone
+    runs at) inside the ranges their files claim: Zhai, Wang & Lin's track
+    in the paper's summer range (Table 1: 24-56 MPa), the concrete-sleeper
+    tracks in the 98-108 MPa of the Russian design tables for R65 on
+    concrete sleepers (PHYSICS.md section 3)."""
+
+    def modulus(self, track):
+        rows = sweep("--track", track, "--vehicles", "A", "--speeds", "60")
+        self.assertEqual(len(rows), 1, rows)
+        return float(rows[0]["modulus_MPa"])
+
+    def test_zhai_in_the_summer_range(self):
+        self.assertTrue(24 <= self.modulus("zhai") <= 56)
+
+    def test_concrete_in_the_design_tables_range(self):
+        for track in ("concrete", "concrete-timoshenko"):
+            with self.subTest(track=track):
+                self.assertTrue(98 <= self.modulus(track) <= 108)
+
+
 if __name__ == "__main__":
     EXE = sys.argv.pop(1)
     unittest.main(verbosity=2)

@@ -26,6 +26,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (scenario_track_init(&s, &track, &d) == EXIT_OK) {
 		rw_track_modulus_at(&track, 0.0);
 		rw_track_damping_at(&track, 12.5);
+		if (track.def.layers.enabled)
+			rw_track_layers_at(&track, 7.5); /* the ballast scaled to k(x) */
 	}
 	return 0;
 }
