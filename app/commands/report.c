@@ -148,20 +148,21 @@ static void report_support_text(const rw_track_def *t, char *text, size_t cap)
 {
 	const rw_support *sp = &t->support;
 	const rw_layers *l = &t->layers;
-	char law[32];
-	snprintf(law, sizeof law, "%s%s",
-	         sp->law == RW_SUPPORT_LINEAR ? "viscoelastic" : model_law_name(sp->law),
-	         sp->law == RW_SUPPORT_LINEAR ? "" : " viscoelastic");
 	const char *friction = sp->friction > 0.0 ? " with dry friction" : "";
 	if (!l->enabled) {
-		snprintf(text, cap, "%s %s foundation%s", law,
+		snprintf(text, cap, "%s%s %s foundation%s",
+		         sp->law == RW_SUPPORT_LINEAR ? "viscoelastic" : model_law_name(sp->law),
+		         sp->law == RW_SUPPORT_LINEAR ? "" : " viscoelastic",
 		         t->pasternak > 0.0 ? "Pasternak" : "Winkler", friction);
 		return;
 	}
-	snprintf(text, cap, "%s layered support (pads, sleepers, ballast%s) %s%s%s", law,
-	         l->ballast_mass > 0.0 ? ", ballast mass, subgrade" : "",
-	         l->sleepers == RW_SLEEPERS_DISCRETE ? "at discrete sleepers"
-	                                             : "smeared over the sleeper spacing",
+	/* the layers are spring-dampers: only a law other than linear is named
+	 * (a subgrade always carries a ballast mass) */
+	snprintf(text, cap, "%s%s%s layered support (pads, sleepers, ballast%s)%s%s",
+	         sp->law == RW_SUPPORT_LINEAR ? "" : model_law_name(sp->law),
+	         sp->law == RW_SUPPORT_LINEAR ? "" : " ",
+	         l->sleepers == RW_SLEEPERS_DISCRETE ? "discrete" : "smeared",
+	         l->ballast_mass > 0.0 ? ", subgrade" : "",
 	         t->pasternak > 0.0 ? " with a shear layer" : "", friction);
 }
 
@@ -171,7 +172,7 @@ const char *report_model_text(const scenario *s, char *text, size_t cap)
 	if (s->model == MODEL_LOADS && t->support.law == RW_SUPPORT_LINEAR &&
 	    t->support.friction == 0.0 && report_track_plain(t))
 		return REPORT_MODEL; /* as before the coupled model, byte for byte */
-	char support[192];
+	char support[128];
 	report_support_text(t, support, sizeof support);
 	snprintf(text, cap, "%s on %s beam on %s",
 	         s->model == MODEL_VEHICLE

@@ -20,7 +20,7 @@
  * naming the coupled vehicle, its contact, the rail's model and what it
  * rests on: the support's law, a shear layer, the layers and their
  * sleepers (written into text, REPORT_MODEL_TEXT_CAP). */
-#define REPORT_MODEL_TEXT_CAP 256
+#define REPORT_MODEL_TEXT_CAP 200
 const char *report_model_text(const scenario *s, char *text, size_t cap);
 /* True for the track before its structure: an Euler-Bernoulli rail on the
  * Winkler layer, no shear layer. Its reports gain nothing. */

@@ -329,7 +329,7 @@ class LayeredModulus(TrackStructureTest):
                          (81, 0.4, 82.65))
         self.assertEqual(i["sleeper_offset_m"], 0)
         self.assertIn("Timoshenko beam", doc["model"])
-        self.assertIn("at discrete sleepers", doc["model"])
+        self.assertIn("on discrete layered support (pads, sleepers, ballast)", doc["model"])
 
     def test_render_frames_json_holds_the_layers_as_used(self):
         out = os.path.join(self.s.path, "zhai_frames")
@@ -343,7 +343,7 @@ class LayeredModulus(TrackStructureTest):
         k = [doc[n + "_stiffness_MN_per_m"] for n in ("pad", "ballast", "subgrade")]
         self.assertAlmostEqual(series(*k) / 0.6, 92.0, delta=92.0 * 2e-5)  # zhai: 0.6 m
         self.assertEqual(doc["ballast_scaled_from_MN_per_m"], 137.75)
-        self.assertIn("ballast mass, subgrade", doc["model"])
+        self.assertIn("smeared layered support (pads, sleepers, ballast, subgrade)", doc["model"])
 
     def test_plain_tracks_gain_no_keys(self):
         doc = inputs()
