@@ -18,6 +18,9 @@ asset_files = files(
   '../assets/tracks/soft.ini',
   '../assets/tracks/transition.ini',
   '../assets/tracks/jointed.ini',
+  '../assets/tracks/concrete.ini',
+  '../assets/tracks/concrete-timoshenko.ini',
+  '../assets/tracks/zhai.ini',
 )
 
 assets_c = custom_target('assets_data.c',
@@ -54,6 +57,7 @@ app_presets_src = files(
   'config/assets.c',
   'config/vehicle_ini.c',
   'config/track_ini.c',
+  'config/track_structure.c',
 )
 
 # The batch commands: options, diagnostics, output, scenarios, commands.
@@ -64,6 +68,7 @@ app_cmd_src = app_presets_src + files(
   'cli/signals.c',
   'cli/render_loader.c',
   'config/scenario.c',
+  'config/scenario_structure.c',
   'config/scenario_options.c',
   'config/scenario_run.c',
   'config/scenario_file.c',
