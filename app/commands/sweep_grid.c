@@ -282,7 +282,7 @@ static int sweep_check_vehicle_runs(const sweep_grid *g, diag *d)
 			rw_track track;
 			if (sweep_track(g, fi, g->cases[0].seed, &def, &track) != RW_OK)
 				continue; /* reported by the case */
-			const scenario_case one = {&g->vehicles[vi], &g->vehicle_defs[vi], slowest,
+			const scenario_case one = {&g->vehicles[vi], g->models[vi], slowest,
 			                           false, 0};
 			rw_fe *fe = NULL;
 			if (scenario_fe_create(g->base, &track, &one, 0.0, &fe) != RW_OK)

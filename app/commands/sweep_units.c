@@ -80,7 +80,7 @@ static rw_status sweep_solve_case(const sweep_grid *g, sweep_case *c)
 		st = rw_steady_init(&steady, &beam, speed);
 		return st == RW_OK ? rw_steady_metrics(&steady, &def, vehicle, &c->metrics) : st;
 	}
-	const scenario_case one = {&g->vehicles[c->vehicle], &g->vehicle_defs[c->vehicle], speed,
+	const scenario_case one = {&g->vehicles[c->vehicle], g->models[c->vehicle], speed,
 	                           g->monte_carlo, c->seed};
 	rw_fe *fe = NULL;
 	st = scenario_fe_create(g->base, &track, &one, 0.0, &fe);

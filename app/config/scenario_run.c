@@ -73,8 +73,8 @@ rw_status scenario_fe_create(const scenario *s, const rw_track *track, const sce
 	rw_fe_def def = scenario_fe_def(s, start);
 	if (!c) {
 		if (s->model == MODEL_VEHICLE)
-			return rw_fe_create_coupled(out, track, &s->vehicle_def, &s->coupling,
-			                            &def);
+			return rw_fe_create_coupled_vehicle(out, track, s->coupled, &s->coupling,
+			                                    &def);
 		return rw_fe_create(out, track, &s->vehicle.loads, &def);
 	}
 	def.speed = c->speed;
@@ -82,8 +82,8 @@ rw_status scenario_fe_create(const scenario *s, const rw_track *track, const sce
 		rw_coupling_def coupling = s->coupling;
 		if (c->reseed)
 			coupling.irregularity.seed = c->seed;
-		return rw_fe_create_coupled(out, track, c->masses ? c->masses : &s->vehicle_def,
-		                            &coupling, &def);
+		return rw_fe_create_coupled_vehicle(out, track, c->coupled ? c->coupled : s->coupled,
+		                                    &coupling, &def);
 	}
 	return rw_fe_create(out, track, c->vehicle ? &c->vehicle->loads : &s->vehicle.loads, &def);
 }

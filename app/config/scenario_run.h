@@ -33,7 +33,7 @@ rw_fe_def scenario_fe_def(const scenario *s, double start);
  * scenario: its own vehicle, speed and random draw. */
 typedef struct scenario_case {
 	const vehicle_desc *vehicle;  /* constant loads; NULL: the scenario's */
-	const rw_vehicle_def *masses; /* the coupled model's; NULL: the scenario's */
+	const rw_vehicle *coupled;    /* the coupled model's, built; NULL: the scenario's */
 	double speed;                 /* m/s */
 	bool reseed;                  /* the irregularities' random profile drawn from seed */
 	uint64_t seed;

@@ -122,7 +122,7 @@ static void run_and_sweep_make_one_solver(const char *const *common, const char 
 	rw_track_def def;
 	rw_track track;
 	assert_int_equal(sweep_track(g, 0, g->cases[0].seed, &def, &track), RW_OK);
-	const scenario_case one = {&g->vehicles[0], &g->vehicle_defs[0], g->speeds[0], false, 0};
+	const scenario_case one = {&g->vehicles[0], g->models[0], g->speeds[0], false, 0};
 	rw_fe *fe = NULL;
 	assert_int_equal(scenario_fe_create(g->base, &track, &one, 0.0, &fe), RW_OK);
 

@@ -325,6 +325,50 @@ static void coupled_loads_cannot_be_set_and_switching_works(void **state)
 	assert_null(none);
 }
 
+/* A solver given a vehicle its caller built (and then destroyed) is the
+ * solver of the vehicle's definition, bit for bit, created and switched
+ * to, over a flat's impacts on a random profile. */
+static void a_built_vehicle_gives_the_solver_of_its_definition(void **state)
+{
+	(void)state;
+	rw_track t = uniform_track(24e6, 0.1);
+	rw_vehicle_def d = vehicle_d();
+	rw_coupling_def c = rw_coupling_default_def();
+	c.irregularity.track_class = 4;
+	c.irregularity.flat_wheel = 0;
+	c.irregularity.flat_length = 0.04;
+	rw_fe_def fd = rw_fe_default_def();
+	fd.speed = 100.0 / 3.6;
+	rw_vehicle *built;
+	assert_int_equal(rw_vehicle_create(&built, &d), RW_OK);
+	rw_fe *a = coupled(&t, &d, &c, 100.0, 0.0, 0.0), *b = NULL, *s = NULL;
+	assert_int_equal(rw_fe_create_coupled_vehicle(&b, &t, built, &c, &fd), RW_OK);
+	assert_int_equal(rw_fe_create(&s, &t, rw_fe_loads(a), &fd), RW_OK);
+	rw_vehicle_destroy(built); /* the solvers keep their own */
+	assert_int_equal(rw_vehicle_create(&built, &d), RW_OK);
+	assert_int_equal(rw_fe_set_coupling_vehicle(s, built, &c), RW_OK);
+	rw_vehicle_destroy(built);
+	for (int k = 0; k < 20; k++) {
+		assert_int_equal(rw_fe_step(a, 50), RW_OK);
+		assert_int_equal(rw_fe_step(b, 50), RW_OK);
+		assert_int_equal(rw_fe_step(s, 50), RW_OK);
+		double za[RW_MAX_VEHICLE_DOFS], zb[RW_MAX_VEHICLE_DOFS], zs[RW_MAX_VEHICLE_DOFS];
+		int n = rw_fe_vehicle_state(a, za, NULL, RW_MAX_VEHICLE_DOFS);
+		assert_int_equal(rw_fe_vehicle_state(b, zb, NULL, RW_MAX_VEHICLE_DOFS), n);
+		assert_int_equal(rw_fe_vehicle_state(s, zs, NULL, RW_MAX_VEHICLE_DOFS), n);
+		assert_memory_equal(za, zb, sizeof za[0] * (size_t)n);
+		assert_memory_equal(za, zs, sizeof za[0] * (size_t)n);
+		rw_fe_view va, vb;
+		rw_fe_view_get(a, &va);
+		rw_fe_view_get(b, &vb);
+		assert_int_equal(va.nodes, vb.nodes);
+		assert_memory_equal(va.dof, vb.dof, sizeof va.dof[0] * 2 * (size_t)va.nodes);
+	}
+	rw_fe_destroy(a);
+	rw_fe_destroy(b);
+	rw_fe_destroy(s);
+}
+
 /* A step too fast for the window is refused before anything moves: the
  * solver goes on as if it had never been asked. */
 static void a_refused_step_changes_nothing(void **state)
@@ -465,6 +509,7 @@ int main(void)
 	    cmocka_unit_test(wheel_flat_loses_contact_and_lands_converging),
 	    cmocka_unit_test(coupled_loads_cannot_be_set_and_switching_works),
 	    cmocka_unit_test(a_refused_step_changes_nothing),
+	    cmocka_unit_test(a_built_vehicle_gives_the_solver_of_its_definition),
 	    cmocka_unit_test(wheels_in_one_element_see_each_other),
 	    cmocka_unit_test(flats_are_checked_and_resolved),
 	    cmocka_unit_test(exposed_irregularities_are_those_under_the_wheels),

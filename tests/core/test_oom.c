@@ -283,6 +283,26 @@ static int fe_create_coupled(void)
 	return create_coupled_on(&t, &v);
 }
 
+/* The solver of a vehicle its caller built keeps a copy of it. */
+static int fe_create_coupled_vehicle(void)
+{
+	rw_track t = jointed_track(25.0);
+	rw_vehicle_def v = vehicle_d();
+	rw_vehicle *built;
+	assert_int_equal(rw_vehicle_create(&built, &v), RW_OK);
+	rw_coupling_def c = rough_coupling();
+	rw_fe_def d = quick_def();
+	rw_fe *fe = (rw_fe *)&d;
+	oom_arm();
+	rw_status st = rw_fe_create_coupled_vehicle(&fe, &t, built, &c, &d);
+	oom_disarm();
+	if (st != RW_OK)
+		assert_null(fe);
+	rw_fe_destroy(fe);
+	rw_vehicle_destroy(built);
+	return st;
+}
+
 /* On discrete sleepers the window moves a bay at a time: the vehicle's
  * contact zones and columns cover it. */
 static int fe_create_coupled_discrete(void)
@@ -458,6 +478,7 @@ static void every_create_returns_nomem_and_frees_all(void **state)
 	CHECK(fe_create);
 	CHECK(fe_create_nonlinear);
 	CHECK(fe_create_coupled);
+	CHECK(fe_create_coupled_vehicle);
 	CHECK(fe_create_coupled_nonlinear);
 	CHECK(fe_create_discrete);
 	CHECK(fe_create_discrete_varied);

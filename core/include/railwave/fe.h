@@ -166,6 +166,15 @@ RW_API rw_status rw_fe_create_coupled(rw_fe **out, const rw_track *track,
  * the clock and the speed. */
 RW_API rw_status rw_fe_set_coupling(rw_fe *fe, const rw_vehicle_def *vehicle,
                                     const rw_coupling_def *coupling);
+/* The same two with a vehicle the caller has built (rw_vehicle_create, for
+ * its static loads or its modes): the solver keeps a copy, not a second
+ * build, and the caller may destroy its vehicle at once. */
+RW_API rw_status rw_fe_create_coupled_vehicle(rw_fe **out, const rw_track *track,
+                                              const rw_vehicle *vehicle,
+                                              const rw_coupling_def *coupling,
+                                              const rw_fe_def *def);
+RW_API rw_status rw_fe_set_coupling_vehicle(rw_fe *fe, const rw_vehicle *vehicle,
+                                            const rw_coupling_def *coupling);
 /* The vehicle of a coupled solver; NULL under constant loads. */
 RW_API const rw_vehicle *rw_fe_vehicle(const rw_fe *fe);
 

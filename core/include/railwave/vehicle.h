@@ -121,6 +121,9 @@ typedef struct rw_vehicle rw_vehicle;
 
 RW_API rw_status rw_vehicle_create(rw_vehicle **out, const rw_vehicle_def *def);
 RW_API void rw_vehicle_destroy(rw_vehicle *v);
+/* A copy of v, its own to destroy (what a solver keeps of a vehicle built
+ * once by its caller). */
+RW_API rw_status rw_vehicle_copy(rw_vehicle **out, const rw_vehicle *v);
 RW_API const rw_vehicle_def *rw_vehicle_get_def(const rw_vehicle *v);
 RW_API int rw_vehicle_dof_count(const rw_vehicle *v);
 RW_API rw_dof rw_vehicle_dof(const rw_vehicle *v, int i);

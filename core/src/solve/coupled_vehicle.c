@@ -390,8 +390,8 @@ static rw_status alloc_vehicle(rw_coupled_vehicle *cp)
 }
 
 rw_status rw_coupled_vehicle_create(rw_load_model **out, const rw_vehicle_def *vdef,
-                                    const rw_coupling_def *cdef, const rw_track *track,
-                                    rw_loads *static_loads)
+                                    const rw_vehicle *built, const rw_coupling_def *cdef,
+                                    const rw_track *track, rw_loads *static_loads)
 {
 	*out = NULL;
 	if (cdef->contact != RW_CONTACT_HERTZ && cdef->contact != RW_CONTACT_LINEAR)
@@ -401,7 +401,7 @@ rw_status rw_coupled_vehicle_create(rw_load_model **out, const rw_vehicle_def *v
 		return RW_ERR_NOMEM;
 	cp->model.ops = &ops;
 	cp->def = *cdef;
-	rw_status st = rw_vehicle_create(&cp->veh, vdef);
+	rw_status st = vdef ? rw_vehicle_create(&cp->veh, vdef) : rw_vehicle_copy(&cp->veh, built);
 	if (st == RW_OK)
 		st = copy_profile(cp);
 	if (st == RW_OK)

@@ -203,16 +203,30 @@ rw_status rw_fe_create(rw_fe **out, const rw_track *track, const rw_loads *loads
 	return build(out, track, loads, def, NULL, rw_constant_loads());
 }
 
-rw_status rw_fe_create_coupled(rw_fe **out, const rw_track *track, const rw_vehicle_def *vehicle,
-                               const rw_coupling_def *coupling, const rw_fe_def *def)
+static rw_status create_coupled(rw_fe **out, const rw_track *track, const rw_vehicle_def *vdef,
+                                const rw_vehicle *built, const rw_coupling_def *coupling,
+                                const rw_fe_def *def)
 {
 	*out = NULL;
 	rw_load_model *m;
 	rw_loads loads;
-	rw_status st = rw_coupled_vehicle_create(&m, vehicle, coupling, track, &loads);
+	rw_status st = rw_coupled_vehicle_create(&m, vdef, built, coupling, track, &loads);
 	if (st != RW_OK)
 		return st;
 	return build(out, track, &loads, def, NULL, m); /* fe owns m, even on failure */
+}
+
+rw_status rw_fe_create_coupled(rw_fe **out, const rw_track *track, const rw_vehicle_def *vehicle,
+                               const rw_coupling_def *coupling, const rw_fe_def *def)
+{
+	return create_coupled(out, track, vehicle, NULL, coupling, def);
+}
+
+rw_status rw_fe_create_coupled_vehicle(rw_fe **out, const rw_track *track,
+                                       const rw_vehicle *vehicle, const rw_coupling_def *coupling,
+                                       const rw_fe_def *def)
+{
+	return create_coupled(out, track, NULL, vehicle, coupling, def);
 }
 
 /* Puts next in fe's place (fe's rail freed, its model too unless next
@@ -235,14 +249,14 @@ static void replace(rw_fe *fe, rw_fe *next, bool new_statics)
 	rw_free(next);
 }
 
-rw_status rw_fe_set_coupling(rw_fe *fe, const rw_vehicle_def *vehicle,
-                             const rw_coupling_def *coupling)
+static rw_status set_coupling(rw_fe *fe, const rw_vehicle_def *vdef, const rw_vehicle *built,
+                              const rw_coupling_def *coupling)
 {
 	rw_load_model *m = rw_constant_loads();
 	rw_loads loads;
 	rw_status st;
-	if (vehicle) {
-		if ((st = rw_coupled_vehicle_create(&m, vehicle, coupling, &fe->track, &loads)) !=
+	if (vdef || built) {
+		if ((st = rw_coupled_vehicle_create(&m, vdef, built, coupling, &fe->track, &loads)) !=
 		    RW_OK)
 			return st;
 	} else if (fe->model->ops->vehicle(fe->model)) {
@@ -263,6 +277,18 @@ rw_status rw_fe_set_coupling(rw_fe *fe, const rw_vehicle_def *vehicle,
 	next->def = fe->def;
 	replace(fe, next, true);
 	return RW_OK;
+}
+
+rw_status rw_fe_set_coupling(rw_fe *fe, const rw_vehicle_def *vehicle,
+                             const rw_coupling_def *coupling)
+{
+	return set_coupling(fe, vehicle, NULL, coupling);
+}
+
+rw_status rw_fe_set_coupling_vehicle(rw_fe *fe, const rw_vehicle *vehicle,
+                                     const rw_coupling_def *coupling)
+{
+	return set_coupling(fe, NULL, vehicle, coupling);
 }
 
 void rw_fe_destroy(rw_fe *fe) { destroy(fe, true); }

@@ -65,9 +65,10 @@ struct rw_load_model {
 /* Constant loads: the rail's loads as given. No state, nothing allocated. */
 rw_load_model *rw_constant_loads(void);
 /* The coupled vehicle for track, and its static loads on rigid track
- * (the wheels' offsets and the loads the rail starts from). */
-rw_status rw_coupled_vehicle_create(rw_load_model **out, const rw_vehicle_def *vehicle,
-                                    const rw_coupling_def *coupling, const rw_track *track,
-                                    rw_loads *static_loads);
+ * (the wheels' offsets and the loads the rail starts from): built from
+ * vdef, or a copy of built (vdef NULL) that its caller built once. */
+rw_status rw_coupled_vehicle_create(rw_load_model **out, const rw_vehicle_def *vdef,
+                                    const rw_vehicle *built, const rw_coupling_def *coupling,
+                                    const rw_track *track, rw_loads *static_loads);
 
 #endif

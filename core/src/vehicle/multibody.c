@@ -184,6 +184,28 @@ void rw_vehicle_destroy(rw_vehicle *v)
 	rw_free(v);
 }
 
+rw_status rw_vehicle_copy(rw_vehicle **out, const rw_vehicle *v)
+{
+	*out = NULL;
+	rw_vehicle *c = rw_alloc_zero(1, sizeof *c);
+	if (!c)
+		return RW_ERR_NOMEM;
+	*c = *v;
+	const size_t nn = (size_t)v->n * (size_t)v->n;
+	c->k = rw_alloc_array(nn, sizeof *c->k);
+	c->c = rw_alloc_array(nn, sizeof *c->c);
+	if (!c->k || !c->c) {
+		rw_free(c->k);
+		rw_free(c->c);
+		rw_free(c);
+		return RW_ERR_NOMEM;
+	}
+	memcpy(c->k, v->k, nn * sizeof *c->k);
+	memcpy(c->c, v->c, nn * sizeof *c->c);
+	*out = c;
+	return RW_OK;
+}
+
 const rw_vehicle_def *rw_vehicle_get_def(const rw_vehicle *v) { return &v->def; }
 int rw_vehicle_dof_count(const rw_vehicle *v) { return v->n; }
 rw_dof rw_vehicle_dof(const rw_vehicle *v, int i) { return v->dofs[i]; }
